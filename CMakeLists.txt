@@ -1,0 +1,86 @@
+# Penumbra: an Embree-based Whitted-style distribution ray tracer.
+# Modules are static libraries so each third-party library is linked into exactly one:
+#   base (core, math, geometry, camera, lights, materials; TBB behind core/parallel)
+#   ← accel (Embree) ← integrator;  base ← image (OIIO, OpenEXR, OCIO);
+#   base ← scene (nlohmann_json, tinyobjloader);  all ← app (CLI11, fmt).
+cmake_minimum_required(VERSION 3.20)
+project(Penumbra VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(embree 3.13 REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(OpenColorIO REQUIRED)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark QUIET)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+function(penumbra_module name)
+  file(GLOB_RECURSE _sources CONFIGURE_DEPENDS ${ARGN})
+  add_library(${name} STATIC ${_sources})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/renderer)
+endfunction()
+
+penumbra_module(penumbra_base
+  renderer/core/*.cpp renderer/math/*.cpp renderer/geometry/*.cpp renderer/camera/*.cpp
+  renderer/lights/*.cpp renderer/materials/*.cpp)
+target_link_libraries(penumbra_base PRIVATE TBB::tbb)
+
+penumbra_module(penumbra_accel renderer/accel/*.cpp)
+target_link_libraries(penumbra_accel PUBLIC penumbra_base PRIVATE embree)
+
+penumbra_module(penumbra_image renderer/image/*.cpp)
+target_link_libraries(penumbra_image PUBLIC penumbra_base PRIVATE OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
+# The shipped OCIO config is compiled into the binary so previews work from any folder.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/renderer/image/penumbra.ocio PENUMBRA_OCIO_CONFIG)
+configure_file(renderer/image/builtin_ocio_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_ocio_config.cpp @ONLY)
+target_sources(penumbra_image PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_ocio_config.cpp)
+
+penumbra_module(penumbra_scene renderer/scene/*.cpp)
+target_link_libraries(penumbra_scene PUBLIC penumbra_base PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader)
+
+penumbra_module(penumbra_integrator renderer/integrator/*.cpp)
+target_link_libraries(penumbra_integrator PUBLIC penumbra_accel penumbra_image)
+
+file(GLOB _app_sources CONFIGURE_DEPENDS renderer/app/*.cpp)
+add_executable(penumbra ${_app_sources})
+target_link_libraries(penumbra PRIVATE penumbra_integrator penumbra_scene penumbra_image CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+
+enable_testing()
+include(GoogleTest)
+# One test binary per layer, so a layer's tests build and run without the layers above it.
+function(penumbra_test_binary name dir)
+  file(GLOB_RECURSE _sources CONFIGURE_DEPENDS tests/${dir}/*_test.cpp tests/${dir}/support/*.cpp)
+  add_executable(${name} ${_sources})
+  target_include_directories(${name} PRIVATE tests)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE PENUMBRA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+penumbra_test_binary(base_tests base penumbra_base)
+penumbra_test_binary(image_tests image penumbra_image OpenImageIO::OpenImageIO)
+penumbra_test_binary(scene_tests scene penumbra_scene)
+penumbra_test_binary(render_tests render penumbra_integrator penumbra_scene OpenImageIO::OpenImageIO embree)
+target_compile_definitions(render_tests PRIVATE PENUMBRA_BINARY="$<TARGET_FILE:penumbra>")
+add_dependencies(render_tests penumbra)
+
+if(benchmark_FOUND)
+  file(GLOB _bench_sources CONFIGURE_DEPENDS tools/bench/*.cpp)
+  if(_bench_sources)
+    add_executable(penumbra_bench ${_bench_sources})
+    target_link_libraries(penumbra_bench PRIVATE penumbra_integrator penumbra_scene embree benchmark::benchmark)
+  endif()
+endif()

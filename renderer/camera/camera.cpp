@@ -1,0 +1,37 @@
+#include "camera/camera.h"
+
+#include <cmath>
+
+namespace penumbra {
+
+PerspectiveCamera::PerspectiveCamera(const CameraDesc& desc, int width, int height)
+    : cameraFromWorld_(Transform::cameraFromWorld(desc.position, desc.lookAt, desc.up)),
+      worldFromCamera_(cameraFromWorld_.inverse()),
+      position_(desc.position),
+      width_(float(width)),
+      height_(float(height)),
+      tanHalfFov_(float(std::tan(double(desc.vfovDegrees) * M_PI / 360.0))),
+      aspect_(float(width) / float(height)) {}
+
+Ray PerspectiveCamera::generateRay(float px, float py) const {
+    const float xc = (2.0f * px / width_ - 1.0f) * tanHalfFov_ * aspect_;
+    const float yc = (1.0f - 2.0f * py / height_) * tanHalfFov_;
+    Ray ray;
+    ray.o = position_;
+    ray.d = normalize(worldFromCamera_.vector(Vec3(xc, yc, -1.0f)));
+    return ray;
+}
+
+Mat4 PerspectiveCamera::ndcFromWorld() const {
+    // With w = -z_c: x_ndc = (x_c / w / (tan·aspect) + 1) / 2, y_ndc = (1 - y_c / w / tan) / 2.
+    Mat4 ndcFromCamera;
+    ndcFromCamera.m[0][0] = 0.5f / (tanHalfFov_ * aspect_);
+    ndcFromCamera.m[0][2] = -0.5f;
+    ndcFromCamera.m[1][1] = -0.5f / tanHalfFov_;
+    ndcFromCamera.m[1][2] = -0.5f;
+    ndcFromCamera.m[2][3] = 1.0f;
+    ndcFromCamera.m[3][2] = -1.0f;
+    return ndcFromCamera * cameraFromWorld_.matrix();
+}
+
+}  // namespace penumbra

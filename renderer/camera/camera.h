@@ -1,0 +1,40 @@
+// PerspectiveCamera: a pinhole at `position` looking at `lookAt`, vertical field of view
+// `vfovDegrees`, film of width × height pixels. Raster space has (0,0) at the top-left corner
+// of the image and pixel (x, y) covers [x, x+1) × [y, y+1); the ray through raster point
+// (px, py) has a unit direction and starts at the pinhole. Camera space: x right, y up,
+// looking along -z.
+#pragma once
+
+#include "geometry/ray.h"
+#include "math/transform.h"
+
+namespace penumbra {
+
+struct CameraDesc {
+    Vec3 position{0, 1.5f, -6};
+    Vec3 lookAt{0, 1, 0};
+    Vec3 up{0, 1, 0};
+    float vfovDegrees = 40;
+};
+
+class PerspectiveCamera {
+  public:
+    PerspectiveCamera(const CameraDesc& desc, int width, int height);
+
+    Ray generateRay(float px, float py) const;
+    // Distance along the viewing axis (the EXR `Z` channel) of a world point.
+    float depth(const Vec3& pWorld) const { return -cameraFromWorld_.point(pWorld).z; }
+
+    const Transform& cameraFromWorld() const { return cameraFromWorld_; }
+    // Projective map to NDC: x, y in [0,1] across the full image, (0,0) top-left, z = 1/depth.
+    Mat4 ndcFromWorld() const;
+
+  private:
+    Transform cameraFromWorld_;
+    Transform worldFromCamera_;
+    Vec3 position_;
+    float width_, height_;
+    float tanHalfFov_, aspect_;
+};
+
+}  // namespace penumbra

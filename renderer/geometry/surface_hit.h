@@ -1,0 +1,32 @@
+// SurfaceHit: the full shading record of a closest hit, built once per hit from the cheap
+// record the acceleration structure returns (t, primitive ids, u, v, Ng). All vectors are in
+// world space. `ng` is the unit geometric normal on the side the ray came from (so
+// dot(ng, wo) >= 0); `ns` the unit shading normal on the same side; `frontFace` tells whether
+// the ray hit the side the primitive's winding calls outside. `pError` bounds |p - p_exact|
+// per axis and is what secondary rays are offset by.
+#pragma once
+
+#include <cstdint>
+
+#include "math/float_error.h"
+#include "math/vec3.h"
+
+namespace penumbra {
+
+struct SurfaceHit {
+    Vec3 p;
+    Vec3 pError;
+    Vec3 ng;
+    Vec3 ns;
+    Vec3 wo;           // unit direction back toward the ray origin
+    float t = 0;       // ray parameter of the hit
+    float u = 0, v = 0;  // surface parameterisation of the primitive
+    bool frontFace = true;
+    uint32_t material = 0;  // index into RenderScene::materials
+    int32_t light = -1;     // index into RenderScene::lights when the surface emits
+
+    // Origin for a ray leaving this hit in direction w (on the side w points to).
+    Vec3 spawnOrigin(const Vec3& w) const { return offsetRayOrigin(p, pError, ng, w); }
+};
+
+}  // namespace penumbra

@@ -1,0 +1,22 @@
+// Triangle hit reconstruction from Embree's barycentrics: the hit point is rebuilt as
+// b0·p0 + b1·p1 + b2·p2 (b1 = u, b2 = v), which is far more accurate than o + t·d for a
+// distant ray, with pbrt's conservative bound gamma(7)·Σ|bᵢ·pᵢ| (pbrt-v4 §6.8.4).
+#pragma once
+
+#include "math/float_error.h"
+#include "math/vec3.h"
+
+namespace penumbra {
+
+struct TrianglePoint {
+    Vec3 p;
+    Vec3 pError;
+};
+
+inline TrianglePoint reconstructTrianglePoint(const Vec3& p0, const Vec3& p1, const Vec3& p2, float u, float v) {
+    const float b0 = 1.0f - u - v;
+    const Vec3 a = p0 * b0, b = p1 * u, c = p2 * v;
+    return {a + b + c, (abs(a) + abs(b) + abs(c)) * gamma(7)};
+}
+
+}  // namespace penumbra

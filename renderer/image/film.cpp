@@ -1,0 +1,26 @@
+#include "image/film.h"
+
+namespace penumbra {
+
+Film::Film(int fullWidth, int fullHeight, const PixelBounds& dataWindow, AovSet aovs)
+    : fullWidth_(fullWidth), fullHeight_(fullHeight), window_(dataWindow), aovs_(aovs) {
+    const size_t n = size_t(window_.width()) * size_t(window_.height());
+    rgb_.resize(n);
+    alpha_.resize(n);
+    if (hasAov(aovs, Aov::Depth)) depth_.resize(n);
+    if (hasAov(aovs, Aov::Normal)) normal_.resize(n);
+    if (hasAov(aovs, Aov::Albedo)) albedo_.resize(n);
+    if (hasAov(aovs, Aov::Samples)) samples_.resize(n);
+}
+
+void Film::set(int x, int y, const FilmPixel& px) {
+    const size_t i = index(x, y);
+    rgb_[i] = px.rgb;
+    alpha_[i] = px.alpha;
+    if (!depth_.empty()) depth_[i] = px.depth;
+    if (!normal_.empty()) normal_[i] = px.normal;
+    if (!albedo_.empty()) albedo_[i] = px.albedo;
+    if (!samples_.empty()) samples_[i] = px.samples;
+}
+
+}  // namespace penumbra

@@ -1,0 +1,97 @@
+// Film: the rendered pixels of one image, scene-linear, before any file format.
+// The full image (display window) is width × height; pixels are stored only for the data
+// window [x0, x1) × [y0, y1) (the crop), row-major, top row first. Beauty is RGBA (alpha =
+// fraction of camera samples that hit geometry). AOV buffers exist only when requested, so an
+// unused AOV costs no memory. Each tile task writes only its own pixels: no locking.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "math/color.h"
+#include "math/transform.h"
+#include "math/vec3.h"
+
+namespace penumbra {
+
+enum class Aov : uint32_t {
+    Depth = 1u << 0,    // "Z": camera-space depth of the nearest sample hit, +inf for none
+    Normal = 1u << 1,   // "N.X,N.Y,N.Z": world-space shading normal, sample average
+    Albedo = 1u << 2,   // "albedo.R,G,B": material albedo, sample average
+    Samples = 1u << 3,  // "samples.Y": shadow rays per camera sample, pixel average
+};
+using AovSet = uint32_t;
+constexpr bool hasAov(AovSet set, Aov aov) { return (set & uint32_t(aov)) != 0; }
+
+struct PixelBounds {
+    int x0 = 0, x1 = 0, y0 = 0, y1 = 0;  // half-open
+    int width() const { return x1 - x0; }
+    int height() const { return y1 - y0; }
+    bool operator==(const PixelBounds& o) const { return x0 == o.x0 && x1 == o.x1 && y0 == o.y0 && y1 == o.y1; }
+};
+
+struct FilmPixel {
+    Color rgb;
+    float alpha = 0;
+    float depth = 0;
+    Vec3 normal;
+    Color albedo;
+    float samples = 0;
+};
+
+class Film {
+  public:
+    Film(int fullWidth, int fullHeight, const PixelBounds& dataWindow, AovSet aovs);
+
+    int fullWidth() const { return fullWidth_; }
+    int fullHeight() const { return fullHeight_; }
+    const PixelBounds& dataWindow() const { return window_; }
+    AovSet aovs() const { return aovs_; }
+
+    // (x, y) in full-image pixel coordinates, inside the data window.
+    void set(int x, int y, const FilmPixel& px);
+    Color rgb(int x, int y) const { return rgb_[index(x, y)]; }
+    float alpha(int x, int y) const { return alpha_[index(x, y)]; }
+
+    // Planar channel buffers for writers, data-window sized; empty when the AOV is off.
+    const std::vector<Color>& rgbBuffer() const { return rgb_; }
+    const std::vector<float>& alphaBuffer() const { return alpha_; }
+    const std::vector<float>& depthBuffer() const { return depth_; }
+    const std::vector<Vec3>& normalBuffer() const { return normal_; }
+    const std::vector<Color>& albedoBuffer() const { return albedo_; }
+    const std::vector<float>& samplesBuffer() const { return samples_; }
+
+  private:
+    size_t index(int x, int y) const { return size_t(y - window_.y0) * size_t(window_.width()) + size_t(x - window_.x0); }
+
+    int fullWidth_, fullHeight_;
+    PixelBounds window_;
+    AovSet aovs_;
+    std::vector<Color> rgb_;
+    std::vector<float> alpha_;
+    std::vector<float> depth_;
+    std::vector<Vec3> normal_;
+    std::vector<Color> albedo_;
+    std::vector<float> samples_;
+};
+
+// What the EXR header records about how an image was made.
+struct ImageMetadata {
+    std::string software;      // "Penumbra <version>"
+    double renderSeconds = 0;
+    int spp = 0;
+    uint64_t seed = 0;
+    Mat4 worldToCamera;        // column-vector convention; writers convert to the file's
+    Mat4 worldToNDC;
+    std::string sceneFile;
+};
+
+enum class PixelFormat { Half, Float };
+
+struct ExrOptions {
+    PixelFormat beautyFormat = PixelFormat::Half;
+    std::string compression = "zip";
+};
+
+}  // namespace penumbra

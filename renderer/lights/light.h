@@ -1,0 +1,33 @@
+// Light: an emitter the integrator samples with shadow rays.
+// sample() picks a point pLight on the light for the receiving point pRef from a 2D sample
+// (u, v) ∈ [0,1)², and returns the radiance Le that arrives along wi if nothing blocks it,
+// plus `weight` = Le / pdf(wi) (pdf with respect to solid angle at pRef), so the direct-light
+// estimate of a sample is f(wo, wi) · |cos θi| · weight · visibility.
+// Delta lights (points) ignore (u, v) and need exactly one sample.
+// New lights derive from this class in their own file in lights/ and get a parser entry
+// in scene/registry.cpp.
+#pragma once
+
+#include "math/color.h"
+#include "math/vec3.h"
+
+namespace penumbra {
+
+struct LightSample {
+    Vec3 pLight;     // the sampled point on the light (shadow-ray target)
+    Vec3 wi;         // unit direction from pRef toward pLight
+    Color Le;        // radiance arriving along wi when unoccluded
+    Color weight;    // Le / pdf(wi), W·m⁻² per unit cosine; zero when pRef sees the back
+};
+
+class Light {
+  public:
+    virtual ~Light() = default;
+    virtual bool isDelta() const = 0;
+    virtual LightSample sample(const Vec3& pRef, float u, float v) const = 0;
+    // Radiance leaving the light's surface toward a viewer in direction wo (unit, pointing
+    // away from the light); only lights with a surface (not points) can be seen.
+    virtual Color emitted(const Vec3& wo) const = 0;
+};
+
+}  // namespace penumbra

@@ -1,0 +1,39 @@
+// Counter-based random numbers: every value is a pure function of its key, so an image
+// does not depend on thread count, tile order or crop window. The key of a sample is
+// (pixel x, pixel y, sample index, dimension, scene seed); `mix64` is the SplitMix64 /
+// Stafford variant-13 finaliser, a bijection on 64 bits with full avalanche.
+#pragma once
+
+#include <cstdint>
+
+namespace penumbra {
+
+constexpr uint64_t mix64(uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+}
+
+// Folds several words into one well-mixed 64-bit key (order matters).
+constexpr uint64_t hashWords(uint64_t a, uint64_t b) { return mix64(a ^ mix64(b + 0x9e3779b97f4a7c15ull)); }
+constexpr uint64_t hashWords(uint64_t a, uint64_t b, uint64_t c) { return hashWords(hashWords(a, b), c); }
+constexpr uint64_t hashWords(uint64_t a, uint64_t b, uint64_t c, uint64_t d) { return hashWords(hashWords(a, b, c), d); }
+
+// A uniform float in [0, 1) from the top 24 bits (exactly representable, never 1).
+constexpr float toUnitFloat(uint64_t bits) { return float(bits >> 40) * 0x1p-24f; }
+
+// Random stream of one pixel sample: draws are keyed by (stream key, dimension).
+// Holds no state beyond a counter, so it costs nothing to create per sample.
+class SampleStream {
+  public:
+    constexpr SampleStream(uint64_t key) : key_(key) {}
+    constexpr float next() { return toUnitFloat(mix64(key_ + 0x9e3779b97f4a7c15ull * ++dimension_)); }
+    constexpr uint64_t nextBits() { return mix64(key_ ^ mix64(++dimension_ * 0xd1b54a32d192ed03ull)); }
+    constexpr uint64_t key() const { return key_; }
+
+  private:
+    uint64_t key_;
+    uint64_t dimension_ = 0;
+};
+
+}  // namespace penumbra

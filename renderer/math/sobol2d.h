@@ -1,0 +1,47 @@
+// Owen-scrambled 2D Sobol' points (Burley 2020, "Practical Hash-based Owen Scrambling").
+// Every prefix of 2^k points is stratified over the 2^k elementary intervals of the unit
+// square (a (0,2)-sequence), so a sampler may stop after any power of two and still hold
+// a jittered stratification; each scrambled point is uniform on [0,1)², which is what makes
+// per-point estimates unbiased.
+#pragma once
+
+#include <cstdint>
+
+#include "math/hash.h"
+
+namespace penumbra {
+
+inline uint32_t reverseBits32(uint32_t x) {
+    x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
+    x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+    x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
+    x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
+    return (x >> 16) | (x << 16);
+}
+
+// Laine–Karras style hash that only lets higher bits depend on lower ones; applied to the
+// bit-reversed value it is a nested uniform (Owen) scramble.
+inline uint32_t owenScramble(uint32_t x, uint32_t seed) {
+    x = reverseBits32(x);
+    x += seed;
+    x ^= x * 0x6c50b47cu;
+    x ^= x * 0xb82f1e52u;
+    x ^= x * 0xc7afe638u;
+    x ^= x * 0x8d22f6e6u;
+    return reverseBits32(x);
+}
+
+// Point `index` of the scrambled sequence identified by `seed`, in [0,1)².
+inline void sobol2D(uint32_t index, uint64_t seed, float& u, float& v) {
+    const uint32_t i = owenScramble(index, uint32_t(mix64(seed)));  // shuffles the order
+    uint32_t x = reverseBits32(i), y = 0;
+    // Second Sobol' dimension: direction numbers v_k = v_{k-1} ^ (v_{k-1} >> 1).
+    for (uint32_t bits = i, dir = 0x80000000u; bits != 0; bits >>= 1, dir ^= dir >> 1)
+        if (bits & 1u) y ^= dir;
+    x = owenScramble(x, uint32_t(mix64(seed + 1)));
+    y = owenScramble(y, uint32_t(mix64(seed + 2)));
+    u = float(x >> 8) * 0x1p-24f;
+    v = float(y >> 8) * 0x1p-24f;
+}
+
+}  // namespace penumbra

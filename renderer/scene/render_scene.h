@@ -1,0 +1,61 @@
+// RenderScene: the flattened, read-only scene the integrator renders, built once by the
+// loader from a scene file. World space, scene units. Geometry is grouped by primitive kind
+// (one array per kind) so that the acceleration module builds one Embree geometry per kind
+// or mesh, never one per primitive. Materials and lights are referenced by index.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "camera/camera.h"
+#include "geometry/parallelogram.h"
+#include "lights/light.h"
+#include "materials/material.h"
+
+namespace penumbra {
+
+struct TriangleMesh {
+    std::vector<Vec3> positions;
+    std::vector<Vec3> normals;       // per vertex, empty when the file has none
+    std::vector<uint32_t> indices;   // three per triangle
+    uint32_t material = 0;
+    size_t triangleCount() const { return indices.size() / 3; }
+};
+
+struct QuadObject {
+    Parallelogram shape;
+    uint32_t material = 0;
+};
+
+// A light with a surface that camera and reflection rays can hit (the quad light's quad).
+struct EmitterQuad {
+    Parallelogram shape;
+    uint32_t light = 0;  // index into RenderScene::lights
+};
+
+struct ShadowSampling {
+    int minSamples = 4;    // per quad light per shading point; even, >= 2
+    int maxSamples = 64;   // even, >= minSamples
+    float tolerance = 0.05f;
+};
+
+struct RenderSettings {
+    int spp = 16;
+    int maxDepth = 8;
+    uint64_t seed = 0;
+    int tileSize = 16;
+    ShadowSampling shadow;
+};
+
+struct RenderScene {
+    std::vector<std::unique_ptr<Material>> materials;
+    std::vector<std::string> materialNames;
+    std::vector<std::unique_ptr<Light>> lights;
+    std::vector<TriangleMesh> meshes;
+    std::vector<QuadObject> quads;
+    std::vector<EmitterQuad> emitters;
+};
+
+}  // namespace penumbra
