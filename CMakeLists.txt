@@ -17,12 +17,29 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 find_package(embree 3.13 REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(OpenEXR REQUIRED)
-find_package(OpenColorIO REQUIRED)
+# Debian 12 installs the OCIO package file straight into /usr/share/cmake.
+find_package(OpenColorIO REQUIRED PATHS /usr/share/cmake)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(tinyobjloader REQUIRED)
+
+# Two Debian package files name include folders that do not exist (OIIO lists OpenCV's,
+# OCIO's file, installed straight into /usr/share/cmake, computes "/include"); CMake refuses
+# such targets, so keep only the folders that are there. Their headers are in /usr/include.
+function(penumbra_drop_missing_includes target)
+  get_target_property(_includes ${target} INTERFACE_INCLUDE_DIRECTORIES)
+  set(_existing)
+  foreach(_dir IN LISTS _includes)
+    if(EXISTS "${_dir}")
+      list(APPEND _existing "${_dir}")
+    endif()
+  endforeach()
+  set_target_properties(${target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_existing}")
+endfunction()
+penumbra_drop_missing_includes(OpenImageIO::OpenImageIO)
+penumbra_drop_missing_includes(OpenColorIO::OpenColorIO)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 
@@ -46,6 +63,7 @@ penumbra_module(penumbra_image renderer/image/*.cpp)
 target_link_libraries(penumbra_image PUBLIC penumbra_base PRIVATE OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
 # The shipped OCIO config is compiled into the binary so previews work from any folder.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/renderer/image/penumbra.ocio PENUMBRA_OCIO_CONFIG)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/renderer/image/penumbra.ocio)
 configure_file(renderer/image/builtin_ocio_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_ocio_config.cpp @ONLY)
 target_sources(penumbra_image PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_ocio_config.cpp)
 

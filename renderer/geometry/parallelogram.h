@@ -4,6 +4,9 @@
 // returns exactly this (u, v) parameterisation.
 #pragma once
 
+#include <algorithm>
+
+#include "geometry/planar_error.h"
 #include "math/float_error.h"
 #include "math/vec3.h"
 
@@ -15,9 +18,12 @@ struct Parallelogram {
     Vec3 point(float u, float v) const { return corner + edgeU * u + edgeV * v; }
     Vec3 normal() const { return normalize(cross(edgeU, edgeV)); }
     float area() const { return length(cross(edgeU, edgeV)); }
-    // Absolute error of point(u, v): three products and two sums per axis, u, v ∈ [0,1].
+    // Absolute error bound of point(u, v) as a spawn point: three products and two sums per
+    // axis, widened to what Embree's re-test of the quad needs (geometry/planar_error.h).
     Vec3 pointError(float u, float v) const {
-        return (abs(corner) + abs(edgeU * u) + abs(edgeV * v)) * gamma(3);
+        float scale = 0;
+        for (int i = 0; i < 4; ++i) scale = std::max(scale, maxComponent(abs(vertex(i))));
+        return max((abs(corner) + abs(edgeU * u) + abs(edgeV * v)) * gamma(3), planarPrimitiveError(scale));
     }
     // Vertices in Embree's quad order.
     Vec3 vertex(int i) const {

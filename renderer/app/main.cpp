@@ -1,0 +1,63 @@
+// penumbra SCENE... — renders each scene file in turn; a scene that fails is reported and the
+// others still render. Exit status: 0 when every scene rendered, 1 otherwise (2 for usage).
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "app/options.h"
+#include "app/render_job.h"
+#include "app/summary.h"
+#include "core/error.h"
+#include "core/parallel.h"
+
+using namespace penumbra;
+
+namespace {
+
+void writeStats(const Options& options, const std::vector<std::string>& jsons) {
+    std::string text = jsons.size() == 1 ? jsons[0] : "[\n";
+    if (jsons.size() != 1) {
+        for (size_t i = 0; i < jsons.size(); ++i) text += jsons[i] + (i + 1 < jsons.size() ? ",\n" : "\n");
+        text += "]";
+    }
+    if (options.statsFile.empty() || options.statsFile == "-") {
+        fmt::print("{}\n", text);
+        return;
+    }
+    std::ofstream out(options.statsFile);
+    out << text << "\n";
+    if (!out) throw Error(options.statsFile + ": cannot write the stats file");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const Options options = parseCommandLine(argc, argv);
+    const ThreadLimit threads(options.threads);
+    int failures = 0;
+    std::vector<std::string> stats;
+    for (const std::string& scene : options.scenes) {
+        try {
+            const JobStats job = renderSceneFile(scene, options);
+            if (!options.quiet) printSummary(job);
+            stats.push_back(statsJson(job));
+        } catch (const Error& e) {
+            fmt::print(stderr, "penumbra: error: {}\n", e.what());
+            ++failures;
+        } catch (const std::exception& e) {
+            fmt::print(stderr, "penumbra: internal error while rendering {}: {}\n", scene, e.what());
+            ++failures;
+        }
+    }
+    try {
+        if (options.stats) writeStats(options, stats);
+    } catch (const Error& e) {
+        fmt::print(stderr, "penumbra: error: {}\n", e.what());
+        ++failures;
+    }
+    if (failures > 0 && options.scenes.size() > 1)
+        fmt::print(stderr, "penumbra: {} of {} scenes failed\n", failures, options.scenes.size());
+    return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,26 @@
+// Options: everything the command line says, parsed once (app/cli.cpp) and then read-only.
+// Flag names follow pbrt-v4. Scene-changing flags (--spp, --resolution, ...) become
+// "key.path=value" overrides applied to each scene file before validation, after --set.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace penumbra {
+
+struct Options {
+    std::vector<std::string> scenes;
+    std::vector<std::string> overrides;  // key.path=value, in order of application
+    std::string outfile;                 // -o: only with a single scene
+    std::string ocioConfig;              // --ocio; empty: $OCIO, else the built-in config
+    int threads = 0;                     // 0: all hardware threads
+    bool quiet = false;
+    bool stats = false;                  // --stats: write the stats JSON
+    std::string statsFile;               // "-" or empty: stdout
+};
+
+// Returns the parsed options, or exits the process with CLI11's usage/error text
+// (status 0 for --help, non-zero for bad usage).
+Options parseCommandLine(int argc, char** argv);
+
+}  // namespace penumbra

@@ -1,0 +1,84 @@
+#include "app/render_job.h"
+
+#include <chrono>
+
+#include "accel/accel.h"
+#include "app/progress.h"
+#include "core/memory.h"
+#include "core/parallel.h"
+#include "core/version.h"
+#include "image/exr_writer.h"
+#include "image/preview.h"
+#include "integrator/renderer.h"
+#include "scene/loader.h"
+
+namespace penumbra {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+JobStats renderSceneFile(const std::string& scenePath, const Options& options) {
+    JobStats stats;
+    stats.scene = scenePath;
+    stats.threads = options.threads > 0 ? options.threads : hardwareThreads();
+
+    auto start = std::chrono::steady_clock::now();
+    const LoadedScene loaded = loadScene(scenePath, options.overrides);
+    stats.loadSeconds = secondsSince(start);
+    const RenderScene& scene = loaded.scene;
+    for (const TriangleMesh& m : scene.meshes) stats.triangles += m.triangleCount();
+    stats.quads = scene.quads.size();
+    stats.lights = scene.lights.size();
+
+    const Accel accel(scene);
+    stats.buildSeconds = accel.buildSeconds();
+    stats.embreeBytes = accel.embreeBytes();
+
+    const FilmSettings& filmSettings = loaded.film;
+    stats.width = filmSettings.width;
+    stats.height = filmSettings.height;
+    stats.cropX0 = filmSettings.window.x0;
+    stats.cropX1 = filmSettings.window.x1;
+    stats.cropY0 = filmSettings.window.y0;
+    stats.cropY1 = filmSettings.window.y1;
+    const PerspectiveCamera camera(loaded.camera, filmSettings.width, filmSettings.height);
+    Film film(filmSettings.width, filmSettings.height, filmSettings.window, loaded.output.aovs);
+
+    RenderProgress progress;
+    ProgressReporter reporter(progress, scenePath, !options.quiet);
+    const RenderStats render = renderImage(scene, accel, camera, loaded.render, film, &progress);
+    reporter.stop();
+    stats.renderSeconds = render.seconds;
+    stats.rays = render.rays;
+    stats.spp = render.samplesPerPixel;
+
+    start = std::chrono::steady_clock::now();
+    ImageMetadata meta;
+    meta.software = std::string("Penumbra ") + kVersion;
+    meta.renderSeconds = render.seconds;
+    meta.spp = render.samplesPerPixel;
+    meta.seed = loaded.render.seed;
+    meta.worldToCamera = camera.cameraFromWorld().matrix();
+    meta.worldToNDC = camera.ndcFromWorld();
+    meta.sceneFile = scenePath;
+    writeExr(loaded.output.path, film, meta, loaded.output.exr);
+    stats.exrPath = loaded.output.path;
+    if (!loaded.output.preview.empty()) {
+        PreviewOptions preview;
+        preview.ocioConfigPath = options.ocioConfig;
+        preview.display = loaded.output.display;
+        preview.view = loaded.output.view;
+        writePreview(loaded.output.preview, film, preview);
+        stats.previewPath = loaded.output.preview;
+    }
+    stats.writeSeconds = secondsSince(start);
+    stats.peakBytes = peakResidentBytes();
+    return stats;
+}
+
+}  // namespace penumbra

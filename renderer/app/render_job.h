@@ -1,0 +1,30 @@
+// renderSceneFile: load → build → render → write for one scene file, with timings and
+// counts collected into JobStats for the closing summary and the --stats JSON.
+// Throws Error (with file and key path or line:column) on any user-facing failure; then no
+// output file has been created or changed.
+#pragma once
+
+#include <string>
+
+#include "app/options.h"
+#include "core/stats.h"
+
+namespace penumbra {
+
+struct JobStats {
+    std::string scene;
+    std::string exrPath, previewPath;
+    int width = 0, height = 0;
+    int cropX0 = 0, cropX1 = 0, cropY0 = 0, cropY1 = 0;
+    int spp = 0;
+    int threads = 0;
+    size_t triangles = 0, quads = 0, lights = 0;
+    double loadSeconds = 0, buildSeconds = 0, renderSeconds = 0, writeSeconds = 0;
+    size_t embreeBytes = 0;
+    size_t peakBytes = 0;
+    RayCounts rays;
+};
+
+JobStats renderSceneFile(const std::string& scenePath, const Options& options);
+
+}  // namespace penumbra

@@ -1,0 +1,146 @@
+// 8-bit previews through an OpenColorIO display/view transform; conventions in preview.h.
+#include "image/preview.h"
+
+#include <OpenColorIO/OpenColorIO.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/error.h"
+#include "image/atomic_file.h"
+#include "image/builtin_ocio_config.h"
+
+namespace OCIO = OCIO_NAMESPACE;
+
+namespace penumbra {
+
+namespace {
+
+// Returns the config and a phrase naming where it came from, for messages.
+std::pair<OCIO::ConstConfigRcPtr, std::string> loadConfig(const PreviewOptions& opts) {
+    std::string source;
+    try {
+        if (!opts.ocioConfigPath.empty()) {
+            source = "OCIO config " + opts.ocioConfigPath;
+            return {OCIO::Config::CreateFromFile(opts.ocioConfigPath.c_str()), source};
+        }
+        const char* env = std::getenv("OCIO");
+        if (env && *env) {
+            source = std::string("OCIO config ") + env + " (from $OCIO)";
+            return {OCIO::Config::CreateFromFile(env), source};
+        }
+        source = "built-in OCIO config";
+        std::istringstream text(builtinOcioConfig());
+        return {OCIO::Config::CreateFromStream(text), source};
+    } catch (const OCIO::Exception& e) {
+        throw Error(source + ": cannot be read: " + e.what());
+    }
+}
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out.empty() ? "none" : out;
+}
+
+// Checks display and view exist before asking OCIO for a processor, so the message can list
+// the alternatives instead of OCIO's generic one.
+void checkDisplayView(const OCIO::ConstConfigRcPtr& config, const std::string& source, const PreviewOptions& opts) {
+    std::vector<std::string> displays;
+    for (int i = 0; i < config->getNumDisplays(); ++i) displays.emplace_back(config->getDisplay(i));
+    if (std::find(displays.begin(), displays.end(), opts.display) == displays.end())
+        throw Error(source + ": unknown display \"" + opts.display + "\" (available: " + joined(displays) + ")");
+    std::vector<std::string> views;
+    for (int i = 0; i < config->getNumViews(opts.display.c_str()); ++i)
+        views.emplace_back(config->getView(opts.display.c_str(), i));
+    if (std::find(views.begin(), views.end(), opts.view) == views.end())
+        throw Error(source + ": unknown view \"" + opts.view + "\" for display \"" + opts.display +
+                    "\" (available: " + joined(views) + ")");
+}
+
+// Display-referred RGBA, data-window sized, interleaved, in place.
+void applyDisplayView(std::vector<float>& rgba, int width, int height, const PreviewOptions& opts) {
+    const auto [config, source] = loadConfig(opts);
+    checkDisplayView(config, source, opts);
+    try {
+        OCIO::DisplayViewTransformRcPtr transform = OCIO::DisplayViewTransform::Create();
+        transform->setSrc(OCIO::ROLE_SCENE_LINEAR);
+        transform->setDisplay(opts.display.c_str());
+        transform->setView(opts.view.c_str());
+        OCIO::ConstCPUProcessorRcPtr cpu = config->getProcessor(transform)->getDefaultCPUProcessor();
+        OCIO::PackedImageDesc image(rgba.data(), width, height, 4);
+        cpu->apply(image);  // RGB only: OCIO passes alpha through
+    } catch (const OCIO::Exception& e) {
+        throw Error(source + ": display \"" + opts.display + "\", view \"" + opts.view + "\": " + e.what());
+    }
+}
+
+uint8_t quantise(float v) {
+    // NaN compares false and so becomes 0, like a missing value.
+    const float clipped = v > 0.f ? std::min(v, 1.f) : 0.f;
+    return uint8_t(std::lround(clipped * 255.f));
+}
+
+// Channels in the file for this extension: 4 for PNG, 3 for JPEG; 0 if unsupported.
+int channelsForExtension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+    if (ext == ".png") return 4;
+    if (ext == ".jpg" || ext == ".jpeg") return 3;
+    return 0;
+}
+
+}  // namespace
+
+void writePreview(const std::string& path, const Film& film, const PreviewOptions& opts) {
+    const int fileChannels = channelsForExtension(path);
+    if (fileChannels == 0) throw Error(path + ": unknown preview format (allowed extensions: .png, .jpg, .jpeg)");
+    const PixelBounds& window = film.dataWindow();
+    if (window.width() <= 0 || window.height() <= 0) throw Error(path + ": the film's data window is empty");
+
+    const size_t pixelCount = size_t(window.width()) * size_t(window.height());
+    std::vector<float> rgba(pixelCount * 4);
+    for (size_t i = 0; i < pixelCount; ++i) {
+        const Color& c = film.rgbBuffer()[i];
+        rgba[i * 4 + 0] = c.r;
+        rgba[i * 4 + 1] = c.g;
+        rgba[i * 4 + 2] = c.b;
+        rgba[i * 4 + 3] = film.alphaBuffer()[i];
+    }
+    applyDisplayView(rgba, window.width(), window.height(), opts);
+
+    const size_t n = size_t(fileChannels);  // JPEG drops alpha, the last of the 4
+    std::vector<uint8_t> bytes(pixelCount * n);
+    for (size_t i = 0; i < pixelCount; ++i)
+        for (size_t c = 0; c < n; ++c) bytes[i * n + c] = quantise(rgba[i * 4 + c]);
+
+    OIIO::ImageSpec spec(window.width(), window.height(), fileChannels, OIIO::TypeDesc::UINT8);
+    spec.alpha_channel = fileChannels == 4 ? 3 : -1;
+    // OIIO assumes premultiplied input and would divide RGB by alpha for PNG; ours is straight
+    // already (see preview.h), so say so.
+    if (fileChannels == 4) spec.attribute("oiio:UnassociatedAlpha", 1);
+    if (fileChannels == 3) spec.attribute("Compression", "jpeg:95");
+
+    writeFileAtomically(path, [&](const std::string& tempPath) {
+        std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(tempPath);
+        if (!out) throw Error(path + ": cannot create an image writer: " + OIIO::geterror());
+        if (!out->open(tempPath, spec)) throw Error(path + ": cannot open for writing: " + out->geterror());
+        const bool written = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+        const std::string writeError = written ? std::string() : out->geterror();
+        const bool closed = out->close();
+        if (!written) throw Error(path + ": cannot write pixels: " + writeError);
+        if (!closed) throw Error(path + ": cannot finish the file: " + out->geterror());
+    });
+}
+
+}  // namespace penumbra

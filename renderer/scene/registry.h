@@ -1,0 +1,51 @@
+// The tables that map a scene file's "type" strings to their parsers: adding an object,
+// light or material type is one line in registry.cpp plus a parse_<type>.cpp file.
+// Each parser reads its own keys from the JsonObject (the loader calls finish() after it).
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "scene/json_reader.h"
+#include "scene/render_scene.h"
+
+namespace penumbra {
+
+// What parsers may touch while the scene is built.
+class SceneBuilder {
+  public:
+    SceneBuilder(RenderScene& scene, std::filesystem::path baseDir) : scene_(scene), baseDir_(std::move(baseDir)) {}
+
+    RenderScene& scene() { return scene_; }
+    // Resolves a relative path against the scene file's folder.
+    std::filesystem::path resolve(const std::string& path) const;
+    // The optional "material" key: a name from "materials", or the default grey matte.
+    uint32_t material(JsonObject& object);
+    void addMaterial(const std::string& name, std::unique_ptr<Material> material);
+
+  private:
+    RenderScene& scene_;
+    std::filesystem::path baseDir_;
+    int defaultMaterial_ = -1;
+};
+
+using MaterialParser = std::unique_ptr<Material> (*)(JsonObject& object);
+using LightParser = void (*)(JsonObject& object, SceneBuilder& builder);
+using ObjectParser = void (*)(JsonObject& object, SceneBuilder& builder);
+
+const std::map<std::string, MaterialParser>& materialParsers();
+const std::map<std::string, LightParser>& lightParsers();
+const std::map<std::string, ObjectParser>& objectParsers();
+
+// Parsers, one file each.
+std::unique_ptr<Material> parseMatteMaterial(JsonObject& object);
+void parseQuadLight(JsonObject& object, SceneBuilder& builder);
+void parsePointLight(JsonObject& object, SceneBuilder& builder);
+void parseQuadObject(JsonObject& object, SceneBuilder& builder);
+void parseMeshObject(JsonObject& object, SceneBuilder& builder);
+
+// Shared by parsers: a parallelogram from "corner", "edge_u", "edge_v" with positive area.
+Parallelogram parseParallelogram(JsonObject& object);
+
+}  // namespace penumbra

@@ -1,0 +1,80 @@
+// Statistical properties of the sample generators: Owen-scrambled Sobol' prefixes are
+// stratified, the per-point distribution is uniform (chi² at a stated level), values are
+// deterministic functions of their keys, and the stratum grid covers the pixel.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <vector>
+
+#include "math/hash.h"
+#include "math/sobol2d.h"
+
+namespace penumbra {
+namespace {
+
+TEST(Sobol2D, PowerOfTwoPrefixesAreElementaryIntervalStratified) {
+    // A (0,2)-sequence: the first 2^k points put exactly one point in every 2^a × 2^(k-a)
+    // elementary interval, for every a.
+    for (uint64_t seed : {0ull, 1ull, 12345ull}) {
+        for (int k = 1; k <= 8; ++k) {
+            const int n = 1 << k;
+            for (int a = 0; a <= k; ++a) {
+                std::set<std::pair<int, int>> cells;
+                for (int i = 0; i < n; ++i) {
+                    float u, v;
+                    sobol2D(uint32_t(i), seed, u, v);
+                    ASSERT_GE(u, 0.0f);
+                    ASSERT_LT(u, 1.0f);
+                    cells.insert({int(u * float(1 << a)), int(v * float(1 << (k - a)))});
+                }
+                EXPECT_EQ(int(cells.size()), n) << "seed " << seed << " k " << k << " a " << a;
+            }
+        }
+    }
+}
+
+TEST(Sobol2D, EachPointIsUniformOverSeeds) {
+    // Point 5 of many independently scrambled sequences: chi² over 16×16 cells.
+    // 255 degrees of freedom; the 1e-6 upper quantile is about 390.
+    const int cells = 16, n = 256 * 200;
+    std::vector<int> counts(cells * cells, 0);
+    for (int s = 0; s < n; ++s) {
+        float u, v;
+        sobol2D(5, uint64_t(s), u, v);
+        ++counts[size_t(int(u * cells) * cells + int(v * cells))];
+    }
+    const double expected = double(n) / (cells * cells);
+    double chi2 = 0;
+    for (int c : counts) chi2 += (c - expected) * (c - expected) / expected;
+    EXPECT_LT(chi2, 390.0);
+}
+
+TEST(SampleStream, DeterministicAndKeyed) {
+    SampleStream a(hashWords(7, 11)), b(hashWords(7, 11)), c(hashWords(7, 12));
+    for (int i = 0; i < 16; ++i) {
+        const float x = a.next();
+        EXPECT_EQ(x, b.next());
+        EXPECT_NE(x, c.next());
+        EXPECT_GE(x, 0.0f);
+        EXPECT_LT(x, 1.0f);
+    }
+}
+
+TEST(SampleStream, MeanAndVarianceOfUniform) {
+    // 1e6 draws: mean 1/2 and variance 1/12, each within 6 standard errors.
+    const int n = 1000000;
+    double sum = 0, sum2 = 0;
+    for (int i = 0; i < n; ++i) {
+        SampleStream s(hashWords(99, uint64_t(i)));
+        const double x = s.next();
+        sum += x;
+        sum2 += x * x;
+    }
+    const double mean = sum / n, var = sum2 / n - mean * mean;
+    EXPECT_NEAR(mean, 0.5, 6 * std::sqrt(1.0 / 12 / n));
+    EXPECT_NEAR(var, 1.0 / 12, 6 * std::sqrt(1.0 / 180 / n));
+}
+
+}  // namespace
+}  // namespace penumbra

@@ -1,0 +1,169 @@
+// The scene parser's promises: syntax errors carry file:line:column; meaning errors carry the
+// key path and what is allowed; unknown keys, non-finite numbers, negative sizes, zero-area
+// lights, missing files and unknown material names are all caught at load; overrides apply.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/error.h"
+#include "scene/loader.h"
+
+namespace penumbra {
+namespace {
+
+std::string loadError(const std::string& text, const std::vector<std::string>& overrides = {}) {
+    try {
+        loadSceneFromText(text, "test.json", PENUMBRA_SOURCE_DIR "/scenes", overrides);
+    } catch (const SceneError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(Parser, MinimalSceneHasDocumentedDefaults) {
+    const LoadedScene s = loadSceneFromText("{}", "empty.json", ".");
+    EXPECT_EQ(s.film.width, 640);
+    EXPECT_EQ(s.film.height, 480);
+    EXPECT_EQ(s.film.window, (PixelBounds{0, 640, 0, 480}));
+    EXPECT_EQ(s.render.spp, 16);
+    EXPECT_EQ(s.render.maxDepth, 8);
+    EXPECT_EQ(s.render.seed, 0u);
+    EXPECT_EQ(s.render.shadow.minSamples, 4);
+    EXPECT_EQ(s.render.shadow.maxSamples, 64);
+    EXPECT_FLOAT_EQ(s.render.shadow.tolerance, 0.05f);
+    EXPECT_EQ(s.output.path, "empty.exr");
+    EXPECT_EQ(s.output.aovs, 0u);
+    EXPECT_EQ(s.output.exr.compression, "zip");
+    EXPECT_FLOAT_EQ(s.camera.vfovDegrees, 40);
+}
+
+TEST(Parser, SyntaxErrorHasLineAndColumn) {
+    const std::string text = "{\n  \"film\": {\"width\": 64,}\n}";
+    const std::string e = loadError(text);
+    EXPECT_EQ(e.rfind("test.json:2:24: ", 0), 0u) << e;  // column 24 is the "}" after the comma
+    EXPECT_NE(e.find("syntax error"), std::string::npos) << e;
+}
+
+TEST(Parser, CommentsAreAllowed) {
+    const LoadedScene s = loadSceneFromText("{ // a comment\n \"film\": {\"width\": 32 /* inline */}}", "c.json", ".");
+    EXPECT_EQ(s.film.width, 32);
+}
+
+TEST(Parser, UnknownKeyNamesPathAndAllowedKeys) {
+    const std::string e = loadError(R"({"render": {"sppp": 4}})");
+    EXPECT_EQ(e, "test.json: /render/sppp: unknown key \"sppp\"; allowed here: \"spp\", \"max_depth\", \"seed\", "
+                 "\"tile_size\", \"shadow_samples\"");
+}
+
+TEST(Parser, UnknownTopLevelKey) {
+    EXPECT_NE(loadError(R"({"objetcs": []})").find("test.json: /objetcs: unknown key \"objetcs\""), std::string::npos);
+}
+
+TEST(Parser, WrongTypeAndRange) {
+    EXPECT_EQ(loadError(R"({"film": {"width": -3}})"), "test.json: /film/width: expected a whole number from 1 to 65536, got -3");
+    EXPECT_EQ(loadError(R"({"render": {"spp": "many"}})"), "test.json: /render/spp: expected a number, got \"many\"");
+    EXPECT_EQ(loadError(R"({"camera": {"vfov": 180}})"), "test.json: /camera/vfov: vfov must be in (0, 180) degrees");
+}
+
+TEST(Parser, NonFiniteNumberIsRejected) {
+    // JSON has no NaN literal; an overflowing literal is the way a non-finite number gets in.
+    const std::string e = loadError("{\"camera\":\n {\"position\": [0, 1e999, 0]}}");
+    EXPECT_EQ(e, "test.json:2:19: number out of range (not a finite double): 1e999");
+}
+
+TEST(Parser, ZeroAreaLightIsRejected) {
+    const std::string e = loadError(
+        R"({"lights": [{"type": "quad", "corner": [0,3,0], "edge_u": [1,0,0], "edge_v": [2,0,0], "radiance": 1}]})");
+    EXPECT_EQ(e, "test.json: /lights/0/edge_v: edge_u × edge_v is zero (parallel or zero-length edges): a quad needs a "
+                 "positive area");
+}
+
+TEST(Parser, NegativeRadianceIsRejected) {
+    const std::string e = loadError(
+        R"({"lights": [{"type": "point", "position": [0,3,0], "intensity": [1,-1,1]}]})");
+    EXPECT_EQ(e, "test.json: /lights/0/intensity: colour channels must be >= 0, got [1,-1,1]");
+}
+
+TEST(Parser, UnknownTypeListsTypes) {
+    const std::string e = loadError(R"({"objects": [{"type": "teapot"}]})");
+    EXPECT_EQ(e, "test.json: /objects/0/type: unknown value \"teapot\"; allowed: \"mesh\", \"quad\"");
+}
+
+TEST(Parser, UnknownMaterialListsMaterials) {
+    const std::string e = loadError(R"({"materials": {"white": {"type": "matte"}},
+        "objects": [{"type": "quad", "corner": [0,0,0], "edge_u": [1,0,0], "edge_v": [0,0,1], "material": "whte"}]})");
+    EXPECT_EQ(e, "test.json: /objects/0/material: unknown material \"whte\"; defined in \"materials\": \"white\"");
+}
+
+TEST(Parser, AlbedoAboveOneIsRejected) {
+    const std::string e = loadError(R"({"materials": {"m": {"type": "matte", "color": [0.5, 1.5, 0.5]}}})");
+    EXPECT_NE(e.find("test.json: /materials/m/color: colour channels must be <= 1"), std::string::npos) << e;
+}
+
+TEST(Parser, MissingMeshFile) {
+    const std::string e = loadError(R"({"objects": [{"type": "mesh", "file": "no/such.obj"}]})");
+    EXPECT_NE(e.find("test.json: /objects/0/file: "), std::string::npos) << e;
+    EXPECT_NE(e.find("no such file"), std::string::npos) << e;
+}
+
+TEST(Parser, MissingRequiredKey) {
+    EXPECT_EQ(loadError(R"({"lights": [{"type": "point", "position": [0,1,0]}]})"),
+              "test.json: /lights/0: missing required key \"intensity\"");
+}
+
+TEST(Parser, ShadowSamplesRoundedToEvenAndOrdered) {
+    const LoadedScene s =
+        loadSceneFromText(R"({"render": {"shadow_samples": {"min": 3, "max": 9, "tolerance": 0.1}}})", "s.json", ".");
+    EXPECT_EQ(s.render.shadow.minSamples, 4);
+    EXPECT_EQ(s.render.shadow.maxSamples, 10);
+    EXPECT_NE(loadError(R"({"render": {"shadow_samples": {"min": 16, "max": 8}}})").find("must be >= min"),
+              std::string::npos);
+}
+
+TEST(Parser, CropWindowFollowsPbrtRounding) {
+    const LoadedScene s = loadSceneFromText(R"({"film": {"width": 10, "height": 10, "crop_window": [0.25, 0.75, 0, 0.5]}})",
+                                            "c.json", ".");
+    EXPECT_EQ(s.film.window, (PixelBounds{3, 8, 0, 5}));
+    EXPECT_NE(loadError(R"({"film": {"crop_window": [0.5, 0.25, 0, 1]}})").find("/film/crop_window"), std::string::npos);
+    EXPECT_NE(loadError(R"({"film": {"width": 8, "pixel_bounds": [0, 9, 0, 1]}})").find("0 <= x0 < x1 <= 8"),
+              std::string::npos);
+}
+
+TEST(Parser, OverridesApplyBeforeValidation) {
+    const LoadedScene s = loadSceneFromText(R"({"render": {"spp": 4}, "lights": [{"type": "point", "position": [0,1,0], "intensity": 1}]})",
+                                            "o.json", ".",
+                                            {"render.spp=64", "output.path=out/x.exr", "lights.0.intensity=[2,3,4]",
+                                             "output.aovs=[\"depth\",\"samples\"]"});
+    EXPECT_EQ(s.render.spp, 64);
+    EXPECT_EQ(s.output.path, "out/x.exr");
+    EXPECT_TRUE(hasAov(s.output.aovs, Aov::Depth));
+    EXPECT_TRUE(hasAov(s.output.aovs, Aov::Samples));
+    EXPECT_FALSE(hasAov(s.output.aovs, Aov::Normal));
+    EXPECT_NE(loadError("{}", {"render.spp=0"}).find("/render/spp"), std::string::npos);
+    EXPECT_NE(loadError("{}", {"nonsense"}).find("expected key.path=value"), std::string::npos);
+}
+
+TEST(Parser, MeshLoadsAndTransforms) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "penumbra_parser_test";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    const LoadedScene s = loadSceneFromText(
+        R"({"objects": [{"type": "mesh", "file": "tri.obj", "transform": {"scale": 2, "rotate": {"axis": [0,0,1], "degrees": 90}, "translate": [10,0,0]}}]})",
+        "m.json", dir.string());
+    ASSERT_EQ(s.scene.meshes.size(), 1u);
+    const TriangleMesh& m = s.scene.meshes[0];
+    ASSERT_EQ(m.positions.size(), 3u);
+    // (1,0,0) → scale 2 → (2,0,0) → rotate 90° about z → (0,2,0) → translate → (10,2,0).
+    EXPECT_NEAR(m.positions[1].x, 10, 1e-5);
+    EXPECT_NEAR(m.positions[1].y, 2, 1e-5);
+    EXPECT_EQ(s.scene.materialNames[m.material], "(default)");
+    std::ofstream(dir / "bad.obj") << "v 0 0 0\nf 1 2 3\n";
+    EXPECT_NE(loadError(R"({"objects": [{"type": "mesh", "file": ")" + (dir / "bad.obj").string() + "\"}]}").find("/objects/0/file"),
+              std::string::npos);
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace penumbra
