@@ -10,7 +10,7 @@
 
 #include "core/error.h"
 #include "image/atomic_file.h"
-#include "image/support/temp_folder.h"
+#include "support/temp_folder.h"
 
 namespace penumbra {
 namespace {

@@ -15,7 +15,7 @@
 
 #include "core/error.h"
 #include "image/exr_writer.h"
-#include "image/support/temp_folder.h"
+#include "support/temp_folder.h"
 
 namespace penumbra {
 namespace {

@@ -20,7 +20,7 @@
 #include "core/error.h"
 #include "image/builtin_ocio_config.h"
 #include "image/preview.h"
-#include "image/support/temp_folder.h"
+#include "support/temp_folder.h"
 
 namespace OCIO = OCIO_NAMESPACE;
 

@@ -1,0 +1,98 @@
+// The adaptive shadow estimator is unbiased: at floor points in a penumbra, its mean over many
+// independent sample keys matches the exact direct light, computed by Lambert's polygon
+// formula for the visible part of the light (light rectangle minus the occluder's projection
+// onto the light plane — both axis-aligned here, so the difference is exact). Checked for the
+// adaptive sampler and for fixed counts, at 5 standard errors (false alarm ~6e-7 per point).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "accel/accel.h"
+#include "integrator/direct_lighting.h"
+#include "math/hash.h"
+#include "lights/polygon_irradiance.h"
+#include "support/render_text.h"
+
+namespace penumbra {
+namespace {
+
+const char* kScene = R"({
+  "materials": {"m": {"type": "matte", "color": 1}},
+  "lights": [{"type": "quad", "corner": [-3.3, 4, -0.3], "edge_u": [0.6, 0, 0], "edge_v": [0, 0, 0.6], "radiance": 1}],
+  "objects": [
+    {"type": "quad", "corner": [-10, 0, -10], "edge_u": [0, 0, 20], "edge_v": [20, 0, 0], "material": "m"},
+    {"type": "quad", "corner": [-0.9, 1, -0.3], "edge_u": [0.3, 0, 0], "edge_v": [0, 0, 0.6], "material": "m"}]})";
+
+// Exact reflected radiance at floor point p (albedo 1, L = 1): (1/π)·PSA(visible light).
+double exactRadiance(const Vec3d& p) {
+    const double lx0 = -3.3, lx1 = -2.7, lz0 = -0.3, lz1 = 0.3, h = 4, ho = 1;
+    // Project the occluder's rectangle from p onto the light plane y = h.
+    const double k = h / ho;  // p + k·(o − p) lies on y = h for o on y = ho (p.y = 0)
+    const double ox0 = p.x + k * (-0.9 - p.x), ox1 = p.x + k * (-0.6 - p.x);
+    const double oz0 = p.z + k * (-0.3 - p.z), oz1 = p.z + k * (0.3 - p.z);
+    const double ix0 = std::max(lx0, std::min(ox0, ox1)), ix1 = std::min(lx1, std::max(ox0, ox1));
+    const double iz0 = std::max(lz0, std::min(oz0, oz1)), iz1 = std::min(lz1, std::max(oz0, oz1));
+    auto psa = [&](double x0, double x1, double z0, double z1) {
+        return polygonProjectedSolidAngle(p, {0, 1, 0}, {{x0, h, z0}, {x1, h, z0}, {x1, h, z1}, {x0, h, z1}});
+    };
+    double visible = psa(lx0, lx1, lz0, lz1);
+    if (ix0 < ix1 && iz0 < iz1) visible -= psa(ix0, ix1, iz0, iz1);
+    return visible / M_PI;
+}
+
+void expectUnbiased(int minSamples, int maxSamples) {
+    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
+    const Accel accel(s.scene);
+    ShadowSampling sampling;
+    sampling.minSamples = minSamples;
+    sampling.maxSamples = maxSamples;
+    // Points across the penumbra (x from near the umbra to near the lit edge) and one lit.
+    for (double x : {-0.28, -0.2, -0.12, 0.15, 0.25, 0.5}) {
+        Ray probe;
+        probe.o = {float(x), 0.5f, 0.05f};
+        probe.d = {0, -1, 0};
+        HitRecord record;
+        ASSERT_TRUE(accel.intersect(probe, record));
+        const SurfaceHit hit = accel.surfaceHit(probe, record);
+        const int n = 20000;
+        double sum = 0, sum2 = 0;
+        for (int k = 0; k < n; ++k) {
+            const double v = estimateDirectLighting(s.scene, accel, hit, *s.scene.materials[hit.material], sampling,
+                                                    hashWords(uint64_t(k), 77)).radiance.g;
+            sum += v;
+            sum2 += v * v;
+        }
+        const double mean = sum / n, var = std::max(0.0, sum2 / n - mean * mean);
+        const double exact = exactRadiance(Vec3d(hit.p));
+        const double standardError = std::sqrt(var / n);
+        EXPECT_LE(std::abs(mean - exact), 5 * standardError + 1e-4 * exact)
+            << "x = " << x << ": mean " << mean << " exact " << exact << " standard error " << standardError;
+    }
+}
+
+TEST(AdaptiveShadows, AdaptiveEstimatorIsUnbiased) { expectUnbiased(4, 64); }
+TEST(AdaptiveShadows, FixedEstimatorIsUnbiased) { expectUnbiased(16, 16); }
+
+TEST(AdaptiveShadows, SpendsRaysOnlyInThePenumbra) {
+    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
+    const Accel accel(s.scene);
+    ShadowSampling sampling;  // defaults: 4 .. 64
+    auto raysAt = [&](float x) {
+        Ray probe;
+        probe.o = {x, 0.5f, 0.05f};
+        probe.d = {0, -1, 0};
+        HitRecord record;
+        EXPECT_TRUE(accel.intersect(probe, record));
+        const SurfaceHit hit = accel.surfaceHit(probe, record);
+        double rays = 0;
+        for (int k = 0; k < 1000; ++k)
+            rays += estimateDirectLighting(s.scene, accel, hit, *s.scene.materials[0], sampling, hashWords(k, 5)).shadowRays;
+        return rays / 1000;
+    };
+    EXPECT_EQ(raysAt(0.9f), 4.0);   // fully lit: the pilot agrees, never extended
+    EXPECT_EQ(raysAt(0.0f), 4.0);   // umbra: likewise
+    EXPECT_GT(raysAt(0.2f), 30.0);  // penumbra: mostly extended to the maximum
+}
+
+}  // namespace
+}  // namespace penumbra

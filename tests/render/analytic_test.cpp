@@ -1,0 +1,125 @@
+// Rendered pixels against closed-form radiometry, with a tolerance derived from the noise:
+// a matte floor (albedo ρ) under a quad light must show ρ/π·E with E from Lambert's polygon
+// formula, and under a point light ρ/π·I·cosθ/r². The scene is rendered with K independent
+// seeds; per pixel, the mean over seeds is compared with the reference pixel average
+// (16×16 quadrature over the pixel, its own error estimated by the 8×8 rule) using Student's
+// t with K−1 degrees of freedom. |t| < 6.5 per pixel has a false-alarm rate of about 3e-7,
+// so ~1e-4 for the whole image; a missing cosine, a wrong 1/π or a wrong pdf moves whole
+// images by far more than that.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "lights/polygon_irradiance.h"
+#include "support/render_text.h"
+
+namespace penumbra {
+namespace {
+
+constexpr int kSeeds = 32;
+constexpr int kSize = 16;
+constexpr double kMaxT = 6.5;
+
+// A camera 1 unit above the floor looking straight down: it sees only the floor.
+const char* kFloorScene = R"({
+  "film": {"width": 16, "height": 16},
+  "camera": {"position": [0.3, 1, 0.4], "look_at": [0.3, 0, 0.4], "up": [0, 0, 1], "vfov": 60},
+  "render": {"spp": 16, "shadow_samples": {"min": 16, "max": 16}},
+  "materials": {"floor": {"type": "matte", "color": [0.8, 0.5, 0.2]}},
+  "objects": [{"type": "quad", "corner": [-10, 0, -10], "edge_u": [0, 0, 20], "edge_v": [20, 0, 0], "material": "floor"}],
+)";
+
+using Reference = std::function<Color(const Vec3d& pFloor)>;
+
+// Mean of the reference over the pixel with an n×n midpoint rule.
+Color pixelAverage(const PerspectiveCamera& camera, const Reference& reference, int x, int y, int n) {
+    Color sum;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) sum += reference(floorPoint(camera, x + (i + 0.5) / n, y + (j + 0.5) / n));
+    return sum / float(n * n);
+}
+
+void expectMatchesReference(const std::string& lights, const Reference& reference) {
+    const std::string json = std::string(kFloorScene) + lights + "}";
+    std::vector<std::vector<Color>> values(kSize * kSize);
+    for (int k = 0; k < kSeeds; ++k) {
+        const Rendered r = renderText(json, {"render.seed=" + std::to_string(k)});
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x) values[size_t(y * kSize + x)].push_back(r.film->rgb(x, y));
+    }
+    const Rendered r0 = renderText(json);
+    const PerspectiveCamera camera(r0.scene.camera, kSize, kSize);
+    double worstT = 0, sumRelative = 0;
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            const Color ref = pixelAverage(camera, reference, x, y, 16);
+            const Color coarse = pixelAverage(camera, reference, x, y, 8);
+            const std::vector<Color>& v = values[size_t(y * kSize + x)];
+            for (int c = 0; c < 3; ++c) {
+                double mean = 0, var = 0;
+                for (const Color& s : v) mean += s[c];
+                mean /= kSeeds;
+                for (const Color& s : v) var += (s[c] - mean) * (s[c] - mean);
+                var /= kSeeds - 1;
+                const double standardError = std::sqrt(var / kSeeds);
+                // Quadrature error of the reference and float rounding of the renderer.
+                const double slack = 2 * std::abs(double(ref[c]) - coarse[c]) + 1e-5 * ref[c];
+                const double excess = std::max(0.0, std::abs(mean - ref[c]) - slack);
+                const double t = excess > 0 ? excess / standardError : 0;
+                worstT = std::max(worstT, t);
+                EXPECT_LT(t, kMaxT) << "pixel " << x << "," << y << " channel " << c << ": mean " << mean
+                                    << " reference " << ref[c] << " standard error " << standardError;
+                sumRelative += (mean - ref[c]) / ref[c];
+            }
+        }
+    testing::Test::RecordProperty("worst_t", std::to_string(worstT));
+    // The image as a whole: the average relative deviation over all pixels and channels is
+    // within 1% — a bias of that size would be invisible per pixel but is a defect.
+    EXPECT_LT(std::abs(sumRelative / (kSize * kSize * 3)), 0.01);
+}
+
+TEST(Analytic, QuadLightOverMatteFloorMatchesLambertPolygon) {
+    // HARD_CASES.md's rectangle: 2 × 3 at height 1.5 with a corner above the origin.
+    const Color radiance(1.0f, 2.0f, 3.0f), albedo(0.8f, 0.5f, 0.2f);
+    const std::string lights =
+        R"("lights": [{"type": "quad", "corner": [0, 1.5, 0], "edge_u": [2, 0, 0], "edge_v": [0, 0, 3], "radiance": [1, 2, 3]}])";
+    const std::vector<Vec3d> quad = {{0, 1.5, 0}, {2, 1.5, 0}, {2, 1.5, 3}, {0, 1.5, 3}};
+    expectMatchesReference(lights, [&](const Vec3d& p) {
+        const double psa = polygonProjectedSolidAngle(p, {0, 1, 0}, quad);
+        return albedo * radiance * float(psa / M_PI);
+    });
+}
+
+TEST(Analytic, PointLightOverMatteFloorIsCosineOverDistanceSquared) {
+    const Color intensity(2.0f, 1.0f, 0.5f), albedo(0.8f, 0.5f, 0.2f);
+    const Vec3d light(0.1, 1.7, 0.6);
+    const std::string lights = R"("lights": [{"type": "point", "position": [0.1, 1.7, 0.6], "intensity": [2, 1, 0.5]}])";
+    expectMatchesReference(lights, [&](const Vec3d& p) {
+        const Vec3d d = light - p;
+        const double r2 = dot(d, d), cosTheta = d.y / std::sqrt(r2);
+        return albedo * intensity * float(cosTheta / r2 / M_PI);
+    });
+}
+
+TEST(Analytic, ImageCentreUnderCornerOfLightIsTheTabulatedFactor) {
+    // One pixel's worth of the same check without the statistics: with the camera centred on
+    // the light's corner, the mean of the four central pixels converges to ρ/π·πL·F.
+    const std::string json = std::string(R"({
+      "film": {"width": 2, "height": 2},
+      "camera": {"position": [0, 1, 0], "look_at": [0, 0, 0], "up": [0, 0, 1], "vfov": 0.01},
+      "render": {"spp": 64, "shadow_samples": {"min": 256, "max": 256}},
+      "materials": {"floor": {"type": "matte", "color": 1}},
+      "objects": [{"type": "quad", "corner": [-10, 0, -10], "edge_u": [0, 0, 20], "edge_v": [20, 0, 0], "material": "floor"}],
+      "lights": [{"type": "quad", "corner": [0, 1.5, 0], "edge_u": [2, 0, 0], "edge_v": [0, 0, 3], "radiance": 1}]})");
+    const Rendered r = renderText(json);
+    double mean = 0;
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 2; ++x) mean += r.film->rgb(x, y).g / 4.0;
+    // L·F = 0.1880837 (ρ = 1, L = 1). 4·64·256 stratified samples of a smooth integrand:
+    // the error is far below 0.5%.
+    EXPECT_NEAR(mean, 0.1880837, 0.005 * 0.1880837);
+}
+
+}  // namespace
+}  // namespace penumbra

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Shared by tools/render.sh and tools/test.sh: installs the Debian 12 packages Penumbra needs
+# (only those missing), configures a Release build in build/ with Ninja and builds it.
+# Idempotent: with everything installed and built it does nothing but check, in seconds.
+set -euo pipefail
+
+PENUMBRA_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD_DIR="${PENUMBRA_BUILD_DIR:-$PENUMBRA_ROOT/build}"
+
+PACKAGES=(
+  cmake ninja-build g++ pkg-config
+  libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev libopencolorio-dev libtbb-dev
+  nlohmann-json3-dev libcli11-dev libfmt-dev libtinyobjloader-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+install_missing_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "penumbra setup: installing ${missing[*]}" >&2
+  local sudo=()
+  [ "$(id -u)" -ne 0 ] && sudo=(sudo)
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+}
+
+configure_and_build() {
+  if [ ! -f "$BUILD_DIR/build.ninja" ]; then
+    cmake -S "$PENUMBRA_ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >&2
+  fi
+  cmake --build "$BUILD_DIR" -- -j"$(nproc)" >&2
+}
+
+install_missing_packages
+configure_and_build
