@@ -1,0 +1,137 @@
+// The penumbra binary as a user meets it: exit status, batches where one scene fails, no
+// output for a failed scene (and an existing file left alone), --stats JSON, --quiet, crop
+// windows in the EXR, progress lines when stderr is not a terminal.
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace penumbra {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliResult {
+    int status;
+    std::string err;
+};
+
+class Cli : public testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("penumbra_cli_" + std::to_string(::getpid()) + "_" +
+                                            testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    void write(const std::string& name, const std::string& text) const { std::ofstream(dir_ / name) << text; }
+    CliResult invoke(const std::string& args) const {
+        const std::string errFile = path("stderr.txt");
+        const int raw = std::system((std::string(PENUMBRA_BINARY) + " " + args + " 2>" + errFile + " >" + path("stdout.txt")).c_str());
+        std::ifstream in(errFile);
+        std::stringstream s;
+        s << in.rdbuf();
+        return {WEXITSTATUS(raw), s.str()};
+    }
+    std::string good(const std::string& output) const {
+        return R"({"film": {"width": 32, "height": 24}, "render": {"spp": 1},
+                   "lights": [{"type": "point", "position": [0, 3, 0], "intensity": 5}],
+                   "objects": [{"type": "quad", "corner": [-5, 0, -5], "edge_u": [0, 0, 10], "edge_v": [10, 0, 0]}],
+                   "output": {"path": ")" + output + "\"}}";
+    }
+
+    fs::path dir_;
+};
+
+TEST_F(Cli, BatchReportsTheFailedSceneAndRendersTheRest) {
+    write("good.json", good(path("good.exr")));
+    write("bad.json", R"({"output": {"path": ")" + path("bad.exr") + R"("}, "render": {"spp": -1}})");
+    const CliResult r = invoke(path("bad.json") + " " + path("good.json"));
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("bad.json: /render/spp: expected a whole number from 1"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("1 of 2 scenes failed"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::exists(path("good.exr")));
+    EXPECT_FALSE(fs::exists(path("bad.exr")));
+}
+
+TEST_F(Cli, FailedSceneLeavesAnExistingOutputAlone) {
+    write("out.exr", "precious");
+    write("bad.json", R"({"output": {"path": ")" + path("out.exr") +
+                          R"("}, "objects": [{"type": "mesh", "file": "missing.obj"}]})");
+    const CliResult r = invoke(path("bad.json"));
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.err.find("/objects/0/file"), std::string::npos) << r.err;
+    std::ifstream in(path("out.exr"));
+    std::string content;
+    in >> content;
+    EXPECT_EQ(content, "precious");
+    for (const auto& entry : fs::directory_iterator(dir_))
+        EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+}
+
+TEST_F(Cli, SyntaxErrorHasFileLineColumnAndNonZeroStatus) {
+    write("broken.json", "{\n \"film\": {\"width\" 4}\n}");
+    const CliResult r = invoke(path("broken.json"));
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find(path("broken.json") + ":2:19: "), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, UsageErrorsAreReported) {
+    EXPECT_NE(invoke("").status, 0);
+    EXPECT_NE(invoke("--spp 0 x.json").status, 0);
+    EXPECT_NE(invoke("--resolution 64 x.json").status, 0);
+}
+
+TEST_F(Cli, StatsFileAndQuiet) {
+    write("s.json", good(path("s.exr")));
+    const CliResult r = invoke("--quiet --stats=" + path("stats.json") + " " + path("s.json"));
+    EXPECT_EQ(r.status, 0);
+    EXPECT_EQ(r.err, "");
+    std::ifstream in(path("stats.json"));
+    std::stringstream s;
+    s << in.rdbuf();
+    const std::string stats = s.str();
+    for (const char* key : {"\"camera\": 768", "\"render\"", "\"build\"", "\"mrays_per_second\"", "\"peak_resident\"",
+                            "\"threads\""})
+        EXPECT_NE(stats.find(key), std::string::npos) << key << " in " << stats;
+}
+
+TEST_F(Cli, SummaryAndProgressWithoutTerminal) {
+    write("s.json", good(path("s.exr")));
+    const CliResult r = invoke(path("s.json"));
+    EXPECT_EQ(r.status, 0);
+    EXPECT_NE(r.err.find("100% ("), std::string::npos) << r.err;
+    for (const char* line : {"load", "BVH build", "render", "write", "rays", "Mrays/s", "peak", "threads"})
+        EXPECT_NE(r.err.find(line), std::string::npos) << line << " in " << r.err;
+}
+
+TEST_F(Cli, PixelBoundsBecomeTheDataWindow) {
+    write("s.json", good(path("s.exr")));
+    ASSERT_EQ(invoke("-q --pixelbounds 4,20,3,11 --resolution 40x30 --aovs depth,normal -o " + path("crop.exr") + " " +
+                  path("s.json")).status, 0);
+    auto in = OIIO::ImageInput::open(path("crop.exr"));
+    ASSERT_TRUE(in);
+    const OIIO::ImageSpec& spec = in->spec();
+    EXPECT_EQ(spec.full_width, 40);
+    EXPECT_EQ(spec.full_height, 30);
+    EXPECT_EQ(spec.x, 4);
+    EXPECT_EQ(spec.y, 3);
+    EXPECT_EQ(spec.width, 16);
+    EXPECT_EQ(spec.height, 8);
+    EXPECT_EQ(spec.nchannels, 8);  // R G B A Z N.X N.Y N.Z
+    EXPECT_EQ(spec.channelnames[4], "Z");
+}
+
+}  // namespace
+}  // namespace penumbra

@@ -1,0 +1,173 @@
+// Secondary rays leaving native planar primitives never hit the surface they leave
+// (HARD_CASES.md case 10 for triangles and quads), near the origin and 1e5 away; the quad
+// light has no holes along its diagonal or edges and never shadows its own sample points
+// (case 26).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "accel/accel.h"
+#include "math/hash.h"
+#include "support/render_text.h"
+
+namespace penumbra {
+namespace {
+
+Vec3 randomVec(SampleStream& rng) { return {rng.next() * 2 - 1, rng.next() * 2 - 1, rng.next() * 2 - 1}; }
+
+Vec3 randomDirection(SampleStream& rng) {
+    for (;;) {
+        const Vec3 v = randomVec(rng);
+        if (lengthSquared(v) > 1e-4f && lengthSquared(v) <= 1) return normalize(v);
+    }
+}
+
+// Random triangles of sizes 1e-3 … 10 scattered within `spread` of the origin; from random
+// points on each, rays to random directions on either side; counts hits on the same triangle.
+TEST(SelfIntersection, TrianglesNeverHitThemselves) {
+    for (float spread : {0.0f, 1.0f, 1e3f, 1e5f}) {
+        SampleStream rng(hashWords(17, uint64_t(spread)));
+        RenderScene scene;
+        TriangleMesh mesh;
+        const int triangles = 1000;
+        for (int t = 0; t < triangles; ++t) {
+            const Vec3 centre = randomVec(rng) * spread;
+            const float size = 1e-3f + rng.next() * 10;
+            for (int v = 0; v < 3; ++v) {
+                mesh.positions.push_back(centre + randomVec(rng) * size);
+                mesh.indices.push_back(uint32_t(3 * t + v));
+            }
+        }
+        scene.meshes.push_back(mesh);
+        const Accel accel(scene);
+        int selfHits = 0, rays = 0;
+        for (int t = 0; t < triangles; ++t)
+            for (int i = 0; i < 200; ++i) {
+                float u = rng.next(), v = rng.next();
+                if (u + v > 1) {
+                    u = 1 - u;
+                    v = 1 - v;
+                }
+                Ray camera;  // a ray that "hit" point (u, v) of triangle t, from the side of w
+                const Vec3 w = randomDirection(rng);
+                HitRecord record;
+                record.geomID = 0;
+                record.primID = uint32_t(t);
+                record.u = u;
+                record.v = v;
+                camera.d = -w;
+                const SurfaceHit hit = accel.surfaceHit(camera, record);
+                Ray ray;
+                ray.o = hit.spawnOrigin(w);
+                ray.d = w;
+                HitRecord again;
+                if (accel.intersect(ray, again) && again.primID == uint32_t(t)) ++selfHits;
+                ++rays;
+            }
+        EXPECT_EQ(selfHits, 0) << "spread " << spread << ": " << selfHits << " of " << rays;
+    }
+}
+
+TEST(SelfIntersection, QuadsNeverHitThemselves) {
+    for (float spread : {0.0f, 1e5f}) {
+        SampleStream rng(hashWords(23, uint64_t(spread)));
+        RenderScene scene;
+        for (int q = 0; q < 500; ++q)
+            scene.quads.push_back({{randomVec(rng) * spread, randomVec(rng) * 5.0f, randomVec(rng) * 5.0f}, 0});
+        const Accel accel(scene);
+        int selfHits = 0;
+        for (int q = 0; q < 500; ++q)
+            for (int i = 0; i < 400; ++i) {
+                const Vec3 w = randomDirection(rng);
+                HitRecord record;
+                record.geomID = 0;
+                record.primID = uint32_t(q);
+                record.u = rng.next();
+                record.v = rng.next();
+                Ray incoming;
+                incoming.d = -w;
+                const SurfaceHit hit = accel.surfaceHit(incoming, record);
+                Ray ray;
+                ray.o = hit.spawnOrigin(w);
+                ray.d = w;
+                HitRecord again;
+                if (accel.intersect(ray, again) && again.primID == uint32_t(q)) ++selfHits;
+            }
+        EXPECT_EQ(selfHits, 0) << "spread " << spread;
+    }
+}
+
+const char* kLightScene = R"({
+  "lights": [{"type": "quad", "corner": [-1, 2, -1], "edge_u": [2, 0, 0], "edge_v": [0, 0, 2], "radiance": 1}],
+  "objects": [{"type": "quad", "corner": [-5, 0, -5], "edge_u": [0, 0, 10], "edge_v": [10, 0, 0]}]})";
+
+TEST(LightQuad, NoHolesOnDiagonalOrEdges) {
+    const LoadedScene s = loadSceneFromText(kLightScene, "light.json", ".");
+    const Accel accel(s.scene);
+    int misses = 0;
+    // Rays from below straight up through the diagonal x = z (where Embree splits the quad)
+    // and the anti-diagonal, 1-ulp sweeps included, must all hit the light.
+    for (int i = 1; i < 1000; ++i) {
+        const float a = -1 + 2 * float(i) / 1000;
+        for (float b : {a, nextFloatUp(a), nextFloatDown(a), -a}) {
+            Ray ray;
+            ray.o = {a, 1, b};
+            ray.d = {0, 1, 0};
+            HitRecord hit;
+            if (!accel.intersect(ray, hit) || s.scene.emitters.empty()) ++misses;
+        }
+    }
+    EXPECT_EQ(misses, 0);
+    // Oblique rays through points of the diagonal.
+    SampleStream rng(5);
+    for (int i = 0; i < 10000; ++i) {
+        const float a = rng.next() * 2 - 1;
+        const Vec3 target(a, 2, a);
+        const Vec3 origin = target - randomDirection(rng) * 3.0f;
+        if (origin.y >= 2) continue;
+        Ray ray;
+        ray.o = origin;
+        ray.d = target - origin;
+        ray.tMax = 2;
+        HitRecord hit;
+        if (!accel.intersect(ray, hit)) ++misses;
+    }
+    EXPECT_EQ(misses, 0);
+}
+
+TEST(LightQuad, NeverShadowsItsOwnSamplePoints) {
+    const LoadedScene s = loadSceneFromText(kLightScene, "light.json", ".");
+    const Accel accel(s.scene);
+    SampleStream rng(9);
+    int blocked = 0;
+    for (int i = 0; i < 100000; ++i) {
+        const Vec3 p(rng.next() * 8 - 4, 0, rng.next() * 8 - 4);
+        const LightSample ls = s.scene.lights[0]->sample(p, rng.next(), rng.next());
+        Ray ray;
+        ray.o = p + Vec3(0, 1e-3f, 0);
+        ray.d = ls.pLight - ray.o;
+        ray.tMax = 1;
+        blocked += accel.occluded(ray);
+    }
+    EXPECT_EQ(blocked, 0);
+}
+
+TEST(LightQuad, RaysInItsPlaneGiveNoNaN) {
+    // Either answer is acceptable for a ray in the light's plane; a hit must be a real one.
+    const LoadedScene s = loadSceneFromText(kLightScene, "light.json", ".");
+    const Accel accel(s.scene);
+    for (float z : {-1.0f, -0.3f, 0.0f, 0.7f, 1.0f}) {
+        Ray ray;
+        ray.o = {-3, 2, z};
+        ray.d = {1, 0, 0};
+        HitRecord hit;
+        if (accel.intersect(ray, hit)) {
+            EXPECT_TRUE(std::isfinite(hit.t));
+            EXPECT_GE(hit.t, 2.0f - 1e-5f);
+            EXPECT_LE(hit.t, 4.0f + 1e-5f);
+        }
+    }
+}
+
+}  // namespace
+}  // namespace penumbra
