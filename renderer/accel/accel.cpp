@@ -166,34 +166,59 @@ bool Accel::occluded(const Ray& ray) const {
     return r.tfar == -std::numeric_limits<float>::infinity();
 }
 
+namespace {
+
+// Traces up to N rays as one Embree packet of width N (4, 8 or 16); lanes past `count` are
+// masked off by `valid`.
+template <int N, typename Packet, typename Trace>
+void occludedPacket(RTCScene scene, RTCIntersectContext& context, const Ray* rays, int count, uint8_t* blocked,
+                    Trace trace) {
+    alignas(64) int valid[N];
+    alignas(64) Packet packet;
+    for (int i = 0; i < N; ++i) {
+        valid[i] = i < count ? -1 : 0;
+        const Ray& ray = rays[std::min(i, count - 1)];
+        packet.org_x[i] = ray.o.x;
+        packet.org_y[i] = ray.o.y;
+        packet.org_z[i] = ray.o.z;
+        packet.dir_x[i] = ray.d.x;
+        packet.dir_y[i] = ray.d.y;
+        packet.dir_z[i] = ray.d.z;
+        packet.tnear[i] = ray.tMin;
+        packet.tfar[i] = ray.tMax;
+        packet.time[i] = 0;
+        packet.mask[i] = kMaskSurface;
+        packet.id[i] = unsigned(i);
+        packet.flags[i] = 0;
+    }
+    trace(valid, scene, &context, &packet);
+    for (int i = 0; i < count; ++i) blocked[i] = packet.tfar[i] == -std::numeric_limits<float>::infinity() ? 1 : 0;
+}
+
+}  // namespace
+
 void Accel::occluded(const Ray* rays, int count, uint8_t* blocked) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    // Shadow rays of one shading point toward one light are coherent: packets of 16 let
-    // Embree traverse them together.
-    for (int base = 0; base < count; base += 16) {
-        const int n = std::min(16, count - base);
-        alignas(64) int valid[16];
-        alignas(64) RTCRay16 packet;
-        for (int i = 0; i < 16; ++i) {
-            valid[i] = i < n ? -1 : 0;
-            const Ray& ray = rays[base + std::min(i, n - 1)];
-            packet.org_x[i] = ray.o.x;
-            packet.org_y[i] = ray.o.y;
-            packet.org_z[i] = ray.o.z;
-            packet.dir_x[i] = ray.d.x;
-            packet.dir_y[i] = ray.d.y;
-            packet.dir_z[i] = ray.d.z;
-            packet.tnear[i] = ray.tMin;
-            packet.tfar[i] = ray.tMax;
-            packet.time[i] = 0;
-            packet.mask[i] = kMaskSurface;
-            packet.id[i] = unsigned(i);
-            packet.flags[i] = 0;
+    // Shadow rays of one shading point toward one light are coherent: packets let Embree
+    // traverse them together. The packet width follows the count so few lanes idle.
+    RTCScene scene = impl_->rtcScene;
+    for (int base = 0; base < count;) {
+        const int n = count - base;
+        if (n == 1) {
+            blocked[base] = occluded(rays[base]) ? 1 : 0;
+            base += 1;
+        } else if (n <= 4) {
+            occludedPacket<4, RTCRay4>(scene, context, rays + base, n, blocked + base, rtcOccluded4);
+            base += n;
+        } else if (n <= 8) {
+            occludedPacket<8, RTCRay8>(scene, context, rays + base, n, blocked + base, rtcOccluded8);
+            base += n;
+        } else {
+            const int m = std::min(n, 16);
+            occludedPacket<16, RTCRay16>(scene, context, rays + base, m, blocked + base, rtcOccluded16);
+            base += m;
         }
-        rtcOccluded16(valid, impl_->rtcScene, &context, &packet);
-        for (int i = 0; i < n; ++i)
-            blocked[base + i] = packet.tfar[i] == -std::numeric_limits<float>::infinity() ? 1 : 0;
     }
 }
 

@@ -2,17 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 #include "math/hash.h"
 #include "math/sobol2d.h"
 
 namespace penumbra {
-
-namespace {
-
-// Shadow rays are traced in chunks of this size: big enough for full Embree packets, small
-// enough to live on the stack (no per-ray allocation).
-constexpr int kChunk = 32;
 
 // One stream of light samples: points of its own Owen-scrambled Sobol' sequence over the
 // light's (u, v) square, with the running sum of estimates and the per-channel range of the
@@ -38,47 +33,57 @@ struct LightStream {
     Color mean() const { return count > 0 ? sum / float(count) : Color(); }
 };
 
-// Adds samples [stream.count, end) of one light to `stream`.
-void extend(LightStream& stream, int end, const Light& light, const Accel& accel, const SurfaceHit& hit,
-            const Material& material, int& shadowRays) {
-    Ray rays[kChunk];
-    Color unoccluded[kChunk];  // f·|cos|·weight: the contribution if the ray is not blocked
-    Color arriving[kChunk];    // Le: what reaches the point if the ray is not blocked
-    uint8_t blocked[kChunk];
-    while (stream.count < end) {
-        const int n = std::min(kChunk, end - stream.count);
-        int traced = 0;
-        int slot[kChunk];  // ray index of sample i, or -1 when no ray is needed
-        for (int i = 0; i < n; ++i) {
-            float u, v;
-            sobol2D(uint32_t(stream.count + i), stream.seed, u, v);
-            const LightSample ls = light.sample(hit.p, u, v);
-            const Color f = material.brdf(hit, hit.wo, ls.wi);
-            unoccluded[i] = f * ls.weight * std::abs(dot(hit.ns, ls.wi));
-            arriving[i] = ls.Le;
-            slot[i] = -1;
-            if (unoccluded[i].isBlack()) {
-                arriving[i] = Color();  // the light is behind the surface or the light's back
-                continue;
-            }
-            Ray& ray = rays[traced];
-            ray.o = hit.spawnOrigin(ls.wi);
-            ray.d = ls.pLight - ray.o;  // t = 1 at the light; emitters never block shadow rays
-            ray.tMin = 0;
-            ray.tMax = 1;
-            slot[i] = traced++;
-        }
-        if (traced > 0) accel.occluded(rays, traced, blocked);
+namespace {
+
+// Samples wanted for one stream: [stream.count, end).
+struct SampleRange {
+    LightStream* stream;
+    int end;
+};
+
+// Adds the samples of every range, tracing their shadow rays together in batches so one
+// Embree packet call serves both streams of a light.
+void extend(std::initializer_list<SampleRange> ranges, const Light& light, const Accel& accel, const SurfaceHit& hit,
+            const Material& material, ShadowScratch& scratch, int& shadowRays) {
+    int pending = 0, traced = 0;
+    auto flush = [&] {
+        if (traced > 0) accel.occluded(scratch.rays, traced, scratch.blocked);
         shadowRays += traced;
-        for (int i = 0; i < n; ++i) {
-            const bool visible = slot[i] >= 0 && !blocked[slot[i]];
-            const Color seen = visible ? arriving[i] : Color();
+        for (int i = 0; i < pending; ++i) {
+            LightStream& stream = *scratch.stream[i];
+            const int slot = scratch.slot[i];
+            const bool visible = slot >= 0 && !scratch.blocked[slot];
+            const Color seen = visible ? scratch.arriving[i] : Color();
             stream.seenMin = min(stream.seenMin, seen);
             stream.seenMax = max(stream.seenMax, seen);
-            if (visible) stream.sum += unoccluded[i];
+            if (visible) stream.sum += scratch.unoccluded[i];
+            ++stream.count;
         }
-        stream.count += n;
+        pending = traced = 0;
+    };
+    for (const SampleRange& range : ranges) {
+        for (int index = range.stream->count; index < range.end; ++index) {
+            float u, v;
+            sobol2D(uint32_t(index), range.stream->seed, u, v);
+            const LightSample ls = light.sample(hit.p, u, v);
+            const Color f = material.brdf(hit, hit.wo, ls.wi);
+            const Color unoccluded = f * ls.weight * std::abs(dot(hit.ns, ls.wi));
+            scratch.stream[pending] = range.stream;
+            scratch.unoccluded[pending] = unoccluded;
+            scratch.arriving[pending] = ls.Le;
+            scratch.slot[pending] = -1;
+            if (!unoccluded.isBlack()) {  // else the light is behind the surface or shows its back
+                Ray& ray = scratch.rays[traced];
+                ray.o = hit.spawnOrigin(ls.wi);
+                ray.d = ls.pLight - ray.o;  // t = 1 at the light; emitters never block shadow rays
+                ray.tMin = 0;
+                ray.tMax = 1;
+                scratch.slot[pending] = traced++;
+            }
+            if (++pending == ShadowScratch::kBatch) flush();
+        }
     }
+    flush();
 }
 
 // The seed's adaptive shadow sampling, made unbiased by a cross-decision:
@@ -90,16 +95,14 @@ void extend(LightStream& stream, int end, const Light& light, const Accel& accel
 // average of the two stream means. (Deciding A's count from A's own samples — the seed's
 // rule taken literally — would correlate count and values and bias the result.)
 Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Material& material,
-                        const ShadowSampling& sampling, uint64_t lightKey, int& shadowRays) {
+                        const ShadowSampling& sampling, uint64_t lightKey, ShadowScratch& scratch, int& shadowRays) {
     const int pilot = sampling.minSamples / 2;
     const int full = sampling.maxSamples / 2;
     LightStream a(hashWords(lightKey, 0xA)), b(hashWords(lightKey, 0xB));
-    extend(a, pilot, light, accel, hit, material, shadowRays);
-    extend(b, pilot, light, accel, hit, material, shadowRays);
+    extend({{&a, pilot}, {&b, pilot}}, light, accel, hit, material, scratch, shadowRays);
     const bool extendA = b.contrast() > sampling.tolerance;
     const bool extendB = a.contrast() > sampling.tolerance;
-    if (extendA) extend(a, full, light, accel, hit, material, shadowRays);
-    if (extendB) extend(b, full, light, accel, hit, material, shadowRays);
+    extend({{&a, extendA ? full : pilot}, {&b, extendB ? full : pilot}}, light, accel, hit, material, scratch, shadowRays);
     return (a.mean() + b.mean()) * 0.5f;
 }
 
@@ -121,14 +124,14 @@ Color estimateDeltaLight(const Light& light, const Accel& accel, const SurfaceHi
 
 DirectLightingResult estimateDirectLighting(const RenderScene& scene, const Accel& accel, const SurfaceHit& hit,
                                             const Material& material, const ShadowSampling& sampling,
-                                            uint64_t sampleKey) {
+                                            uint64_t sampleKey, ShadowScratch& scratch) {
     DirectLightingResult result;
     for (size_t l = 0; l < scene.lights.size(); ++l) {
         const Light& light = *scene.lights[l];
         result.radiance += light.isDelta()
                                ? estimateDeltaLight(light, accel, hit, material, result.shadowRays)
                                : estimateAreaLight(light, accel, hit, material, sampling, hashWords(sampleKey, l),
-                                                   result.shadowRays);
+                                                   scratch, result.shadowRays);
     }
     return result;
 }

@@ -13,6 +13,20 @@
 
 namespace penumbra {
 
+struct LightStream;
+
+// Working memory for batched shadow rays, owned by one tile task and reused for every
+// shading point, so the hot path never allocates or clears arrays.
+struct ShadowScratch {
+    static constexpr int kBatch = 32;  // enough for two full 16-wide Embree packets
+    Ray rays[kBatch];
+    uint8_t blocked[kBatch];
+    LightStream* stream[kBatch];
+    Color unoccluded[kBatch];  // f·|cos|·Le/pdf: the contribution if the ray is not blocked
+    Color arriving[kBatch];    // Le: what reaches the point if the ray is not blocked
+    int slot[kBatch];          // ray index of a sample, -1 when it needs no ray
+};
+
 struct DirectLightingResult {
     Color radiance;         // reflected radiance toward wo, W·sr⁻¹·m⁻²
     int shadowRays = 0;     // rays traced for this estimate
@@ -20,6 +34,6 @@ struct DirectLightingResult {
 
 DirectLightingResult estimateDirectLighting(const RenderScene& scene, const Accel& accel, const SurfaceHit& hit,
                                             const Material& material, const ShadowSampling& sampling,
-                                            uint64_t sampleKey);
+                                            uint64_t sampleKey, ShadowScratch& scratch);
 
 }  // namespace penumbra

@@ -24,7 +24,7 @@ struct TileContext {
     Film& film;
 };
 
-FilmPixel renderPixel(const TileContext& c, int x, int y, RayCounts& rays) {
+FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch, RayCounts& rays) {
     const int spp = c.grid.count();
     const AovSet aovs = c.film.aovs();
     FilmPixel px;
@@ -52,7 +52,7 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, RayCounts& rays) {
         const Material& material = *c.scene.materials[hit.material];
         if (hasAov(aovs, Aov::Albedo)) px.albedo += material.albedo(hit);
         const DirectLightingResult direct =
-            estimateDirectLighting(c.scene, c.accel, hit, material, c.settings.shadow, stream.nextBits());
+            estimateDirectLighting(c.scene, c.accel, hit, material, c.settings.shadow, stream.nextBits(), scratch);
         px.rgb += direct.radiance;
         rays.shadow += uint64_t(direct.shadowRays);
         shadowRays += float(direct.shadowRays);
@@ -85,8 +85,9 @@ RenderStats renderImage(const RenderScene& scene, const Accel& accel, const Pers
         const int x0 = window.x0 + int(t % size_t(tilesX)) * tile;
         const int y0 = window.y0 + int(t / size_t(tilesX)) * tile;
         RayCounts rays;
+        ShadowScratch scratch;
         for (int y = y0; y < std::min(y0 + tile, window.y1); ++y)
-            for (int x = x0; x < std::min(x0 + tile, window.x1); ++x) film.set(x, y, renderPixel(context, x, y, rays));
+            for (int x = x0; x < std::min(x0 + tile, window.x1); ++x) film.set(x, y, renderPixel(context, x, y, scratch, rays));
         tileRays[t] = rays;
         if (progress) progress->tilesDone.fetch_add(1, std::memory_order_relaxed);
     });

@@ -32,14 +32,18 @@ inline uint32_t owenScramble(uint32_t x, uint32_t seed) {
 }
 
 // Point `index` of the scrambled sequence identified by `seed`, in [0,1)².
+// The index is not shuffled (Burley's extra step): each stream uses a single 2D pair with a
+// scramble of its own, so there are no other dimensions to decorrelate from, and small
+// indices keep the loop below short.
 inline void sobol2D(uint32_t index, uint64_t seed, float& u, float& v) {
-    const uint32_t i = owenScramble(index, uint32_t(mix64(seed)));  // shuffles the order
+    const uint32_t i = index;
     uint32_t x = reverseBits32(i), y = 0;
     // Second Sobol' dimension: direction numbers v_k = v_{k-1} ^ (v_{k-1} >> 1).
     for (uint32_t bits = i, dir = 0x80000000u; bits != 0; bits >>= 1, dir ^= dir >> 1)
         if (bits & 1u) y ^= dir;
-    x = owenScramble(x, uint32_t(mix64(seed + 1)));
-    y = owenScramble(y, uint32_t(mix64(seed + 2)));
+    const uint64_t scramble = mix64(seed);
+    x = owenScramble(x, uint32_t(scramble));
+    y = owenScramble(y, uint32_t(scramble >> 32));
     u = float(x >> 8) * 0x1p-24f;
     v = float(y >> 8) * 0x1p-24f;
 }

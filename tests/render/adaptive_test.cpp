@@ -54,11 +54,12 @@ void expectUnbiased(int minSamples, int maxSamples) {
         HitRecord record;
         ASSERT_TRUE(accel.intersect(probe, record));
         const SurfaceHit hit = accel.surfaceHit(probe, record);
+        ShadowScratch scratch;
         const int n = 20000;
         double sum = 0, sum2 = 0;
         for (int k = 0; k < n; ++k) {
             const double v = estimateDirectLighting(s.scene, accel, hit, *s.scene.materials[hit.material], sampling,
-                                                    hashWords(uint64_t(k), 77)).radiance.g;
+                                                    hashWords(uint64_t(k), 77), scratch).radiance.g;
             sum += v;
             sum2 += v * v;
         }
@@ -84,9 +85,10 @@ TEST(AdaptiveShadows, SpendsRaysOnlyInThePenumbra) {
         HitRecord record;
         EXPECT_TRUE(accel.intersect(probe, record));
         const SurfaceHit hit = accel.surfaceHit(probe, record);
+        ShadowScratch scratch;
         double rays = 0;
         for (int k = 0; k < 1000; ++k)
-            rays += estimateDirectLighting(s.scene, accel, hit, *s.scene.materials[0], sampling, hashWords(k, 5)).shadowRays;
+            rays += estimateDirectLighting(s.scene, accel, hit, *s.scene.materials[0], sampling, hashWords(k, 5), scratch).shadowRays;
         return rays / 1000;
     };
     EXPECT_EQ(raysAt(0.9f), 4.0);   // fully lit: the pilot agrees, never extended
