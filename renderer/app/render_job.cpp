@@ -49,6 +49,12 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options) {
     const PerspectiveCamera camera(loaded.camera, filmSettings.width, filmSettings.height);
     Film film(filmSettings.width, filmSettings.height, filmSettings.window, loaded.output.aovs);
 
+    PreviewOptions preview;
+    preview.ocioConfigPath = options.ocioConfig;
+    preview.display = loaded.output.display;
+    preview.view = loaded.output.view;
+    if (!loaded.output.preview.empty()) checkPreview(loaded.output.preview, preview);
+
     RenderProgress progress;
     ProgressReporter reporter(progress, scenePath, !options.quiet);
     const RenderStats render = renderImage(scene, accel, camera, loaded.render, film, &progress);
@@ -69,10 +75,6 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options) {
     writeExr(loaded.output.path, film, meta, loaded.output.exr);
     stats.exrPath = loaded.output.path;
     if (!loaded.output.preview.empty()) {
-        PreviewOptions preview;
-        preview.ocioConfigPath = options.ocioConfig;
-        preview.display = loaded.output.display;
-        preview.view = loaded.output.view;
         writePreview(loaded.output.preview, film, preview);
         stats.previewPath = loaded.output.preview;
     }

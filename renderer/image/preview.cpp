@@ -102,6 +102,12 @@ int channelsForExtension(const std::string& path) {
 
 }  // namespace
 
+void checkPreview(const std::string& path, const PreviewOptions& opts) {
+    if (channelsForExtension(path) == 0) throw Error(path + ": unknown preview format (allowed extensions: .png, .jpg, .jpeg)");
+    const auto [config, source] = loadConfig(opts);
+    checkDisplayView(config, source, opts);
+}
+
 void writePreview(const std::string& path, const Film& film, const PreviewOptions& opts) {
     const int fileChannels = channelsForExtension(path);
     if (fileChannels == 0) throw Error(path + ": unknown preview format (allowed extensions: .png, .jpg, .jpeg)");
@@ -111,11 +117,14 @@ void writePreview(const std::string& path, const Film& film, const PreviewOption
     const size_t pixelCount = size_t(window.width()) * size_t(window.height());
     std::vector<float> rgba(pixelCount * 4);
     for (size_t i = 0; i < pixelCount; ++i) {
-        const Color& c = film.rgbBuffer()[i];
+        // The film's RGB is associated with its alpha (misses add black), as EXR expects;
+        // a PNG stores straight colour, so divide by alpha where there is coverage.
+        const float alpha = film.alphaBuffer()[i];
+        const Color c = alpha > 0 ? film.rgbBuffer()[i] / alpha : Color();
         rgba[i * 4 + 0] = c.r;
         rgba[i * 4 + 1] = c.g;
         rgba[i * 4 + 2] = c.b;
-        rgba[i * 4 + 3] = film.alphaBuffer()[i];
+        rgba[i * 4 + 3] = alpha;
     }
     applyDisplayView(rgba, window.width(), window.height(), opts);
 

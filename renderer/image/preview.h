@@ -2,8 +2,9 @@
 // compositing: the scene-linear RGB goes through an OpenColorIO display/view transform, is
 // clipped to [0,1] and quantised to 0..255 (round to nearest). Only the data window is
 // written (a crop preview is crop-sized).
-// Alpha: PNG keeps the film's alpha, quantised the same way; JPEG has none. RGB is not divided
-// by alpha: the file is read as straight (un-premultiplied) alpha, as PNG defines.
+// Alpha: the film's RGB is associated (premultiplied) with its alpha, as in the EXR; PNG
+// stores straight alpha, so RGB is divided by alpha before the display transform and alpha is
+// quantised as is. JPEG has no alpha and gets the straight colour.
 #pragma once
 
 #include <string>
@@ -22,5 +23,9 @@ struct PreviewOptions {
 // creating missing parent folders. Throws penumbra::Error on an unreadable config, an unknown
 // display or view (the message lists those available), or any I/O failure.
 void writePreview(const std::string& path, const Film& film, const PreviewOptions& opts);
+
+// The same checks writePreview makes before writing (extension, config, display, view), so a
+// render can fail before it starts rather than after.
+void checkPreview(const std::string& path, const PreviewOptions& opts);
 
 }  // namespace penumbra
