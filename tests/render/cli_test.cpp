@@ -80,6 +80,16 @@ TEST_F(Cli, FailedSceneLeavesAnExistingOutputAlone) {
         EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
 }
 
+TEST_F(Cli, BadPreviewViewFailsBeforeRenderingAndWritesNothing) {
+    write("s.json", good(path("s.exr")));
+    const CliResult r = invoke("--set output.view=Filmic --preview " + path("s.png") + " " + path("s.json"));
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("unknown view \"Filmic\""), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("100% ("), std::string::npos) << "rendered before failing: " << r.err;
+    EXPECT_FALSE(fs::exists(path("s.exr")));
+    EXPECT_FALSE(fs::exists(path("s.png")));
+}
+
 TEST_F(Cli, SyntaxErrorHasFileLineColumnAndNonZeroStatus) {
     write("broken.json", "{\n \"film\": {\"width\" 4}\n}");
     const CliResult r = invoke(path("broken.json"));
