@@ -91,54 +91,46 @@ uint8_t quantise(float v) {
     return uint8_t(std::lround(clipped * 255.f));
 }
 
-// Channels in the file for this extension: 4 for PNG, 3 for JPEG; 0 if unsupported.
-int channelsForExtension(const std::string& path) {
+// "png", "jpeg", or empty when the extension is not a preview format.
+std::string previewFormat(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
-    if (ext == ".png") return 4;
-    if (ext == ".jpg" || ext == ".jpeg") return 3;
-    return 0;
+    if (ext == ".png") return "png";
+    if (ext == ".jpg" || ext == ".jpeg") return "jpeg";
+    return "";
 }
 
 }  // namespace
 
 void checkPreview(const std::string& path, const PreviewOptions& opts) {
-    if (channelsForExtension(path) == 0) throw Error(path + ": unknown preview format (allowed extensions: .png, .jpg, .jpeg)");
+    if (previewFormat(path).empty()) throw Error(path + ": unknown preview format (allowed extensions: .png, .jpg, .jpeg)");
     const auto [config, source] = loadConfig(opts);
     checkDisplayView(config, source, opts);
 }
 
 void writePreview(const std::string& path, const Film& film, const PreviewOptions& opts) {
-    const int fileChannels = channelsForExtension(path);
-    if (fileChannels == 0) throw Error(path + ": unknown preview format (allowed extensions: .png, .jpg, .jpeg)");
+    const std::string format = previewFormat(path);
+    if (format.empty()) throw Error(path + ": unknown preview format (allowed extensions: .png, .jpg, .jpeg)");
     const PixelBounds& window = film.dataWindow();
     if (window.width() <= 0 || window.height() <= 0) throw Error(path + ": the film's data window is empty");
 
     const size_t pixelCount = size_t(window.width()) * size_t(window.height());
     std::vector<float> rgba(pixelCount * 4);
     for (size_t i = 0; i < pixelCount; ++i) {
-        // The film's RGB is associated with its alpha (misses add black), as EXR expects;
-        // a PNG stores straight colour, so divide by alpha where there is coverage.
-        const float alpha = film.alphaBuffer()[i];
-        const Color c = alpha > 0 ? film.rgbBuffer()[i] / alpha : Color();
+        const Color& c = film.rgbBuffer()[i];
         rgba[i * 4 + 0] = c.r;
         rgba[i * 4 + 1] = c.g;
         rgba[i * 4 + 2] = c.b;
-        rgba[i * 4 + 3] = alpha;
+        rgba[i * 4 + 3] = 1.0f;
     }
     applyDisplayView(rgba, window.width(), window.height(), opts);
 
-    const size_t n = size_t(fileChannels);  // JPEG drops alpha, the last of the 4
-    std::vector<uint8_t> bytes(pixelCount * n);
+    std::vector<uint8_t> bytes(pixelCount * 3);
     for (size_t i = 0; i < pixelCount; ++i)
-        for (size_t c = 0; c < n; ++c) bytes[i * n + c] = quantise(rgba[i * 4 + c]);
+        for (size_t c = 0; c < 3; ++c) bytes[i * 3 + c] = quantise(rgba[i * 4 + c]);
 
-    OIIO::ImageSpec spec(window.width(), window.height(), fileChannels, OIIO::TypeDesc::UINT8);
-    spec.alpha_channel = fileChannels == 4 ? 3 : -1;
-    // OIIO assumes premultiplied input and would divide RGB by alpha for PNG; ours is straight
-    // already (see preview.h), so say so.
-    if (fileChannels == 4) spec.attribute("oiio:UnassociatedAlpha", 1);
-    if (fileChannels == 3) spec.attribute("Compression", "jpeg:95");
+    OIIO::ImageSpec spec(window.width(), window.height(), 3, OIIO::TypeDesc::UINT8);
+    if (format == "jpeg") spec.attribute("Compression", "jpeg:95");
 
     writeFileAtomically(path, [&](const std::string& tempPath) {
         std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(tempPath);

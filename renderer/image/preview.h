@@ -2,9 +2,9 @@
 // compositing: the scene-linear RGB goes through an OpenColorIO display/view transform, is
 // clipped to [0,1] and quantised to 0..255 (round to nearest). Only the data window is
 // written (a crop preview is crop-sized).
-// Alpha: the film's RGB is associated (premultiplied) with its alpha, as in the EXR; PNG
-// stores straight alpha, so RGB is divided by alpha before the display transform and alpha is
-// quantised as is. JPEG has no alpha and gets the straight colour.
+// Previews are opaque RGB, as pbrt's: the film's colour is associated with its alpha (what a
+// pixel's samples missed adds black), so it is the image composited over black. Coverage is
+// in the EXR's A channel, which is what compositing uses.
 #pragma once
 
 #include <string>

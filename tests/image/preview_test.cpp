@@ -40,8 +40,6 @@ int to8Bit(double v) { return int(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
 const std::vector<Color> kLinear = {Color(0.18f), Color(0.f), Color(1.f), Color(4.f), Color(0.002f, 0.5f, 0.05f)};
 const std::vector<float> kAlpha = {1.f, 0.f, 0.5f, 1.f, 0.25f};
 
-// The film stores colour associated with alpha; a PNG stores straight colour.
-float straight(size_t i, int c) { return kAlpha[i] > 0 ? kLinear[i][c] / kAlpha[i] : 0.f; }
 
 Film makeFilm() {
     const int n = int(kLinear.size());
@@ -176,14 +174,13 @@ TEST(Preview, StandardViewIsSrgbEncodedAndClipped) {
     writePreview(path, makeFilm(), PreviewOptions{});
     const Image8 img = readImage(path);
     EXPECT_EQ(img.format, "png");
-    ASSERT_EQ(img.spec.nchannels, 4);
+    ASSERT_EQ(img.spec.nchannels, 3);  // opaque: the film composited over black
     ASSERT_EQ(img.spec.width, int(kLinear.size()));
     ASSERT_EQ(img.spec.height, 1);
     EXPECT_EQ(img.at(0, 0), 118);  // the well-known sRGB value of 18% grey
     for (size_t i = 0; i < kLinear.size(); ++i) {
         SCOPED_TRACE("pixel " + std::to_string(i));
-        for (int c = 0; c < 3; ++c) EXPECT_EQ(img.at(int(i), c), to8Bit(srgbEncode(straight(i, c)))) << "channel " << c;
-        EXPECT_EQ(img.at(int(i), 3), to8Bit(kAlpha[i]));
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(img.at(int(i), c), to8Bit(srgbEncode(kLinear[i][c]))) << "channel " << c;
     }
     EXPECT_EQ(img.at(3, 0), 255);
 }
@@ -198,7 +195,7 @@ TEST(Preview, RawViewKeepsValues) {
     const Image8 img = readImage(path);
     EXPECT_EQ(img.at(0, 0), 46);
     for (size_t i = 0; i < kLinear.size(); ++i)
-        for (int c = 0; c < 3; ++c) EXPECT_EQ(img.at(int(i), c), to8Bit(straight(i, c))) << i << "," << c;
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(img.at(int(i), c), to8Bit(kLinear[i][c])) << i << "," << c;
 }
 
 TEST(Preview, JpegHasNoAlpha) {
@@ -260,7 +257,7 @@ TEST(Preview, ExplicitConfigPathIsUsed) {
     writePreview(path, makeFilm(), opts);
     const Image8 img = readImage(path);
     EXPECT_EQ(img.at(0, 0), to8Bit(std::sqrt(0.18)));  // 108, not sRGB's 118
-    EXPECT_EQ(img.at(4, 1), to8Bit(std::sqrt(straight(4, 1))));
+    EXPECT_EQ(img.at(4, 1), to8Bit(std::sqrt(0.5)));
 }
 
 TEST(Preview, OcioEnvironmentVariableIsUsed) {
