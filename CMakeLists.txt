@@ -53,7 +53,7 @@ endfunction()
 
 penumbra_module(penumbra_base
   renderer/core/*.cpp renderer/math/*.cpp renderer/geometry/*.cpp renderer/camera/*.cpp
-  renderer/lights/*.cpp renderer/materials/*.cpp)
+  renderer/lights/*.cpp renderer/materials/*.cpp renderer/textures/*.cpp)
 target_link_libraries(penumbra_base PRIVATE TBB::tbb)
 
 penumbra_module(penumbra_accel renderer/accel/*.cpp)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "accel/shape_geometry.h"
 #include "geometry/triangle.h"
 
 namespace penumbra {
@@ -22,7 +23,7 @@ constexpr unsigned kMaskSurface = 1u;
 constexpr unsigned kMaskEmitter = 2u;
 constexpr unsigned kMaskAll = kMaskSurface | kMaskEmitter;
 
-enum class GeomKind : uint8_t { Mesh, Quads, Emitters };
+enum class GeomKind : uint8_t { Mesh, Quads, Emitters, Cylinders, Cones, Spheres, Disks };
 
 struct GeomInfo {
     GeomKind kind;
@@ -113,7 +114,41 @@ struct Accel::Impl {
             }
         attach(geom, mask, {kind, 0});
     }
+
+    template <typename Shape>
+    void addShapes(const ShapeSet<Shape>& set, GeomKind kind) {
+        if (set.size() == 0) return;
+        RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+        rtcSetGeometryUserPrimitiveCount(geom, unsigned(set.size()));
+        rtcSetGeometryUserData(geom, const_cast<Shape*>(set.shapes.data()));
+        rtcSetGeometryBoundsFunction(geom, &ShapeGeometry<Shape>::bounds, nullptr);
+        rtcSetGeometryIntersectFunction(geom, &ShapeGeometry<Shape>::intersect);
+        rtcSetGeometryOccludedFunction(geom, &ShapeGeometry<Shape>::occluded);
+        attach(geom, kMaskSurface, {kind, 0});
+    }
 };
+
+// The full record of an analytic-shape hit, from the shape's own surface() reconstruction.
+template <typename Shape>
+void shapeSurfaceHit(const ShapeSet<Shape>& set, const Ray& ray, const HitRecord& rec, SurfaceHit& hit, Vec3& ns) {
+    const Shape& shape = set.shapes[rec.primID];
+    const ShapeSurface surface = shape.surface(ray, ShapeHit{rec.t, rec.ng, rec.u, rec.v});
+    // Object space is the shape's own frame (centre at the origin, axis or normal along z).
+    const FrameT<double>& frame = shape.local.frame;
+    hit.pObject = Vec3(frame.toLocal(Vec3d(surface.p) - shape.local.centre));
+    hit.objectFromWorld.rows[0] = Vec3(frame.s);
+    hit.objectFromWorld.rows[1] = Vec3(frame.t);
+    hit.objectFromWorld.rows[2] = Vec3(frame.n);
+    hit.dpdu = surface.dpdu;
+    hit.dpdv = surface.dpdv;
+    hit.p = surface.p;
+    hit.pError = surface.pError;
+    hit.ng = surface.n;
+    hit.u = surface.u;
+    hit.v = surface.v;
+    ns = surface.n;
+    hit.material = set.materials[rec.primID];
+}
 
 Accel::Accel(const RenderScene& scene) : impl_(std::make_unique<Impl>(scene)) {
     const auto start = std::chrono::steady_clock::now();
@@ -130,6 +165,10 @@ Accel::Accel(const RenderScene& scene) : impl_(std::make_unique<Impl>(scene)) {
     for (size_t i = 0; i < scene.meshes.size(); ++i) s.addMesh(scene.meshes[i], uint32_t(i));
     s.addQuads(scene.quads, kMaskSurface, GeomKind::Quads);
     s.addQuads(scene.emitters, kMaskEmitter, GeomKind::Emitters);
+    s.addShapes(scene.cylinders, GeomKind::Cylinders);
+    s.addShapes(scene.cones, GeomKind::Cones);
+    s.addShapes(scene.spheres, GeomKind::Spheres);
+    s.addShapes(scene.disks, GeomKind::Disks);
     s.check("adding geometry");
     rtcCommitScene(s.rtcScene);
     s.check("building the BVH");
@@ -152,6 +191,7 @@ bool Accel::intersect(const Ray& ray, HitRecord& hit) const {
     hit.t = rh.ray.tfar;
     hit.u = rh.hit.u;
     hit.v = rh.hit.v;
+    hit.ng = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};
     hit.geomID = rh.hit.geomID;
     hit.primID = rh.hit.primID;
     return true;
@@ -240,6 +280,11 @@ SurfaceHit Accel::surfaceHit(const Ray& ray, const HitRecord& rec) const {
             hit.p = tp.p;
             hit.pError = tp.pError;
             hit.ng = normalize(cross(p1 - p0, p2 - p0));
+            hit.dpdu = p1 - p0;  // the barycentric parameterisation: the file has no UVs
+            hit.dpdv = p2 - p0;
+            hit.pObject = mesh.objectFromWorld.point(hit.p);
+            const Mat4& m = mesh.objectFromWorld.matrix();
+            for (int r = 0; r < 3; ++r) hit.objectFromWorld.rows[r] = {m.m[r][0], m.m[r][1], m.m[r][2]};
             if (!mesh.normals.empty()) {
                 const float b0 = 1 - rec.u - rec.v;
                 ns = mesh.normals[tri[0]] * b0 + mesh.normals[tri[1]] * rec.u + mesh.normals[tri[2]] * rec.v;
@@ -258,6 +303,9 @@ SurfaceHit Accel::surfaceHit(const Ray& ray, const HitRecord& rec) const {
             hit.p = shape.point(rec.u, rec.v);
             hit.pError = shape.pointError(rec.u, rec.v);
             hit.ng = shape.normal();
+            hit.dpdu = shape.edgeU;
+            hit.dpdv = shape.edgeV;
+            hit.pObject = hit.p - shape.corner;  // the corner is the object's origin
             ns = hit.ng;
             if (emitter)
                 hit.light = int32_t(scene.emitters[rec.primID].light);
@@ -265,6 +313,10 @@ SurfaceHit Accel::surfaceHit(const Ray& ray, const HitRecord& rec) const {
                 hit.material = scene.quads[rec.primID].material;
             break;
         }
+        case GeomKind::Cylinders: shapeSurfaceHit(scene.cylinders, ray, rec, hit, ns); break;
+        case GeomKind::Cones: shapeSurfaceHit(scene.cones, ray, rec, hit, ns); break;
+        case GeomKind::Spheres: shapeSurfaceHit(scene.spheres, ray, rec, hit, ns); break;
+        case GeomKind::Disks: shapeSurfaceHit(scene.disks, ray, rec, hit, ns); break;
     }
     // Orient both normals toward the viewer; frontFace remembers the winding's side.
     hit.frontFace = dot(hit.ng, hit.wo) >= 0;

@@ -19,6 +19,7 @@ namespace penumbra {
 struct HitRecord {
     float t = 0;
     float u = 0, v = 0;
+    Vec3 ng;  // Embree's geometric normal (not normalised); analytic shapes need it back
     uint32_t geomID = ~0u;
     uint32_t primID = ~0u;
 };

@@ -34,8 +34,8 @@ namespace penumbra {
 enum class AxialPart : uint8_t { Side, BaseCap, TopCap };
 
 struct AxialCrossing {
-    float tLocal;  // local ray parameter (LocalRay)
-    float t;       // world ray parameter
+    double tLocal;  // local ray parameter (LocalRay)
+    float t;        // world ray parameter
     AxialPart part;
 };
 
@@ -45,7 +45,7 @@ struct SlabSpan {
     Span span;
     AxialPart enterCap, exitCap;
 };
-SlabSpan slabSpan(const LocalRay& ray, float halfHeight);
+SlabSpan slabSpan(const LocalRay& ray, double halfHeight);
 
 // The closest crossing of the boundary with tMin < t < tMax (world t), by the rim rule above;
 // `side` is the span where the ray is inside the infinite side surface. False when none.
@@ -55,24 +55,36 @@ bool firstCrossing(const LocalRay& ray, const Span& side, const SlabSpan& slab, 
 inline AxialPart partFromV(float v) {
     return v < -0.5f ? AxialPart::BaseCap : (v > 1.5f ? AxialPart::TopCap : AxialPart::Side);
 }
-float sideV(float z, float halfHeight);
-float capV(AxialPart cap, float rho, float capRadius);
+float sideV(double z, double halfHeight);
+inline double sideZ(float v, double halfHeight) { return (2 * double(v) - 1) * halfHeight; }
+float capV(AxialPart cap, double rho, double capRadius);
+inline Vec3d capNormalLocal(AxialPart cap) { return {0, 0, cap == AxialPart::TopCap ? 1.0 : -1.0}; }
 
-// Outward unit normal of a side point from its radial direction (x, y) and the side's slope
-// dr/dz: (cos φ, sin φ, -slope) / sqrt(1 + slope²), with cosSlope = 1/sqrt(1 + slope²) and
-// sinSlope = slope·cosSlope. At the axis (a cone's apex) any radial direction is as good as
-// another; (1, 0) keeps it finite.
-Vec3 sideNormalLocal(float x, float y, float cosSlope, float sinSlope);
+// Outward unit normal of a side with slope dr/dz at azimuth (cx, cy) (a unit vector):
+// (cx, cy, -slope)/sqrt(1 + slope²) = (cx·cosSlope, cy·cosSlope, -sinSlope).
+inline Vec3d sideNormalLocal(double cx, double cy, double cosSlope, double sinSlope) {
+    return {cx * cosSlope, cy * cosSlope, -sinSlope};
+}
+// The same at the side point (x, y, ·); at the axis (a cone's apex), where any azimuth is as good
+// as another, (1, 0) keeps it finite.
+Vec3d sideNormalAt(double x, double y, double cosSlope, double sinSlope);
 
-// The surface record of a cap hit at local point p: p is put back on the cap's plane and inside
-// its radius.
-LocalSurface capSurfaceLocal(const Vec3& p, AxialPart cap, float halfHeight, float capRadius);
+// The z of the side point p (local) kept edgeMargin away from the caps, whose outward normals are
+// (0, 0, ±1), so that a refracted ray entering just below a rim starts inside the slab.
+double sideZInside(const ShapeFrame& local, double errorScale, const Vec3d& p, const Vec3d& nSide, double halfHeight);
 
-// Outward local normal of a cap.
-inline Vec3 capNormalLocal(AxialPart cap) { return {0, 0, cap == AxialPart::TopCap ? 1.0f : -1.0f}; }
+// The ShapeHit of a crossing: the outward normal in world space and (u, v), from the local
+// point of the crossing and, for the side, its outward local normal.
+ShapeHit axialHit(const ShapeFrame& local, const AxialCrossing& x, const Vec3d& p, const Vec3d& sideNormal,
+                  double halfHeight, double capRadius);
+
+// The surface record of the cap point with parameters (u, v), kept edgeMargin away from the side
+// (whose outward normal at the rim is sideNormal(cx, cy) = (cx·cosSlope, cy·cosSlope, -sinSlope)).
+LocalSurface capSurfaceLocal(const ShapeFrame& local, double errorScale, float u, float v, AxialPart cap,
+                             double halfHeight, double capRadius, double cosSlope, double sinSlope);
 
 // Tight conservative box of the frustum with radius rBase at z = -halfHeight and rTop at
 // +halfHeight (equal radii: a cylinder), grown by the same error bound as pError.
-Bounds3 frustumBounds(const ShapeFrame& local, float halfHeight, float rBase, float rTop);
+Bounds3 frustumBounds(const ShapeFrame& local, double halfHeight, double rBase, double rTop);
 
 }  // namespace penumbra

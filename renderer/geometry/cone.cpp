@@ -8,50 +8,48 @@
 namespace penumbra {
 
 namespace {
-constexpr float kTwoPi = 6.28318530717958647692f;
-constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool closestCrossing(const Cone& k, const Ray& ray, LocalRay& local, AxialCrossing& x) {
-    if (!k.local.toLocal(ray, local)) return false;
-    return firstCrossing(local, k.sideSpan(local), slabSpan(local, k.halfHeight), k.caps, ray.tMin, ray.tMax, x);
+    if (!k.local.toLocal(ray, local) || !local.passesWithin(k.boundingRadiusSquared())) return false;
+    const Span side = k.sideSpan(local);
+    if (side.isEmpty()) return false;
+    return firstCrossing(local, side, slabSpan(local, k.halfHeight), k.caps, ray.tMin, ray.tMax, x);
 }
 }  // namespace
 
 Cone Cone::make(const Vec3& base, const Vec3& top, float baseRadius, float topRadius, bool caps) {
     const Vec3d b(base), t(top);
-    const double halfHeight = 0.5 * length(t - b);
-    const double slope = (double(topRadius) - double(baseRadius)) / (2 * halfHeight);
-    const double cosSlope = 1 / std::sqrt(1 + slope * slope);
     Cone k;
     k.local = ShapeFrame::make((b + t) * 0.5, t - b);
-    k.halfHeight = float(halfHeight);
+    k.halfHeight = 0.5 * length(t - b);
     k.baseRadius = baseRadius;
     k.topRadius = topRadius;
-    k.rMid = float(0.5 * (double(baseRadius) + double(topRadius)));
-    k.slope = float(slope);
-    k.cosSlope = float(cosSlope);
-    k.sinSlope = float(slope * cosSlope);
+    k.rMid = 0.5 * (k.baseRadius + k.topRadius);
+    k.slope = (k.topRadius - k.baseRadius) / (2 * k.halfHeight);
+    k.cosSlope = 1 / std::sqrt(1 + k.slope * k.slope);
+    k.sinSlope = k.slope * k.cosSlope;
     k.caps = caps;
     return k;
 }
 
 Span Cone::sideSpan(const LocalRay& ray) const {
-    const Vec3 &o = ray.o, &d = ray.d;
-    const float h0 = rMid + slope * o.z;  // signed cone radius at the origin's height
-    const float dh = slope * d.z;         // its rate of change along the ray
-    const float a = d.x * d.x + d.y * d.y - dh * dh;
-    const float bHalf = o.x * d.x + o.y * d.y - h0 * dh;
-    const float c = o.x * o.x + o.y * o.y - h0 * h0;
+    const Vec3d &o = ray.o, &d = ray.d;
+    const double h0 = rMid + slope * o.z;  // signed cone radius at the origin's height
+    const double dh = slope * d.z;         // its rate of change along the ray
+    const double a = d.x * d.x + d.y * d.y - dh * dh;
+    const double bHalf = o.x * d.x + o.y * d.y - h0 * dh;
+    const double c = o.x * o.x + o.y * o.y - h0 * h0;
     if (a == 0 && bHalf == 0) return c <= 0 ? Span::everything() : Span::nothing();
 
-    float disc = bHalf * bHalf - a * c;
+    double disc = bHalf * bHalf - a * c;
     if (a != 0) {
         // The quadric at the vertex of the ray's parabola: disc = −a·Q(t_mid). Its terms are the
         // size of the shape unless t_mid is far off (a ray nearly along a generator); take the
         // form whose terms, and so whose rounding, are smaller.
-        const float tMid = -bHalf / a;
-        const float mx = o.x + tMid * d.x, my = o.y + tMid * d.y, hm = h0 + tMid * dh;
-        const float rho2 = mx * mx + my * my, hm2 = hm * hm;
+        const double tMid = -bHalf / a;
+        const double mx = o.x + tMid * d.x, my = o.y + tMid * d.y, hm = h0 + tMid * dh;
+        const double rho2 = mx * mx + my * my, hm2 = hm * hm;
         if (std::abs(a) * (rho2 + hm2) < bHalf * bHalf + std::abs(a * c)) disc = -a * (rho2 - hm2);
     }
     if (!(disc >= 0)) {
@@ -70,14 +68,8 @@ bool Cone::intersect(const Ray& ray, ShapeHit& hit) const {
     LocalRay lr;
     AxialCrossing x;
     if (!closestCrossing(*this, ray, lr, x)) return false;
-    const Vec3 p = lr.at(x.tLocal);
-    if (x.part == AxialPart::Side) {
-        const Vec3 n = sideNormalLocal(p.x, p.y, cosSlope, sinSlope);
-        hit = {x.t, local.vectorToWorld(n), azimuthU(n.x, n.y), sideV(p.z, halfHeight)};
-    } else {
-        const float rho = std::sqrt(p.x * p.x + p.y * p.y);
-        hit = {x.t, local.vectorToWorld(capNormalLocal(x.part)), azimuthU(p.x, p.y), capV(x.part, rho, capRadius(x.part))};
-    }
+    const Vec3d p = lr.at(x.tLocal);
+    hit = axialHit(local, x, p, sideNormalAt(p.x, p.y, cosSlope, sinSlope), halfHeight, capRadius(x.part));
     return true;
 }
 
@@ -88,27 +80,25 @@ bool Cone::occluded(const Ray& ray) const {
 }
 
 ShapeSurface Cone::surface(const Ray& ray, const ShapeHit& hit) const {
-    LocalRay lr;
-    if (!local.toLocal(ray, lr)) return {};  // not a ray intersect() could have hit
-    const Vec3 p = lr.at(lr.localT(hit.t));
     const AxialPart part = partFromV(hit.v);
     if (part != AxialPart::Side)
-        return local.toWorld(capSurfaceLocal(p, part, halfHeight, capRadius(part)), errorScale(), ray.d);
-
-    // Back onto the side: the nearest point of the generator line ρ = rMid + slope·z in the
-    // meridian half-plane through p, kept between the caps.
-    float cx, cy;
-    radialUnit(p.x, p.y, cx, cy);
-    const float rho = std::sqrt(p.x * p.x + p.y * p.y);
-    const float z = std::fmin(std::fmax(((rho - rMid) * slope + p.z) * (cosSlope * cosSlope), -halfHeight), halfHeight);
-    const float r = std::fmax(rMid + slope * z, 0.0f);
+        return local.toWorld(
+            capSurfaceLocal(local, errorScale(), hit.u, hit.v, part, halfHeight, capRadius(part), cosSlope, sinSlope),
+            errorScale(), ray.d);
+    double cx, cy;
+    circleFromU(hit.u, cx, cy);
+    const Vec3d n = sideNormalLocal(cx, cy, cosSlope, sinSlope);
+    const double z0 = sideZ(hit.v, halfHeight);
+    const double r0 = std::fmax(rMid + slope * z0, 0.0);
+    const double z = sideZInside(local, errorScale(), {cx * r0, cy * r0, z0}, n, halfHeight);
+    const double r = std::fmax(rMid + slope * z, 0.0);  // the radius there (z moves only next to a rim)
     LocalSurface s;
     s.p = {cx * r, cy * r, z};
-    s.n = {cx * cosSlope, cy * cosSlope, -sinSlope};
-    s.dpdu = Vec3(-s.p.y, s.p.x, 0) * kTwoPi;
-    s.dpdv = Vec3(slope * cx, slope * cy, 1) * (2 * halfHeight);
-    s.u = azimuthU(cx, cy);
-    s.v = sideV(z, halfHeight);
+    s.n = n;
+    s.dpdu = Vec3d(-s.p.y, s.p.x, 0) * (2 * M_PI);
+    s.dpdv = Vec3d(slope * cx, slope * cy, 1) * (2 * halfHeight);
+    s.u = hit.u;
+    s.v = hit.v;
     return local.toWorld(s, errorScale(), ray.d);
 }
 

@@ -33,11 +33,11 @@ namespace penumbra {
 
 struct Cone {
     ShapeFrame local;
-    float halfHeight = 0;
-    float baseRadius = 0, topRadius = 0;
-    float rMid = 0;    // signed radius at z = 0
-    float slope = 0;   // dr/dz
-    float cosSlope = 1, sinSlope = 0;  // 1/sqrt(1 + slope²), slope/sqrt(1 + slope²)
+    double halfHeight = 0;
+    double baseRadius = 0, topRadius = 0;
+    double rMid = 0;                    // signed radius at z = 0
+    double slope = 0;                   // dr/dz
+    double cosSlope = 1, sinSlope = 0;  // 1/sqrt(1 + slope²), slope/sqrt(1 + slope²)
     bool caps = true;
 
     // Expects validateCone(base, top, baseRadius, topRadius) to have passed.
@@ -46,12 +46,16 @@ struct Cone {
     Bounds3 bounds() const { return frustumBounds(local, halfHeight, baseRadius, topRadius); }
     bool intersect(const Ray& ray, ShapeHit& hit) const;
     bool occluded(const Ray& ray) const;
-    ShapeSurface surface(const Ray& ray, const ShapeHit& hit) const;
+    ShapeSurface surface(const Ray& ray, const ShapeHit& hit) const;  // p and n rebuilt from u, v
 
     // Where the local ray is inside the frustum's nappe of x² + y² <= h(z)².
     Span sideSpan(const LocalRay& ray) const;
-    float capRadius(AxialPart cap) const { return cap == AxialPart::TopCap ? topRadius : baseRadius; }
-    float errorScale() const { return halfHeight + std::fmax(baseRadius, topRadius); }
+    double capRadius(AxialPart cap) const { return cap == AxialPart::TopCap ? topRadius : baseRadius; }
+    double errorScale() const { return halfHeight + std::fmax(baseRadius, topRadius); }
+    double boundingRadiusSquared() const {
+        const double r = std::fmax(baseRadius, topRadius);
+        return halfHeight * halfHeight + r * r;
+    }
 };
 
 // top_radius 0 or base_radius 0 (pointed) and equal radii (a cylinder) are valid; both 0 is not.

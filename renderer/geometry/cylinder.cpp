@@ -7,35 +7,30 @@
 namespace penumbra {
 
 namespace {
-constexpr float kTwoPi = 6.28318530717958647692f;
-
 bool closestCrossing(const Cylinder& c, const Ray& ray, LocalRay& local, AxialCrossing& x) {
-    if (!c.local.toLocal(ray, local)) return false;
-    return firstCrossing(local, c.sideSpan(local), slabSpan(local, c.halfHeight), c.caps, ray.tMin, ray.tMax, x);
+    if (!c.local.toLocal(ray, local) || !local.passesWithin(c.boundingRadiusSquared())) return false;
+    const Span side = c.sideSpan(local);
+    if (side.isEmpty()) return false;
+    return firstCrossing(local, side, slabSpan(local, c.halfHeight), c.caps, ray.tMin, ray.tMax, x);
 }
 }  // namespace
 
 Cylinder Cylinder::make(const Vec3& base, const Vec3& top, float radius, bool caps) {
     const Vec3d b(base), t(top);
-    Cylinder c;
-    c.local = ShapeFrame::make((b + t) * 0.5, t - b);
-    c.halfHeight = float(0.5 * length(t - b));
-    c.radius = radius;
-    c.radius2 = radius * radius;
-    c.caps = caps;
-    return c;
+    return {ShapeFrame::make((b + t) * 0.5, t - b), 0.5 * length(t - b), radius, caps};
 }
 
 Span Cylinder::sideSpan(const LocalRay& ray) const {
-    const Vec3 &o = ray.o, &d = ray.d;
-    const float a = d.x * d.x + d.y * d.y;
-    const float c = o.x * o.x + o.y * o.y - radius2;
+    const Vec3d &o = ray.o, &d = ray.d;
+    const double r2 = radius * radius;
+    const double a = d.x * d.x + d.y * d.y;
+    const double c = o.x * o.x + o.y * o.y - r2;
     if (a == 0) return c <= 0 ? Span::everything() : Span::nothing();  // parallel to the axis: the stated policy
-    const float bHalf = o.x * d.x + o.y * d.y;
+    const double bHalf = o.x * d.x + o.y * d.y;
     // Perpendicular offset of the projected ray from the axis at its closest approach.
-    const float tMid = -bHalf / a;
-    const float gx = o.x + tMid * d.x, gy = o.y + tMid * d.y;
-    const float disc = a * (radius2 - (gx * gx + gy * gy));
+    const double tMid = -bHalf / a;
+    const double gx = o.x + tMid * d.x, gy = o.y + tMid * d.y;
+    const double disc = a * (r2 - (gx * gx + gy * gy));
     if (!(disc >= 0)) return Span::nothing();
     Span s;
     stableRoots(a, bHalf, c, disc, s.lo, s.hi);
@@ -46,13 +41,8 @@ bool Cylinder::intersect(const Ray& ray, ShapeHit& hit) const {
     LocalRay lr;
     AxialCrossing x;
     if (!closestCrossing(*this, ray, lr, x)) return false;
-    const Vec3 p = lr.at(x.tLocal);
-    if (x.part == AxialPart::Side) {
-        hit = {x.t, local.vectorToWorld(sideNormalLocal(p.x, p.y, 1, 0)), azimuthU(p.x, p.y), sideV(p.z, halfHeight)};
-    } else {
-        const float rho = std::sqrt(p.x * p.x + p.y * p.y);
-        hit = {x.t, local.vectorToWorld(capNormalLocal(x.part)), azimuthU(p.x, p.y), capV(x.part, rho, radius)};
-    }
+    const Vec3d p = lr.at(x.tLocal);
+    hit = axialHit(local, x, p, sideNormalAt(p.x, p.y, 1, 0), halfHeight, radius);
     return true;
 }
 
@@ -63,21 +53,21 @@ bool Cylinder::occluded(const Ray& ray) const {
 }
 
 ShapeSurface Cylinder::surface(const Ray& ray, const ShapeHit& hit) const {
-    LocalRay lr;
-    if (!local.toLocal(ray, lr)) return {};  // not a ray intersect() could have hit
-    const Vec3 p = lr.at(lr.localT(hit.t));
     const AxialPart part = partFromV(hit.v);
-    if (part != AxialPart::Side) return local.toWorld(capSurfaceLocal(p, part, halfHeight, radius), errorScale(), ray.d);
-
-    // Radially back onto x² + y² = r², and into the height of the side.
-    const Vec3 n = sideNormalLocal(p.x, p.y, 1, 0);
+    if (part != AxialPart::Side)
+        return local.toWorld(capSurfaceLocal(local, errorScale(), hit.u, hit.v, part, halfHeight, radius, 1, 0),
+                             errorScale(), ray.d);
+    double cx, cy;
+    circleFromU(hit.u, cx, cy);
+    const Vec3d n(cx, cy, 0);
     LocalSurface s;
-    s.p = {n.x * radius, n.y * radius, std::fmin(std::fmax(p.z, -halfHeight), halfHeight)};
+    s.p = {cx * radius, cy * radius, sideZ(hit.v, halfHeight)};
+    s.p.z = sideZInside(local, errorScale(), s.p, n, halfHeight);
     s.n = n;
-    s.dpdu = Vec3(-s.p.y, s.p.x, 0) * kTwoPi;
+    s.dpdu = Vec3d(-s.p.y, s.p.x, 0) * (2 * M_PI);
     s.dpdv = {0, 0, 2 * halfHeight};
-    s.u = azimuthU(n.x, n.y);
-    s.v = sideV(s.p.z, halfHeight);
+    s.u = hit.u;
+    s.v = hit.v;
     return local.toWorld(s, errorScale(), ray.d);
 }
 

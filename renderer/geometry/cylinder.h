@@ -30,8 +30,7 @@ namespace penumbra {
 
 struct Cylinder {
     ShapeFrame local;
-    float halfHeight = 0;
-    float radius = 0, radius2 = 0;
+    double halfHeight = 0, radius = 0;
     bool caps = true;
 
     // Expects validateCylinder(base, top, radius) to have passed.
@@ -41,12 +40,13 @@ struct Cylinder {
     // Closest hit with ray.tMin < t < ray.tMax; fills `hit` only on a hit.
     bool intersect(const Ray& ray, ShapeHit& hit) const;
     bool occluded(const Ray& ray) const;
-    // The full record of a hit `intersect` returned for this ray.
+    // The full record of a hit `intersect` returned (p and n rebuilt from its u, v).
     ShapeSurface surface(const Ray& ray, const ShapeHit& hit) const;
 
     // Where the local ray is inside the infinite side surface x² + y² <= r².
     Span sideSpan(const LocalRay& ray) const;
-    float errorScale() const { return halfHeight + radius; }
+    double errorScale() const { return halfHeight + radius; }
+    double boundingRadiusSquared() const { return halfHeight * halfHeight + radius * radius; }
 };
 
 std::string validateCylinder(const Vec3& base, const Vec3& top, float radius);

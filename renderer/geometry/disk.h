@@ -19,7 +19,7 @@ namespace penumbra {
 
 struct Disk {
     ShapeFrame local;  // frame.n is the unit normal
-    float radius = 0, radius2 = 0;
+    double radius = 0;
 
     // Expects validateDisk(centre, normal, radius) to have passed; `normal` need not be unit.
     static Disk make(const Vec3& centre, const Vec3& normal, float radius);

@@ -2,9 +2,9 @@
 //
 // Shapes solve a·t² + 2·bHalf·t + c = 0 (the "half b" form saves two factors of 2). The caller
 // supplies the quarter discriminant disc = bHalf² − a·c, computed its own cancellation-free way
-// (from a perpendicular distance, Haines et al., Ray Tracing Gems ch. 7), never by that
-// difference at large |t|. The roots are then q = −(bHalf + sign(bHalf)·√disc), t0 = q/a,
-// t1 = c/q, which never subtracts nearly equal numbers (Numerical Recipes §5.6).
+// (from a perpendicular distance, Haines et al., Ray Tracing Gems ch. 7), never as that
+// difference of two large products. The roots are then q = −(bHalf + sign(bHalf)·√disc),
+// t0 = q/a, t1 = c/q, which never subtracts nearly equal numbers (Numerical Recipes §5.6).
 #pragma once
 
 #include <cmath>
@@ -15,13 +15,13 @@ namespace penumbra {
 
 // A closed span [lo, hi] of ray parameters; empty unless lo <= hi (so a NaN end makes it empty).
 struct Span {
-    float lo, hi;
+    double lo, hi;
 
     static constexpr Span everything() {
-        return {-std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity()};
+        return {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
     }
     static constexpr Span nothing() {
-        return {std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()};
+        return {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
     }
     constexpr bool isEmpty() const { return !(lo <= hi); }
 };
@@ -30,8 +30,8 @@ struct Span {
 // a may be 0 when bHalf is not (the equation is linear): the lone root is then c/q and the
 // other one is ±inf, which is what a span bounded by "the other root" needs. a == bHalf == 0
 // is the caller's to handle (the equation says nothing about t).
-inline void stableRoots(float a, float bHalf, float c, float disc, float& t0, float& t1) {
-    const float q = -(bHalf + std::copysign(std::sqrt(disc), bHalf));
+inline void stableRoots(double a, double bHalf, double c, double disc, double& t0, double& t1) {
+    const double q = -(bHalf + std::copysign(std::sqrt(disc), bHalf));
     if (q == 0) {
         // bHalf == 0 and disc == 0: a double root at the parabola's vertex, t = 0.
         t0 = t1 = 0;

@@ -1,33 +1,18 @@
 #include "geometry/shape_frame.h"
 
-#include <cfloat>
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 #include "math/float_error.h"
 
 namespace penumbra {
 
-namespace {
-
-constexpr float kTwoPi = 6.28318530717958647692f;
-constexpr float kInvTwoPi = 0.15915494309189533577f;
-
-Vec3d toLocalExact(const Frame& f, const Vec3d& v) {
-    return {dot(v, Vec3d(f.s)), dot(v, Vec3d(f.t)), dot(v, Vec3d(f.n))};
-}
-
-}  // namespace
-
 ShapeFrame ShapeFrame::make(const Vec3d& centre, const Vec3d& axis) {
-    // Built in double and rounded per component, so the float frame is orthonormal to half an ulp.
-    const FrameT<double> fd = FrameT<double>::fromNormal(normalize(axis));
-    return {centre, Frame{Vec3(fd.s), Vec3(fd.t), Vec3(fd.n)}};
+    return {centre, FrameT<double>::fromNormal(normalize(axis))};
 }
 
-ShapeFrame ShapeFrame::worldAxes(const Vec3d& centre) {
-    return {centre, Frame{Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)}};
-}
+ShapeFrame ShapeFrame::worldAxes(const Vec3d& centre) { return {centre, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}; }
 
 bool ShapeFrame::toLocal(const Ray& ray, LocalRay& out) const {
     if (!isFinite(ray.o) || !isFinite(ray.d)) return false;
@@ -35,26 +20,28 @@ bool ShapeFrame::toLocal(const Ray& ray, LocalRay& out) const {
     if (maxComponent(abs(ray.d)) < FLT_MIN) return false;
     const Vec3d d(ray.d);
     const double length = std::sqrt(dot(d, d));
-    const Vec3d dHat = d / length;
+    const Vec3d dHat = d * (1 / length);
     const Vec3d f = Vec3d(ray.o) - centre;
     const double tShift = -dot(f, dHat);
-    const Vec3 o(toLocalExact(frame, f + dHat * tShift));
-    if (!isFinite(o)) return false;
-    out = {o, Vec3(toLocalExact(frame, dHat)), tShift, length};
+    out = {frame.toLocal(f + dHat * tShift), frame.toLocal(dHat), tShift, length};
     return true;
 }
 
-Vec3d ShapeFrame::pointToWorldExact(const Vec3d& p) const {
-    return centre + Vec3d(frame.s) * p.x + Vec3d(frame.t) * p.y + Vec3d(frame.n) * p.z;
+Vec3 ShapeFrame::pointError(const Vec3& p, double errorScale) {
+    // Rounding p to float costs half an ulp per axis (gamma(1)·|p|); the rest is local.
+    return abs(p) * gamma(1) + Vec3(1, 1, 1) * float(errorScale * kShapeLocalError);
 }
 
-ShapeSurface ShapeFrame::toWorld(const LocalSurface& s, float errorScale, const Vec3& rayDirection) const {
+double ShapeFrame::edgeMargin(const Vec3& pWorld, double errorScale, const Vec3d& m, const Vec3d& n) const {
+    const Vec3d e(pointError(pWorld, errorScale));
+    return 4 * dot(abs(frame.fromLocal(m)), e) + std::abs(dot(m, n)) * dot(abs(frame.fromLocal(n)), e);
+}
+
+ShapeSurface ShapeFrame::toWorld(const LocalSurface& s, double errorScale, const Vec3& rayDirection) const {
     ShapeSurface w;
-    w.p = pointToWorld(s.p);
-    // Rounding p to float costs half an ulp per axis (gamma(1)·|p|); the rest is local.
-    w.pError = abs(w.p) * gamma(1) + Vec3(1, 1, 1) * (errorScale * gamma(kShapeLocalErrorTerms));
-    const Vec3d nd = Vec3d(frame.s) * double(s.n.x) + Vec3d(frame.t) * double(s.n.y) + Vec3d(frame.n) * double(s.n.z);
-    w.n = Vec3(normalize(nd));
+    w.p = Vec3(pointToWorld(s.p));
+    w.pError = pointError(w.p, errorScale);
+    w.n = Vec3(normalize(frame.fromLocal(s.n)));
     w.dpdu = vectorToWorld(s.dpdu);
     w.dpdv = vectorToWorld(s.dpdv);
     w.u = s.u;
@@ -63,19 +50,23 @@ ShapeSurface ShapeFrame::toWorld(const LocalSurface& s, float errorScale, const 
     return w;
 }
 
-float azimuthU(float x, float y) {
-    float phi = std::atan2(y, x);
-    if (phi < 0) phi += kTwoPi;
-    return std::fmin(phi * kInvTwoPi, 0x1.fffffep-1f);  // 2π - ε may round up to 1
+float azimuthU(double x, double y) {
+    double u = std::atan2(y, x) * (0.5 / M_PI);
+    if (u < 0) u += 1;
+    return std::fmin(float(u), 0x1.fffffep-1f);  // 1 - 2^-54 rounds up to 1
 }
 
-void radialUnit(float x, float y, float& cx, float& cy) {
-    const float rho = std::sqrt(x * x + y * y);
-    cx = 1;
-    cy = 0;
-    if (rho > 0) {
-        cx = x / rho;
-        cy = y / rho;
+void circleFromU(float u, double& cx, double& cy) {
+    // Reduced to the nearest quarter turn first (exact in double), so that u = 0, 1/4, 1/2, 3/4
+    // give exactly (±1, 0), (0, ±1) and the rest is as accurate as cos and sin near 0.
+    const double quarter = std::nearbyint(4 * double(u));
+    const double phi = 2 * M_PI * (double(u) - quarter / 4);
+    const double c = std::cos(phi), s = std::sin(phi);
+    switch (int(quarter) & 3) {
+        case 0: cx = c; cy = s; break;
+        case 1: cx = -s; cy = c; break;
+        case 2: cx = -c; cy = -s; break;
+        default: cx = s; cy = -c; break;
     }
 }
 
@@ -83,10 +74,10 @@ Vec3d circleHalfExtent(const Vec3d& n) {
     return {std::sqrt(n.y * n.y + n.z * n.z), std::sqrt(n.z * n.z + n.x * n.x), std::sqrt(n.x * n.x + n.y * n.y)};
 }
 
-Bounds3 roundOutward(const Vec3d& lo, const Vec3d& hi, float errorScale) {
+Bounds3 roundOutward(const Vec3d& lo, const Vec3d& hi, double errorScale) {
     Bounds3 b;
     for (int i = 0; i < 3; ++i) {
-        const double margin = gamma(1) * std::max(std::abs(lo[i]), std::abs(hi[i])) + gamma(kShapeLocalErrorTerms) * errorScale;
+        const double margin = gamma(1) * std::max(std::abs(lo[i]), std::abs(hi[i])) + kShapeLocalError * errorScale;
         b.lo[i] = nextFloatDown(float(lo[i] - margin));
         b.hi[i] = nextFloatUp(float(hi[i] + margin));
     }

@@ -22,7 +22,7 @@ namespace penumbra {
 
 struct Sphere {
     ShapeFrame local;  // world axes at the centre
-    float radius = 0, radius2 = 0;
+    double radius = 0;
 
     // Expects validateSphere(centre, radius) to have passed.
     static Sphere make(const Vec3& centre, float radius);

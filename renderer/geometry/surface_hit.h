@@ -3,12 +3,15 @@
 // world space. `ng` is the unit geometric normal on the side the ray came from (so
 // dot(ng, wo) >= 0); `ns` the unit shading normal on the same side; `frontFace` tells whether
 // the ray hit the side the primitive's winding calls outside. `pError` bounds |p - p_exact|
-// per axis and is what secondary rays are offset by.
+// per axis and is what secondary rays are offset by. pObject is the point in the object's own
+// space (where textures live, so they stick to the object), objectFromWorld the linear part of
+// that map (for texture-space derivatives in bump mapping); dpdu, dpdv are world tangents.
 #pragma once
 
 #include <cstdint>
 
 #include "math/float_error.h"
+#include "math/matrix3.h"
 #include "math/vec3.h"
 
 namespace penumbra {
@@ -19,6 +22,9 @@ struct SurfaceHit {
     Vec3 ng;
     Vec3 ns;
     Vec3 wo;           // unit direction back toward the ray origin
+    Vec3 dpdu, dpdv;
+    Vec3 pObject;
+    Matrix3 objectFromWorld;
     float t = 0;       // ray parameter of the hit
     float u = 0, v = 0;  // surface parameterisation of the primitive
     bool frontFace = true;

@@ -24,13 +24,69 @@ struct TileContext {
     Film& film;
 };
 
+// Per camera sample: what the AOVs record about the first hit.
+struct FirstHit {
+    bool hit = false;
+    float depth = 0;
+    Vec3 normal;
+    Color albedo;
+};
+
+struct SampleState {
+    ShadowScratch& scratch;
+    RayCounts& rays;
+    int shadowRays = 0;
+};
+
+// Radiance arriving at ray.o along -ray.d (Whitted: direct light at every hit, specular lobes
+// followed recursively). `throughput` is the largest channel of the product of lobe weights so
+// far: a path below settings.throughputCutoff contributes too little to trace. Keys: the
+// sample's key, extended by the lobe index at each bounce, so every path gets its own numbers.
+Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput, uint64_t key, SampleState& state,
+               FirstHit* first) {
+    HitRecord record;
+    if (!c.accel.intersect(ray, record)) return {};
+    SurfaceHit hit = c.accel.surfaceHit(ray, record);
+    if (hit.light >= 0) {
+        if (first) *first = {true, c.camera.depth(hit.p), hit.ns, Color()};
+        return c.scene.lights[size_t(hit.light)]->emitted(hit.wo);
+    }
+    const Material& material = *c.scene.materials[hit.material];
+    material.applyBump(hit);
+    if (first) *first = {true, c.camera.depth(hit.p), hit.ns, material.albedo(hit)};
+    Color L;
+    if (material.hasBrdf()) {
+        const DirectLightingResult direct =
+            estimateDirectLighting(c.scene, c.accel, hit, material, c.settings.shadow, key, state.scratch);
+        L += direct.radiance;
+        state.shadowRays += direct.shadowRays;
+    }
+    if (depth < c.settings.maxDepth) {
+        SpecularLobe lobes[2];
+        const int count = material.specular(hit, hit.wo, lobes);
+        for (int i = 0; i < count; ++i) {
+            const float next = throughput * lobes[i].weight.maxComponent();
+            if (!(next >= c.settings.throughputCutoff)) continue;
+            Ray bounce;
+            bounce.o = hit.spawnOrigin(lobes[i].wi);
+            bounce.d = lobes[i].wi;
+            ++(lobes[i].transmission ? state.rays.refraction : state.rays.reflection);
+            L += lobes[i].weight * radiance(c, bounce, depth + 1, next, hashWords(key, uint64_t(i) + 1), state, nullptr);
+        }
+    }
+    // Hit from inside: the segment just travelled lay in this material (nested media are not
+    // modelled), so its absorption applies to everything seen along it.
+    if (!hit.frontFace) L = L * material.interiorTransmittance(hit.t * length(ray.d));
+    return L;
+}
+
 FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch, RayCounts& rays) {
     const int spp = c.grid.count();
     const AovSet aovs = c.film.aovs();
     FilmPixel px;
     px.depth = std::numeric_limits<float>::infinity();
     int hits = 0;
-    float shadowRays = 0;
+    SampleState state{scratch, rays};
     for (int s = 0; s < spp; ++s) {
         const uint64_t sampleKey = hashWords(c.settings.seed, uint64_t(uint32_t(x)) << 32 | uint32_t(y), uint64_t(s));
         SampleStream stream(sampleKey);
@@ -39,29 +95,20 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
         c.grid.position(s, jx, jy, ox, oy);
         const Ray ray = c.camera.generateRay(float(x) + ox, float(y) + oy);
         ++rays.camera;
-        HitRecord record;
-        if (!c.accel.intersect(ray, record)) continue;
-        const SurfaceHit hit = c.accel.surfaceHit(ray, record);
+        FirstHit first;
+        px.rgb += radiance(c, ray, 0, 1.0f, stream.nextBits(), state, &first);
+        if (!first.hit) continue;
         ++hits;
-        if (hasAov(aovs, Aov::Depth)) px.depth = std::min(px.depth, c.camera.depth(hit.p));
-        if (hasAov(aovs, Aov::Normal)) px.normal += hit.ns;
-        if (hit.light >= 0) {
-            px.rgb += c.scene.lights[size_t(hit.light)]->emitted(hit.wo);
-            continue;
-        }
-        const Material& material = *c.scene.materials[hit.material];
-        if (hasAov(aovs, Aov::Albedo)) px.albedo += material.albedo(hit);
-        const DirectLightingResult direct =
-            estimateDirectLighting(c.scene, c.accel, hit, material, c.settings.shadow, stream.nextBits(), scratch);
-        px.rgb += direct.radiance;
-        rays.shadow += uint64_t(direct.shadowRays);
-        shadowRays += float(direct.shadowRays);
+        if (hasAov(aovs, Aov::Depth)) px.depth = std::min(px.depth, first.depth);
+        if (hasAov(aovs, Aov::Normal)) px.normal += first.normal;
+        if (hasAov(aovs, Aov::Albedo)) px.albedo += first.albedo;
     }
+    rays.shadow += uint64_t(state.shadowRays);
     const float invSpp = 1.0f / float(spp);
     px.rgb *= invSpp;
     px.albedo *= invSpp;
     px.alpha = float(hits) * invSpp;
-    px.samples = shadowRays * invSpp;
+    px.samples = float(state.shadowRays) * invSpp;
     if (hits > 0 && lengthSquared(px.normal) > 0) px.normal = normalize(px.normal);
     return px;
 }

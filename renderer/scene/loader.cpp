@@ -122,6 +122,7 @@ void parseRender(JsonObject render, LoadedScene& out) {
     if (auto v = render.optional("max_depth")) r.maxDepth = int(v->integer(0, 1000));
     if (auto v = render.optional("seed")) r.seed = v->unsignedInteger();
     if (auto v = render.optional("tile_size")) r.tileSize = int(v->integer(1, 1024));
+    if (auto v = render.optional("throughput_cutoff")) r.throughputCutoff = float(v->nonNegativeNumber());
     if (auto v = render.optional("shadow_samples")) {
         JsonObject s(*v);
         // Rounded up to even: the estimator splits samples into two equal streams.
@@ -223,7 +224,9 @@ LoadedScene loadSceneFromText(const std::string& text, const std::string& file, 
         for (auto it = materials->raw().begin(); it != materials->raw().end(); ++it) {
             JsonObject entry(table.required(it.key()));
             const MaterialParser parser = lookupType(entry, materialParsers());
-            builder.addMaterial(it.key(), parser(entry));
+            std::unique_ptr<Material> material = parser(entry);
+            if (std::unique_ptr<BumpMap> bump = parseBump(entry)) material->setBump(std::move(bump));
+            builder.addMaterial(it.key(), std::move(material));
             entry.finish();
         }
     }

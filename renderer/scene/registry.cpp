@@ -6,7 +6,11 @@ namespace penumbra {
 
 const std::map<std::string, MaterialParser>& materialParsers() {
     static const std::map<std::string, MaterialParser> table = {
+        {"glass", parseGlassMaterial},
         {"matte", parseMatteMaterial},
+        {"mirror", parseMirrorMaterial},
+        {"plastic", parsePlasticMaterial},
+        {"whitted", parseWhittedMaterial},
     };
     return table;
 }
@@ -21,10 +25,18 @@ const std::map<std::string, LightParser>& lightParsers() {
 
 const std::map<std::string, ObjectParser>& objectParsers() {
     static const std::map<std::string, ObjectParser> table = {
+        {"cone", parseConeObject},
+        {"cylinder", parseCylinderObject},
+        {"disk", parseDiskObject},
         {"mesh", parseMeshObject},
         {"quad", parseQuadObject},
+        {"sphere", parseSphereObject},
     };
     return table;
+}
+
+void checkShape(JsonObject& object, const std::string& problem) {
+    if (!problem.empty()) object.value().fail(problem);
 }
 
 std::filesystem::path SceneBuilder::resolve(const std::string& path) const {

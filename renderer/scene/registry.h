@@ -9,6 +9,8 @@
 
 #include "scene/json_reader.h"
 #include "scene/render_scene.h"
+#include "textures/bump.h"
+#include "textures/texture.h"
 
 namespace penumbra {
 
@@ -40,10 +42,31 @@ const std::map<std::string, ObjectParser>& objectParsers();
 
 // Parsers, one file each.
 std::unique_ptr<Material> parseMatteMaterial(JsonObject& object);
+std::unique_ptr<Material> parsePlasticMaterial(JsonObject& object);
+std::unique_ptr<Material> parseMirrorMaterial(JsonObject& object);
+std::unique_ptr<Material> parseGlassMaterial(JsonObject& object);
+std::unique_ptr<Material> parseWhittedMaterial(JsonObject& object);
 void parseQuadLight(JsonObject& object, SceneBuilder& builder);
 void parsePointLight(JsonObject& object, SceneBuilder& builder);
 void parseQuadObject(JsonObject& object, SceneBuilder& builder);
 void parseMeshObject(JsonObject& object, SceneBuilder& builder);
+void parseCylinderObject(JsonObject& object, SceneBuilder& builder);
+void parseConeObject(JsonObject& object, SceneBuilder& builder);
+void parseSphereObject(JsonObject& object, SceneBuilder& builder);
+void parseDiskObject(JsonObject& object, SceneBuilder& builder);
+
+// A colour parameter that may be a constant (number or [r,g,b], channels in [0, maxValue]) or a
+// procedural texture object {"texture": type, ...} (scene/parse_texture.cpp); `fallback` when
+// the key is absent.
+TexturedColor parseTexturedColor(JsonObject& object, const std::string& key, const Color& fallback, float maxValue);
+// The optional "bump" key every material accepts: {"texture": type, "amount": a, ...}.
+std::unique_ptr<BumpMap> parseBump(JsonObject& material);
+// Placement shared by meshes and textures: {"scale", "rotate", "translate"} (scene/parse_transform.cpp).
+Transform parseTransform(const JsonValue& value);
+
+// Shared by the analytic-shape parsers: fails at the object's path with the shape's own
+// validation message (geometry/<shape>.h) when it is not empty.
+void checkShape(JsonObject& object, const std::string& problem);
 
 // Shared by parsers: a parallelogram from "corner", "edge_u", "edge_v" with positive area.
 Parallelogram parseParallelogram(JsonObject& object);

@@ -10,14 +10,19 @@
 #include <vector>
 
 #include "camera/camera.h"
+#include "geometry/cone.h"
+#include "geometry/cylinder.h"
+#include "geometry/disk.h"
 #include "geometry/parallelogram.h"
+#include "geometry/sphere.h"
 #include "lights/light.h"
 #include "materials/material.h"
 
 namespace penumbra {
 
 struct TriangleMesh {
-    std::vector<Vec3> positions;
+    Transform objectFromWorld;       // the inverse of the file's placement; textures live in object space
+    std::vector<Vec3> positions;     // world space
     std::vector<Vec3> normals;       // per vertex, empty when the file has none
     std::vector<uint32_t> indices;   // three per triangle
     uint32_t material = 0;
@@ -27,6 +32,18 @@ struct TriangleMesh {
 struct QuadObject {
     Parallelogram shape;
     uint32_t material = 0;
+};
+
+// All primitives of one analytic shape type, in compact arrays (one Embree geometry each).
+template <typename Shape>
+struct ShapeSet {
+    std::vector<Shape> shapes;
+    std::vector<uint32_t> materials;  // per shape
+    size_t size() const { return shapes.size(); }
+    void add(const Shape& shape, uint32_t material) {
+        shapes.push_back(shape);
+        materials.push_back(material);
+    }
 };
 
 // A light with a surface that camera and reflection rays can hit (the quad light's quad).
@@ -43,7 +60,8 @@ struct ShadowSampling {
 
 struct RenderSettings {
     int spp = 16;
-    int maxDepth = 8;
+    int maxDepth = 8;               // specular bounces followed
+    float throughputCutoff = 1e-3f; // paths whose weight falls below this are not traced
     uint64_t seed = 0;
     int tileSize = 16;
     ShadowSampling shadow;
@@ -55,6 +73,10 @@ struct RenderScene {
     std::vector<std::unique_ptr<Light>> lights;
     std::vector<TriangleMesh> meshes;
     std::vector<QuadObject> quads;
+    ShapeSet<Cylinder> cylinders;
+    ShapeSet<Cone> cones;
+    ShapeSet<Sphere> spheres;
+    ShapeSet<Disk> disks;
     std::vector<EmitterQuad> emitters;
 };
 

@@ -54,7 +54,7 @@ TEST(Parser, CommentsAreAllowed) {
 TEST(Parser, UnknownKeyNamesPathAndAllowedKeys) {
     const std::string e = loadError(R"({"render": {"sppp": 4}})");
     EXPECT_EQ(e, "test.json: /render/sppp: unknown key \"sppp\"; allowed here: \"spp\", \"max_depth\", \"seed\", "
-                 "\"tile_size\", \"shadow_samples\"");
+                 "\"tile_size\", \"throughput_cutoff\", \"shadow_samples\"");
 }
 
 TEST(Parser, UnknownTopLevelKey) {
@@ -88,7 +88,7 @@ TEST(Parser, NegativeRadianceIsRejected) {
 
 TEST(Parser, UnknownTypeListsTypes) {
     const std::string e = loadError(R"({"objects": [{"type": "teapot"}]})");
-    EXPECT_EQ(e, "test.json: /objects/0/type: unknown value \"teapot\"; allowed: \"mesh\", \"quad\"");
+    EXPECT_EQ(e, "test.json: /objects/0/type: unknown value \"teapot\"; allowed: \"cone\", \"cylinder\", \"disk\", \"mesh\", \"quad\", \"sphere\"");
 }
 
 TEST(Parser, UnknownMaterialListsMaterials) {

@@ -1,0 +1,102 @@
+// Octave sums over PerlinNoise (formulas in fbm.h). Every sum runs the same recurrence,
+// amplitude *= q and frequency *= 2 per octave, so fbm with n octaves is fbm with n − 1
+// octaves plus exactly the n-th term, bit for bit in the frequency (doubling is exact).
+#include "textures/fbm.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace penumbra {
+
+std::string validateFbm(const FbmParams& params) {
+    std::ostringstream why;
+    if (params.octaves < 1 || params.octaves > Fbm::kMaxOctaves) {
+        why << "octaves must be an integer in 1.." << Fbm::kMaxOctaves << " (got " << params.octaves << ")";
+    } else if (!(params.persistence >= 0.0f && params.persistence <= 1.0f)) {
+        why << "persistence must be in [0, 1] (got " << params.persistence << ")";
+    } else if (!(params.frequency > 0.0f && std::isfinite(params.frequency))) {
+        why << "frequency must be a finite number > 0 (got " << params.frequency << ")";
+    } else if (!std::isfinite(params.amplitude)) {
+        why << "amplitude must be a finite number (got " << params.amplitude << ")";
+    }
+    return why.str();
+}
+
+Fbm::Fbm(const PerlinNoise& noise, const FbmParams& params) : noise_(noise), params_(params) {
+    const std::string problem = validateFbm(params);
+    if (!problem.empty()) throw Error("fbm: " + problem);
+}
+
+float Fbm::value(const Vec3& p) const {
+    float sum = 0.0f, amplitude = params_.amplitude, frequency = params_.frequency;
+    for (int i = 0; i < params_.octaves; ++i) {
+        sum += amplitude * noise_.noise(p * frequency);
+        amplitude *= params_.persistence;
+        frequency *= 2.0f;
+    }
+    return sum;
+}
+
+Vec3 Fbm::gradient(const Vec3& p) const {
+    Vec3 g;
+    valueAndGradient(p, g);
+    return g;
+}
+
+float Fbm::turbulence(const Vec3& p) const {
+    float sum = 0.0f, amplitude = params_.amplitude, frequency = params_.frequency;
+    for (int i = 0; i < params_.octaves; ++i) {
+        sum += amplitude * std::abs(noise_.noise(p * frequency));
+        amplitude *= params_.persistence;
+        frequency *= 2.0f;
+    }
+    return sum;
+}
+
+Vec3 Fbm::turbulenceGradient(const Vec3& p) const {
+    Vec3 g;
+    turbulenceAndGradient(p, g);
+    return g;
+}
+
+float Fbm::valueAndGradient(const Vec3& p, Vec3& gradient) const {
+    float sum = 0.0f, amplitude = params_.amplitude, frequency = params_.frequency;
+    gradient = Vec3();
+    for (int i = 0; i < params_.octaves; ++i) {
+        Vec3 gi;
+        sum += amplitude * noise_.noiseAndGradient(p * frequency, gi);
+        // d/dp n(f·p) = f·∇n(f·p)
+        gradient += gi * (amplitude * frequency);
+        amplitude *= params_.persistence;
+        frequency *= 2.0f;
+    }
+    return sum;
+}
+
+float Fbm::turbulenceAndGradient(const Vec3& p, Vec3& gradient) const {
+    float sum = 0.0f, amplitude = params_.amplitude, frequency = params_.frequency;
+    gradient = Vec3();
+    for (int i = 0; i < params_.octaves; ++i) {
+        Vec3 gi;
+        const float n = noise_.noiseAndGradient(p * frequency, gi);
+        sum += amplitude * std::abs(n);
+        const float sign = n > 0.0f ? 1.0f : (n < 0.0f ? -1.0f : 0.0f);
+        gradient += gi * (sign * amplitude * frequency);
+        amplitude *= params_.persistence;
+        frequency *= 2.0f;
+    }
+    return sum;
+}
+
+float Fbm::bound() const {
+    float amplitudeSum = 0.0f, amplitude = std::abs(params_.amplitude);
+    for (int i = 0; i < params_.octaves; ++i) {
+        amplitudeSum += amplitude;
+        amplitude *= params_.persistence;
+    }
+    return noise_.bound() * amplitudeSum;
+}
+
+}  // namespace penumbra

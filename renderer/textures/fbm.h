@@ -1,0 +1,65 @@
+// Fbm: fractional Brownian motion and turbulence, the octave sums of the origin text's
+// "PerlinNoise": you choose an amplitude a and a frequency f for the first function; each
+// further octave doubles the frequency and multiplies the amplitude by the persistence q.
+//
+//   fbm(p)        = Σ_{i=0}^{octaves−1} a·qⁱ · n(f·2ⁱ·p)
+//   turbulence(p) = Σ_{i=0}^{octaves−1} a·qⁱ · |n(f·2ⁱ·p)|
+//   ∇fbm(p)        = Σ a·qⁱ · f·2ⁱ · ∇n(f·2ⁱ·p)                  (chain rule for the frequency)
+//   ∇turbulence(p) = Σ a·qⁱ · f·2ⁱ · sign(n(f·2ⁱ·p)) · ∇n(f·2ⁱ·p)   (sign(0) = 0; |n| has a kink
+//                    where n = 0, so this is a one-sided choice there)
+//
+// n is PerlinNoise (noise.h). |fbm| ≤ bound() = n.bound()·|a|·Σ qⁱ and turbulence ∈ [0, bound()].
+// The text's pseudocode starts at `Amplitude = material.a * Persistence`, contradicting its own
+// prose ("an amplitude for the first function"); we follow the prose, so one octave is exactly
+// a·n(f·p) and a alone sets the overall scale.
+//
+// Parameters (FbmParams):
+//   octaves     int    4    1..16 (the text recommends 2..8; octave 16 is 2^15 times finer)
+//   persistence float  0.5  0..1; amplitude ratio between successive octaves, larger = rougher
+//   frequency   float  1    > 0, lattice cells per texture-space unit of the first octave
+//   amplitude   float  1    finite; the first octave's amplitude (negative flips the sign)
+#pragma once
+
+#include <string>
+
+#include "math/vec3.h"
+#include "textures/noise.h"
+
+namespace penumbra {
+
+struct FbmParams {
+    int octaves = 4;
+    float persistence = 0.5f;
+    float frequency = 1.0f;
+    float amplitude = 1.0f;
+};
+
+// "" when the parameters are valid, else what is wrong and what is allowed.
+std::string validateFbm(const FbmParams& params);
+
+class Fbm {
+  public:
+    static constexpr int kMaxOctaves = 16;
+
+    // Throws Error (core/error.h) with validateFbm's message when the parameters are invalid.
+    Fbm(const PerlinNoise& noise, const FbmParams& params);
+
+    float value(const Vec3& p) const;
+    Vec3 gradient(const Vec3& p) const;
+    float turbulence(const Vec3& p) const;
+    Vec3 turbulenceGradient(const Vec3& p) const;
+    // Value and gradient in one pass over the octaves.
+    float valueAndGradient(const Vec3& p, Vec3& gradient) const;
+    float turbulenceAndGradient(const Vec3& p, Vec3& gradient) const;
+
+    // The bound on |value(p)| and on turbulence(p): n.bound()·|a|·Σ qⁱ.
+    float bound() const;
+    const FbmParams& params() const { return params_; }
+    const PerlinNoise& noise() const { return noise_; }
+
+  private:
+    PerlinNoise noise_;
+    FbmParams params_;
+};
+
+}  // namespace penumbra

@@ -1,0 +1,62 @@
+// MarblePattern: the origin text's marble — concentric shells about the texture-space origin,
+// bent by noise. Two noise values, one at p and one at the offset point p + o,
+//   r = fbm(p),  r₂ = fbm(p + o),
+//   x′ = x + T·cycloidal(x + r),   y′ = y + T·cycloidal(y + r₂),   z′ = z,
+//   value(p) = triangleWave(|p′|) ∈ [0,1]
+// with cycloidal(x) = sin 2πx and triangleWave(s) = 2·min(fract s, 1 − fract s) (waves.h):
+// 0 on the spheres |p′| = k, 1 on |p′| = k + ½, one band per texture-space unit of radius.
+// With T = 0 the noise drops out: value(p) = triangleWave(|p|).
+// gradient(p) is analytic almost everywhere (chain rule through the two fbm gradients):
+//   ∇x′ = e_x + T·cycloidal′(x + r)·(e_x + ∇r),  ∇y′ = e_y + T·cycloidal′(y + r₂)·(e_y + ∇r₂),
+//   ∇value = triangleWave′(|p′|) · (x′∇x′ + y′∇y′ + z′e_z) / |p′|      (0 where p′ = 0)
+// where triangleWave′ = ±2 takes its one-sided value at the band crests and troughs.
+//
+// Parameters (MarbleParams):
+//   seed           uint64         0        selects the noise
+//   interpolation  Interpolation  Quintic  Quintic = gradient noise, Cosine = the text's value noise
+//   fbm            FbmParams      fbm.h    the "Noise" of the text: octaves 4, persistence 0.5, ...
+//   turbulence     float          0.5      T ≥ 0, the text's Turbulenz: how far the shells bend
+//                                          (in texture units; 0 = perfect shells)
+//   offset         Vec3   (1000.3183, 0, 0) o, the text's "arbitrarily large shift" (it used
+//                                          1000 in x). Not a multiple of a power of two: noise.h
+//                                          is periodic with period 256 and octave i samples at
+//                                          f·2ⁱ·o, so with o = 1000 = 125·8 octaves i ≥ 5 of r
+//                                          and r₂ would be identical.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "math/vec3.h"
+#include "textures/fbm.h"
+#include "textures/noise.h"
+#include "textures/pattern.h"
+
+namespace penumbra {
+
+struct MarbleParams {
+    uint64_t seed = 0;
+    Interpolation interpolation = Interpolation::Quintic;
+    FbmParams fbm;
+    float turbulence = 0.5f;
+    Vec3 offset = Vec3(1000.3183f, 0.0f, 0.0f);
+};
+
+// "" when valid, else what is wrong and what is allowed.
+std::string validateMarble(const MarbleParams& params);
+
+class MarblePattern : public Pattern {
+  public:
+    // Throws Error with validateMarble's message when the parameters are invalid.
+    explicit MarblePattern(const MarbleParams& params);
+
+    float value(const Vec3& p) const override;
+    Vec3 gradient(const Vec3& p) const;
+    const MarbleParams& params() const { return params_; }
+
+  private:
+    MarbleParams params_;
+    Fbm fbm_;
+};
+
+}  // namespace penumbra

@@ -1,0 +1,54 @@
+// Texture: a procedural pattern placed in an object's space. value(pObject) evaluates the
+// pattern at textureFromObject(pObject) = transform · (pObject · scale); color() maps
+// gain·value + bias through a ColorRamp (gain ½, bias ½ bring signed noise into [0,1]). Texture space is unitless: a marble with "scale": 2 has features half as
+// large as with scale 1.
+// TexturedColor is what a material holds for a colour parameter: a constant, or a texture
+// that is evaluated per hit — a material with constant colours never evaluates a texture.
+#pragma once
+
+#include <memory>
+
+#include "geometry/surface_hit.h"
+#include "math/color.h"
+#include "math/transform.h"
+#include "textures/pattern.h"
+#include "textures/ramp.h"
+
+namespace penumbra {
+
+class Texture {
+  public:
+    Texture(std::unique_ptr<Pattern> pattern, const Transform& textureFromObject, ColorRamp ramp, float rampGain = 1,
+            float rampBias = 0)
+        : pattern_(std::move(pattern)),
+          textureFromObject_(textureFromObject),
+          ramp_(std::move(ramp)),
+          rampGain_(rampGain),
+          rampBias_(rampBias) {}
+
+    float value(const Vec3& pObject) const { return pattern_->value(textureFromObject_.point(pObject)); }
+    Color color(const Vec3& pObject) const { return ramp_.at(rampGain_ * value(pObject) + rampBias_); }
+
+  private:
+    std::unique_ptr<Pattern> pattern_;
+    Transform textureFromObject_;
+    ColorRamp ramp_;
+    float rampGain_, rampBias_;
+};
+
+class TexturedColor {
+  public:
+    TexturedColor(const Color& constant = Color(0.5f)) : constant_(constant) {}
+    explicit TexturedColor(std::shared_ptr<const Texture> texture) : texture_(std::move(texture)) {}
+
+    Color at(const SurfaceHit& hit) const { return texture_ ? texture_->color(hit.pObject) : constant_; }
+    bool isBlack() const { return !texture_ && constant_.isBlack(); }
+    bool isConstant() const { return !texture_; }
+    const Color& constant() const { return constant_; }
+
+  private:
+    Color constant_;
+    std::shared_ptr<const Texture> texture_;
+};
+
+}  // namespace penumbra
