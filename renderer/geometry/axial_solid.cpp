@@ -75,7 +75,8 @@ ShapeHit axialHit(const ShapeFrame& local, const AxialCrossing& x, const Vec3d& 
                   double halfHeight, double capRadius) {
     const float u = azimuthU(p.x, p.y);
     if (x.part == AxialPart::Side) return {x.t, local.vectorToWorld(sideNormal), u, sideV(p.z, halfHeight)};
-    return {x.t, local.vectorToWorld(capNormalLocal(x.part)), u, capV(x.part, std::sqrt(p.x * p.x + p.y * p.y), capRadius)};
+    return {x.t, local.vectorToWorld(capNormalLocal(x.part)), u,
+            capV(x.part, std::sqrt(p.x * p.x + p.y * p.y), capRadius)};
 }
 
 LocalSurface capSurfaceLocal(const ShapeFrame& local, double errorScale, float u, float v, AxialPart cap,

@@ -107,7 +107,8 @@ std::string validateCone(const Vec3& base, const Vec3& top, float baseRadius, fl
          {checkShapePoint("base", base), checkShapePoint("top", top), checkDistinctPoints("base", "top", base, top),
           checkShapeRadius("base_radius", baseRadius, true), checkShapeRadius("top_radius", topRadius, true)})
         if (!e.empty()) return e;
-    if (baseRadius == 0 && topRadius == 0) return "base_radius and top_radius must not both be 0 (that is a line, not a cone)";
+    if (baseRadius == 0 && topRadius == 0)
+        return "base_radius and top_radius must not both be 0 (that is a line, not a cone)";
     return {};
 }
 

@@ -72,8 +72,9 @@ ShapeSurface Cylinder::surface(const Ray& ray, const ShapeHit& hit) const {
 }
 
 std::string validateCylinder(const Vec3& base, const Vec3& top, float radius) {
-    for (const std::string& e : {checkShapePoint("base", base), checkShapePoint("top", top),
-                                 checkDistinctPoints("base", "top", base, top), checkShapeRadius("radius", radius, false)})
+    for (const std::string& e :
+         {checkShapePoint("base", base), checkShapePoint("top", top), checkDistinctPoints("base", "top", base, top),
+          checkShapeRadius("radius", radius, false)})
         if (!e.empty()) return e;
     return {};
 }

@@ -33,7 +33,8 @@ bool Disk::intersect(const Ray& ray, ShapeHit& hit) const {
     Vec3d p;
     float t;
     if (!closestCrossing(*this, ray, p, t)) return false;
-    hit = {t, Vec3(local.frame.n), azimuthU(p.x, p.y), float(1 - std::min(std::sqrt(p.x * p.x + p.y * p.y) / radius, 1.0))};
+    hit = {t, Vec3(local.frame.n), azimuthU(p.x, p.y),
+           float(1 - std::min(std::sqrt(p.x * p.x + p.y * p.y) / radius, 1.0))};
     return true;
 }
 
@@ -60,8 +61,8 @@ ShapeSurface Disk::surface(const Ray& ray, const ShapeHit& hit) const {
 }
 
 std::string validateDisk(const Vec3& centre, const Vec3& normal, float radius) {
-    for (const std::string& e :
-         {checkShapePoint("center", centre), checkShapeDirection("normal", normal), checkShapeRadius("radius", radius, false)})
+    for (const std::string& e : {checkShapePoint("center", centre), checkShapeDirection("normal", normal),
+                                 checkShapeRadius("radius", radius, false)})
         if (!e.empty()) return e;
     return {};
 }

@@ -63,10 +63,22 @@ void circleFromU(float u, double& cx, double& cy) {
     const double phi = 2 * M_PI * (double(u) - quarter / 4);
     const double c = std::cos(phi), s = std::sin(phi);
     switch (int(quarter) & 3) {
-        case 0: cx = c; cy = s; break;
-        case 1: cx = -s; cy = c; break;
-        case 2: cx = -c; cy = -s; break;
-        default: cx = s; cy = -c; break;
+        case 0:
+            cx = c;
+            cy = s;
+            break;
+        case 1:
+            cx = -s;
+            cy = c;
+            break;
+        case 2:
+            cx = -c;
+            cy = -s;
+            break;
+        default:
+            cx = s;
+            cy = -c;
+            break;
     }
 }
 

@@ -19,9 +19,9 @@ struct ShapeHit {
 };
 
 struct ShapeSurface {
-    Vec3 p;       // hit point reprojected onto the surface
-    Vec3 pError;  // conservative per-axis bound on |p - surface|, for offsetRayOrigin(p, pError, n, w)
-    Vec3 n;       // unit OUTWARD geometric normal (analytic gradient); finite everywhere, apex included
+    Vec3 p;           // hit point reprojected onto the surface
+    Vec3 pError;      // conservative per-axis bound on |p - surface|, for offsetRayOrigin(p, pError, n, w)
+    Vec3 n;           // unit OUTWARD geometric normal (analytic gradient); finite everywhere, apex included
     Vec3 dpdu, dpdv;  // ∂p/∂u, ∂p/∂v; cross(dpdu, dpdv) points along +n wherever it is not zero
     float u, v;       // the shape's parametric coordinates (see each shape's header)
     bool inside;      // the ray came from inside the solid: dot(ray.d, n) > 0 (always false for a disk)

@@ -20,7 +20,8 @@ std::string format(const Vec3& v) { return "(" + format(v.x) + ", " + format(v.y
 std::string checkShapePoint(const char* field, const Vec3& p) {
     if (!isFinite(p)) return std::string(field) + " must be a finite point, got " + format(p);
     if (maxComponent(abs(p)) > kMaxShapeMagnitude)
-        return std::string(field) + " must lie within ±" + format(kMaxShapeMagnitude) + " of the origin, got " + format(p);
+        return std::string(field) + " must lie within ±" + format(kMaxShapeMagnitude) + " of the origin, got " +
+               format(p);
     return {};
 }
 
@@ -33,9 +34,11 @@ std::string checkShapeDirection(const char* field, const Vec3& v) {
 std::string checkShapeRadius(const char* field, float r, bool zeroAllowed) {
     const bool ok = std::isfinite(r) && (zeroAllowed ? r >= 0 : r > 0);
     if (!ok)
-        return std::string(field) + (zeroAllowed ? " must be a finite number >= 0, got " : " must be a positive finite number, got ") +
+        return std::string(field) +
+               (zeroAllowed ? " must be a finite number >= 0, got " : " must be a positive finite number, got ") +
                format(r);
-    if (r > kMaxShapeMagnitude) return std::string(field) + " must be at most " + format(kMaxShapeMagnitude) + ", got " + format(r);
+    if (r > kMaxShapeMagnitude)
+        return std::string(field) + " must be at most " + format(kMaxShapeMagnitude) + ", got " + format(r);
     return {};
 }
 

@@ -14,9 +14,9 @@ namespace penumbra {
 
 constexpr float kMaxShapeMagnitude = 1e18f;
 
-std::string checkShapePoint(const char* field, const Vec3& p);                 // finite, |p_i| <= max
-std::string checkShapeDirection(const char* field, const Vec3& v);             // finite, non-zero
-std::string checkShapeRadius(const char* field, float r, bool zeroAllowed);    // finite, > 0 (or >= 0)
+std::string checkShapePoint(const char* field, const Vec3& p);               // finite, |p_i| <= max
+std::string checkShapeDirection(const char* field, const Vec3& v);           // finite, non-zero
+std::string checkShapeRadius(const char* field, float r, bool zeroAllowed);  // finite, > 0 (or >= 0)
 std::string checkDistinctPoints(const char* fieldA, const char* fieldB, const Vec3& a, const Vec3& b);
 
 }  // namespace penumbra

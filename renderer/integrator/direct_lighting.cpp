@@ -44,7 +44,7 @@ struct SampleRange {
 // Adds the samples of every range, tracing their shadow rays together in batches so one
 // Embree packet call serves both streams of a light.
 void extend(std::initializer_list<SampleRange> ranges, const Light& light, const Accel& accel, const SurfaceHit& hit,
-            const Material& material, ShadowScratch& scratch, int& shadowRays) {
+            const Brdf& brdf, ShadowScratch& scratch, int& shadowRays) {
     int pending = 0, traced = 0;
     auto flush = [&] {
         if (traced > 0) accel.occluded(scratch.rays, traced, scratch.blocked);
@@ -66,7 +66,7 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
             float u, v;
             sobol2D(uint32_t(index), range.stream->seed, u, v);
             const LightSample ls = light.sample(hit.p, u, v);
-            const Color f = material.brdf(hit, hit.wo, ls.wi);
+            const Color f = brdf.eval(hit.ns, hit.wo, ls.wi);
             const Color unoccluded = f * ls.weight * std::abs(dot(hit.ns, ls.wi));
             scratch.stream[pending] = range.stream;
             scratch.unoccluded[pending] = unoccluded;
@@ -94,22 +94,22 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
 // an unbiased estimate for every possible count, hence unbiased overall, and so is the
 // average of the two stream means. (Deciding A's count from A's own samples — the seed's
 // rule taken literally — would correlate count and values and bias the result.)
-Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Material& material,
+Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Brdf& brdf,
                         const ShadowSampling& sampling, uint64_t lightKey, ShadowScratch& scratch, int& shadowRays) {
     const int pilot = sampling.minSamples / 2;
     const int full = sampling.maxSamples / 2;
     LightStream a(hashWords(lightKey, 0xA)), b(hashWords(lightKey, 0xB));
-    extend({{&a, pilot}, {&b, pilot}}, light, accel, hit, material, scratch, shadowRays);
+    extend({{&a, pilot}, {&b, pilot}}, light, accel, hit, brdf, scratch, shadowRays);
     const bool extendA = b.contrast() > sampling.tolerance;
     const bool extendB = a.contrast() > sampling.tolerance;
-    extend({{&a, extendA ? full : pilot}, {&b, extendB ? full : pilot}}, light, accel, hit, material, scratch, shadowRays);
+    extend({{&a, extendA ? full : pilot}, {&b, extendB ? full : pilot}}, light, accel, hit, brdf, scratch, shadowRays);
     return (a.mean() + b.mean()) * 0.5f;
 }
 
-Color estimateDeltaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Material& material,
+Color estimateDeltaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Brdf& brdf,
                          int& shadowRays) {
     const LightSample ls = light.sample(hit.p, 0, 0);
-    const Color contribution = material.brdf(hit, hit.wo, ls.wi) * ls.weight * std::abs(dot(hit.ns, ls.wi));
+    const Color contribution = brdf.eval(hit.ns, hit.wo, ls.wi) * ls.weight * std::abs(dot(hit.ns, ls.wi));
     if (contribution.isBlack()) return {};
     Ray ray;
     ray.o = hit.spawnOrigin(ls.wi);
@@ -123,14 +123,14 @@ Color estimateDeltaLight(const Light& light, const Accel& accel, const SurfaceHi
 }  // namespace
 
 DirectLightingResult estimateDirectLighting(const RenderScene& scene, const Accel& accel, const SurfaceHit& hit,
-                                            const Material& material, const ShadowSampling& sampling,
+                                            const Brdf& brdf, const ShadowSampling& sampling,
                                             uint64_t sampleKey, ShadowScratch& scratch) {
     DirectLightingResult result;
     for (size_t l = 0; l < scene.lights.size(); ++l) {
         const Light& light = *scene.lights[l];
         result.radiance += light.isDelta()
-                               ? estimateDeltaLight(light, accel, hit, material, result.shadowRays)
-                               : estimateAreaLight(light, accel, hit, material, sampling, hashWords(sampleKey, l),
+                               ? estimateDeltaLight(light, accel, hit, brdf, result.shadowRays)
+                               : estimateAreaLight(light, accel, hit, brdf, sampling, hashWords(sampleKey, l),
                                                    scratch, result.shadowRays);
     }
     return result;

@@ -8,6 +8,7 @@
 
 #include "accel/accel.h"
 #include "core/stats.h"
+#include "materials/brdf.h"
 #include "math/color.h"
 #include "scene/render_scene.h"
 
@@ -33,7 +34,7 @@ struct DirectLightingResult {
 };
 
 DirectLightingResult estimateDirectLighting(const RenderScene& scene, const Accel& accel, const SurfaceHit& hit,
-                                            const Material& material, const ShadowSampling& sampling,
+                                            const Brdf& brdf, const ShadowSampling& sampling,
                                             uint64_t sampleKey, ShadowScratch& scratch);
 
 }  // namespace penumbra

@@ -53,11 +53,14 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
     }
     const Material& material = *c.scene.materials[hit.material];
     material.applyBump(hit);
-    if (first) *first = {true, c.camera.depth(hit.p), hit.ns, material.albedo(hit)};
+    if (first)
+        *first = {true, c.camera.depth(hit.p), hit.ns,
+                  hasAov(c.film.aovs(), Aov::Albedo) ? material.albedo(hit) : Color()};
     Color L;
-    if (material.hasBrdf()) {
+    const Brdf brdf = material.brdf(hit);  // textures evaluated once per hit
+    if (!brdf.isBlack()) {
         const DirectLightingResult direct =
-            estimateDirectLighting(c.scene, c.accel, hit, material, c.settings.shadow, key, state.scratch);
+            estimateDirectLighting(c.scene, c.accel, hit, brdf, c.settings.shadow, key, state.scratch);
         L += direct.radiance;
         state.shadowRays += direct.shadowRays;
     }

@@ -23,8 +23,7 @@ class GlassMaterial final : public Material {
         absorbs_ = density > 0 && !(absorption == Color(1.0f));
     }
 
-    bool hasBrdf() const override { return false; }
-    Color brdf(const SurfaceHit&, const Vec3&, const Vec3&) const override { return {}; }
+    Brdf brdf(const SurfaceHit&) const override { return {}; }
     Color albedo(const SurfaceHit&) const override { return Color(1.0f); }
 
     int specular(const SurfaceHit& hit, const Vec3& wo, SpecularLobe lobes[2]) const override {

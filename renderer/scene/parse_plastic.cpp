@@ -1,4 +1,4 @@
-// "plastic": {"color": kd (default 0.5, may be textured), "specular": ks (default 0.04),
+// "plastic": {"color": kd (default 0.5, may be textured), "specular": ks (default 0.04, may be textured),
 // "exponent": Blinn–Phong exponent e > 0 (default 64)}; kd + ks ≤ 1 per channel.
 #include "materials/plastic.h"
 #include "scene/registry.h"
@@ -7,14 +7,14 @@ namespace penumbra {
 
 std::unique_ptr<Material> parsePlasticMaterial(JsonObject& object) {
     TexturedColor kd = parseTexturedColor(object, "color", Color(0.5f), 1.0f);
-    const auto ksKey = object.optional("specular");
-    const Color ks = ksKey ? ksKey->color(1.0f) : Color(0.04f);
+    TexturedColor ks = parseTexturedColor(object, "specular", Color(0.04f), 1.0f);
     const auto e = object.optional("exponent");
     const float exponent = e ? float(e->positiveNumber()) : 64.0f;
-    if (ksKey && kd.isConstant())  // a texture's colours are checked against 1 alone
+    if (kd.isConstant() && ks.isConstant())  // a texture's colours are checked against 1 alone
         for (int k = 0; k < 3; ++k)
-            if (kd.constant()[k] + ks[k] > 1.0f) ksKey->fail("color + specular must be <= 1 per channel (energy conservation)");
-    return std::make_unique<PlasticMaterial>(std::move(kd), ks, exponent);
+            if (kd.constant()[k] + ks.constant()[k] > 1.0f)
+                object.value().fail("color + specular must be <= 1 per channel (energy conservation)");
+    return std::make_unique<PlasticMaterial>(std::move(kd), std::move(ks), exponent);
 }
 
 }  // namespace penumbra

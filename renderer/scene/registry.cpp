@@ -55,7 +55,7 @@ uint32_t SceneBuilder::material(JsonObject& object) {
         if (defaultMaterial_ < 0) {
             // pbrt's and Mitsuba's default surface: a 50% grey diffuse reflector.
             defaultMaterial_ = int(scene_.materials.size());
-            addMaterial("(default)", std::make_unique<MatteMaterial>(Color(0.5f)));
+            addMaterial("(default)", std::make_unique<MatteMaterial>(TexturedColor(Color(0.5f))));
         }
         return uint32_t(defaultMaterial_);
     }

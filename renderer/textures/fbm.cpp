@@ -29,10 +29,29 @@ Fbm::Fbm(const PerlinNoise& noise, const FbmParams& params) : noise_(noise), par
     if (!problem.empty()) throw Error("fbm: " + problem);
 }
 
+Fbm Fbm::shifted(const Vec3& offset) const {
+    Fbm result = *this;
+    result.offset_ = offset_ + offset;
+    double frequency = params_.frequency;
+    for (int i = 0; i < params_.octaves; ++i, frequency *= 2.0) {
+        int cells[3];
+        for (size_t a = 0; a < 3; ++a) {
+            // float × float × 2ⁱ is exact in double (48 significant bits), and so are the
+            // rounding split and the reduction modulo the period.
+            const double s = frequency * double(result.offset_[a]);
+            const double k = std::isfinite(s) ? std::nearbyint(s) : 0.0;
+            result.remainder_[size_t(i)][a] = float(s - k);
+            cells[a] = int(std::fmod(k, double(PerlinNoise::kPeriod)));
+        }
+        result.cellShift_[size_t(i)] = {cells[0], cells[1], cells[2]};
+    }
+    return result;
+}
+
 float Fbm::value(const Vec3& p) const {
     float sum = 0.0f, amplitude = params_.amplitude, frequency = params_.frequency;
     for (int i = 0; i < params_.octaves; ++i) {
-        sum += amplitude * noise_.noise(p * frequency);
+        sum += amplitude * octaveNoise(i, p * frequency + remainder_[size_t(i)]);
         amplitude *= params_.persistence;
         frequency *= 2.0f;
     }
@@ -48,7 +67,7 @@ Vec3 Fbm::gradient(const Vec3& p) const {
 float Fbm::turbulence(const Vec3& p) const {
     float sum = 0.0f, amplitude = params_.amplitude, frequency = params_.frequency;
     for (int i = 0; i < params_.octaves; ++i) {
-        sum += amplitude * std::abs(noise_.noise(p * frequency));
+        sum += amplitude * std::abs(octaveNoise(i, p * frequency + remainder_[size_t(i)]));
         amplitude *= params_.persistence;
         frequency *= 2.0f;
     }
@@ -66,7 +85,7 @@ float Fbm::valueAndGradient(const Vec3& p, Vec3& gradient) const {
     gradient = Vec3();
     for (int i = 0; i < params_.octaves; ++i) {
         Vec3 gi;
-        sum += amplitude * noise_.noiseAndGradient(p * frequency, gi);
+        sum += amplitude * octaveNoiseAndGradient(i, p * frequency + remainder_[size_t(i)], gi);
         // d/dp n(f·p) = f·∇n(f·p)
         gradient += gi * (amplitude * frequency);
         amplitude *= params_.persistence;
@@ -80,7 +99,7 @@ float Fbm::turbulenceAndGradient(const Vec3& p, Vec3& gradient) const {
     gradient = Vec3();
     for (int i = 0; i < params_.octaves; ++i) {
         Vec3 gi;
-        const float n = noise_.noiseAndGradient(p * frequency, gi);
+        const float n = octaveNoiseAndGradient(i, p * frequency + remainder_[size_t(i)], gi);
         sum += amplitude * std::abs(n);
         const float sign = n > 0.0f ? 1.0f : (n < 0.0f ? -1.0f : 0.0f);
         gradient += gi * (sign * amplitude * frequency);

@@ -13,6 +13,12 @@
 // prose ("an amplitude for the first function"); we follow the prose, so one octave is exactly
 // a·n(f·p) and a alone sets the overall scale.
 //
+// shifted(o) is the same sum at p + o, for patterns that need a second, independent noise value
+// at an offset point (marble). Octave i evaluates n(f·2ⁱ·p + rᵢ, kᵢ) with the integer lattice
+// shift kᵢ = round(f·2ⁱ·o) and the remainder rᵢ = f·2ⁱ·o − kᵢ ∈ [−½, ½] (noise.h's exact
+// cell shift), so a large o costs no precision — evaluated naively at p + o = (1000, …), float
+// would keep only ~6e-5 of p, and bump mapping by finite differences would see the steps.
+//
 // Parameters (FbmParams):
 //   octaves     int    4    1..16 (the text recommends 2..8; octave 16 is 2^15 times finer)
 //   persistence float  0.5  0..1; amplitude ratio between successive octaves, larger = rougher
@@ -20,6 +26,7 @@
 //   amplitude   float  1    finite; the first octave's amplitude (negative flips the sign)
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "math/vec3.h"
@@ -52,14 +59,29 @@ class Fbm {
     float valueAndGradient(const Vec3& p, Vec3& gradient) const;
     float turbulenceAndGradient(const Vec3& p, Vec3& gradient) const;
 
+    // This fbm with its domain moved by `offset`: shifted(o).value(p) = value(p + o), without
+    // the precision loss of adding a large o to p (see the top of this file). Offsets add up.
+    Fbm shifted(const Vec3& offset) const;
+
     // The bound on |value(p)| and on turbulence(p): n.bound()·|a|·Σ qⁱ.
     float bound() const;
     const FbmParams& params() const { return params_; }
     const PerlinNoise& noise() const { return noise_; }
+    const Vec3& offset() const { return offset_; }
 
   private:
+    // The point of octave i (f·2ⁱ·p + rᵢ) and its noise value / gradient there.
+    float octaveNoise(int i, const Vec3& pOctave) const { return noise_.noise(pOctave, cellShift_[size_t(i)]); }
+    float octaveNoiseAndGradient(int i, const Vec3& pOctave, Vec3& gradient) const {
+        return noise_.noiseAndGradient(pOctave, cellShift_[size_t(i)], gradient);
+    }
+
     PerlinNoise noise_;
     FbmParams params_;
+    Vec3 offset_;
+    // Per octave: the remainder rᵢ and the lattice shift kᵢ of f·2ⁱ·offset (all 0 unshifted).
+    std::array<Vec3, kMaxOctaves> remainder_{};
+    std::array<LatticeShift, kMaxOctaves> cellShift_{};
 };
 
 }  // namespace penumbra

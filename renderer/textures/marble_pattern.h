@@ -15,13 +15,20 @@
 //   seed           uint64         0        selects the noise
 //   interpolation  Interpolation  Quintic  Quintic = gradient noise, Cosine = the text's value noise
 //   fbm            FbmParams      fbm.h    the "Noise" of the text: octaves 4, persistence 0.5, ...
-//   turbulence     float          0.5      T ≥ 0, the text's Turbulenz: how far the shells bend
-//                                          (in texture units; 0 = perfect shells)
-//   offset         Vec3   (1000.3183, 0, 0) o, the text's "arbitrarily large shift" (it used
-//                                          1000 in x). Not a multiple of a power of two: noise.h
-//                                          is periodic with period 256 and octave i samples at
-//                                          f·2ⁱ·o, so with o = 1000 = 125·8 octaves i ≥ 5 of r
-//                                          and r₂ would be identical.
+//   turbulence     float          0.25     T ≥ 0, the text's Turbulenz: how far the shells bend,
+//                                          in texture units (0 = perfect shells; 0.25 keeps them
+//                                          recognisable, 0.5 and more breaks them into veins)
+//   offset         Vec3  (1000.3183, 17.1828, 31.4159)
+//                                          o, the text's "arbitrarily large shift" (it used 1000
+//                                          in x). Not whole numbers and not only along x: the
+//                                          noise is periodic (256) and octave i samples at
+//                                          f·2ⁱ·o, so with o = (1000, 0, 0) = 125·8·e_x every
+//                                          octave i ≥ 5 of r₂ would equal that of r. With this o
+//                                          every octave's shift stays ≥ 2 cells (mostly ≥ 5) from
+//                                          a whole period in some axis, for every frequency
+//                                          0.1..10 (checked in steps of 0.001), so r₂'s lattice
+//                                          corners are never r's. r₂ is evaluated with
+//                                          Fbm::shifted, so a large o costs no precision.
 #pragma once
 
 #include <cstdint>
@@ -38,8 +45,8 @@ struct MarbleParams {
     uint64_t seed = 0;
     Interpolation interpolation = Interpolation::Quintic;
     FbmParams fbm;
-    float turbulence = 0.5f;
-    Vec3 offset = Vec3(1000.3183f, 0.0f, 0.0f);
+    float turbulence = 0.25f;
+    Vec3 offset = Vec3(1000.3183f, 17.1828f, 31.4159f);
 };
 
 // "" when valid, else what is wrong and what is allowed.
@@ -56,7 +63,8 @@ class MarblePattern : public Pattern {
 
   private:
     MarbleParams params_;
-    Fbm fbm_;
+    Fbm fbm_;          // r
+    Fbm fbmAtOffset_;  // r₂: the same fbm at p + o
 };
 
 }  // namespace penumbra

@@ -33,7 +33,7 @@
 
 namespace penumbra {
 
-// An integer lattice vector, each component in [0, kPeriod): moves the cell index, not p.
+// An integer lattice vector (any ints; only their value mod kPeriod matters).
 struct LatticeShift {
     int x = 0, y = 0, z = 0;
 };

@@ -33,10 +33,12 @@ WoodPattern::WoodPattern(const WoodParams& params)
     : params_(checked(params)), fbm_(PerlinNoise(params.seed, params.interpolation), params.fbm) {}
 
 float WoodPattern::value(const Vec3& p) const {
-    const float rho = std::hypot(p.x, p.y);
+    // The phase in double: F·ρ reaches tens of rings, where float would round the value to
+    // ~1e-6 and spoil finite differences (bump mapping) at small steps.
+    const double rho = std::hypot(double(p.x), double(p.y));
     // T = 0 must give the exact rings, so skip the noise rather than multiply it by zero.
-    const float shift = params_.turbulence != 0.0f ? params_.turbulence * fbm_.value(p) : 0.0f;
-    return fract(params_.ringFrequency * rho + shift);
+    const double shift = params_.turbulence != 0.0f ? double(params_.turbulence) * fbm_.value(p) : 0.0;
+    return float(fract(double(params_.ringFrequency) * rho + shift));
 }
 
 Vec3 WoodPattern::gradient(const Vec3& p) const {

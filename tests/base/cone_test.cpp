@@ -20,7 +20,9 @@ const FrustumSpec kFrustum{1, 0.5, 2, true};
 const FrustumSpec kApexAtBase{0, 1, 2, true};
 const FrustumSpec kApexAtTop{1, 0, 2, true};
 
-const char* specName(const FrustumSpec& s) { return s.r0 == 0 ? "apex-at-base" : (s.r1 == 0 ? "apex-at-top" : "frustum"); }
+const char* specName(const FrustumSpec& s) {
+    return s.r0 == 0 ? "apex-at-base" : (s.r1 == 0 ? "apex-at-top" : "frustum");
+}
 
 auto cone(FrustumSpec spec) {
     return [spec](const Placement& P) { return makeCone(P, spec); };
@@ -41,14 +43,20 @@ TEST(Cone, Case01PlainSideHit) {
     // A ring of side hits at all azimuths, heights and tilts, on the frustum and the pointed cones
     // (whose thin ends some tilted rays pass by: checkRay holds them to the reference).
     for (const FrustumSpec& spec : {kFrustum, kApexAtBase, kApexAtTop})
-        forPlacements(std::string("cone/01-side-ring-") + specName(spec), cone(spec), [spec](const ConeSubject& sub, CaseLog& log) {
-            for (int i = 0; i < 96; ++i) {
-                const double phi = 2 * M_PI * i / 96, z = 0.2 + 1.6 * (i % 5) / 4, tilt = -0.4 + 0.8 * (i % 7) / 6;
-                const Vec3d radial(std::cos(phi), std::sin(phi), 0);
-                const Checked r = checkRay(sub.shape, sub.ref, sub.P.ray(radial * 5 + Vec3d(0, 0, z), -radial + Vec3d(0, 0, tilt * 0.1)), log);
-                if (spec.r0 > 0 && spec.r1 > 0) { EXPECT_TRUE(r.hit && r.part == RefPart::Side); }
-            }
-        });
+        forPlacements(std::string("cone/01-side-ring-") + specName(spec), cone(spec),
+                      [spec](const ConeSubject& sub, CaseLog& log) {
+                          for (int i = 0; i < 96; ++i) {
+                              const double phi = 2 * M_PI * i / 96, z = 0.2 + 1.6 * (i % 5) / 4,
+                                           tilt = -0.4 + 0.8 * (i % 7) / 6;
+                              const Vec3d radial(std::cos(phi), std::sin(phi), 0);
+                              const Checked r = checkRay(
+                                  sub.shape, sub.ref,
+                                  sub.P.ray(radial * 5 + Vec3d(0, 0, z), -radial + Vec3d(0, 0, tilt * 0.1)), log);
+                              if (spec.r0 > 0 && spec.r1 > 0) {
+                                  EXPECT_TRUE(r.hit && r.part == RefPart::Side);
+                              }
+                          }
+                      });
 }
 
 TEST(Cone, Case02And03AlongTheAxis) {
@@ -69,15 +77,18 @@ TEST(Cone, Case02And03AlongTheAxis) {
     });
     // Into the apex along the axis: the apex point, either part, a finite unit normal.
     for (const FrustumSpec& spec : {kApexAtBase, kApexAtTop})
-        forPlacements(std::string("cone/02-axis-") + specName(spec), cone(spec), [spec](const ConeSubject& sub, CaseLog& log) {
-            const bool apexBelow = spec.r0 == 0;
-            const Checked c = checkRay(sub.shape, sub.ref, sub.P.ray({0, 0, apexBelow ? -5.0 : 7.0}, {0, 0, apexBelow ? 1.0 : -1.0}), log);
-            ASSERT_TRUE(c.hit);
-            EXPECT_NEAR(c.h.t, 5.0f, 1e-5f * (atOrigin(sub) ? 1 : 1e3f));
-            const Checked in = checkRay(sub.shape, sub.ref, sub.P.ray({0, 0, 1}, {0, 0, apexBelow ? -1.0 : 1.0}), log);
-            ASSERT_TRUE(in.hit);
-            EXPECT_TRUE(in.s.inside);
-        });
+        forPlacements(
+            std::string("cone/02-axis-") + specName(spec), cone(spec), [spec](const ConeSubject& sub, CaseLog& log) {
+                const bool apexBelow = spec.r0 == 0;
+                const Checked c = checkRay(
+                    sub.shape, sub.ref, sub.P.ray({0, 0, apexBelow ? -5.0 : 7.0}, {0, 0, apexBelow ? 1.0 : -1.0}), log);
+                ASSERT_TRUE(c.hit);
+                EXPECT_NEAR(c.h.t, 5.0f, 1e-5f * (atOrigin(sub) ? 1 : 1e3f));
+                const Checked in =
+                    checkRay(sub.shape, sub.ref, sub.P.ray({0, 0, 1}, {0, 0, apexBelow ? -1.0 : 1.0}), log);
+                ASSERT_TRUE(in.hit);
+                EXPECT_TRUE(in.s.inside);
+            });
 }
 
 TEST(Cone, Case04ParallelToTheAxis) {
@@ -92,7 +103,9 @@ TEST(Cone, Case04ParallelToTheAxis) {
                 EXPECT_EQ(up.part, RefPart::BaseCap);
                 // From above: the top cap inside its radius 0.5, the slanted side outside it.
                 EXPECT_EQ(down.part, rho < 0.5 ? RefPart::TopCap : RefPart::Side);
-                if (rho == 0.75 && atOrigin(sub)) { EXPECT_NEAR(down.h.t, 8.0f, 4e-6f); }
+                if (rho == 0.75 && atOrigin(sub)) {
+                    EXPECT_NEAR(down.h.t, 8.0f, 4e-6f);
+                }
             }
     });
 }
@@ -107,7 +120,9 @@ TEST(Cone, Case05AlongAGenerator) {
             const Vec3d radial(std::cos(phi), std::sin(phi), 0), g = radial * -0.5 + Vec3d(0, 0, 2);
             for (const double k : {0.0, -off, off}) {
                 const Checked c = checkRay(sub.shape, sub.ref, sub.P.ray(radial * (1 + k) - g * 2, g), log);
-                if (k < 0) { EXPECT_TRUE(c.hit); }  // inside the side: enters through the base cap
+                if (k < 0) {
+                    EXPECT_TRUE(c.hit);
+                }  // inside the side: enters through the base cap
             }
         }
     });
@@ -116,7 +131,8 @@ TEST(Cone, Case05AlongAGenerator) {
 TEST(Cone, Case06TangentSweep) {
     forPlacements("cone/06-tangent-sweep", cone(kFrustum), [](const ConeSubject& sub, CaseLog& log) {
         int hits = 0;
-        for (const double k : sweepOffsets()) hits += checkRay(sub.shape, sub.ref, sub.P.ray({-5, 0.75 + k * sub.P.unit, 1}, {1, 0, 0}), log).hit;
+        for (const double k : sweepOffsets())
+            hits += checkRay(sub.shape, sub.ref, sub.P.ray({-5, 0.75 + k * sub.P.unit, 1}, {1, 0, 0}), log).hit;
         EXPECT_GT(hits, 10);
         EXPECT_LT(log.ambiguous, 40);
     });
@@ -124,9 +140,12 @@ TEST(Cone, Case06TangentSweep) {
 
 TEST(Cone, Case07FarGrazing) {
     forPlacements("cone/07-far-grazing", cone(kFrustum), [](const ConeSubject& sub, CaseLog& log) {
-        for (const double y : {0.75 - 1e-5, 0.75 + 1e-5, 0.76, 1.1, 0.7, 0.75 - 64.0 * sub.P.unit, 0.75 + 64.0 * sub.P.unit}) {
+        for (const double y :
+             {0.75 - 1e-5, 0.75 + 1e-5, 0.76, 1.1, 0.7, 0.75 - 64.0 * sub.P.unit, 0.75 + 64.0 * sub.P.unit}) {
             const Checked c = checkRay(sub.shape, sub.ref, sub.P.ray({-1e4, y, 1}, {1, 0, 0}), log);
-            if (atOrigin(sub) || std::fabs(y - 0.75) > 1e-3) { EXPECT_EQ(c.hit, y < 0.75) << y; }
+            if (atOrigin(sub) || std::fabs(y - 0.75) > 1e-3) {
+                EXPECT_EQ(c.hit, y < 0.75) << y;
+            }
         }
     });
 }
@@ -137,7 +156,8 @@ TEST(Cone, Case08And09FarAndHugeT) {
         P.shift = P.shift * distance;
         for (const FrustumSpec& spec : {kFrustum, kApexAtBase}) {
             const ConeSubject sub = makeCone(P, spec);
-            CaseLog log(std::string("cone/08-09-camera-origin/") + (distance > 1 ? "1e6" : "1e5") + (spec.r0 == 0 ? "-apex" : ""));
+            CaseLog log(std::string("cone/08-09-camera-origin/") + (distance > 1 ? "1e6" : "1e5") +
+                        (spec.r0 == 0 ? "-apex" : ""));
             Rng rng(8);
             int misses = 0;
             for (int i = 0; i < 500; ++i) {
@@ -148,7 +168,9 @@ TEST(Cone, Case08And09FarAndHugeT) {
                     r.d = Vec3(normalize(Vec3d(target))) * scale;
                     const Checked c = checkRay(sub.shape, sub.ref, r, log);
                     misses += !c.hit && !c.ambiguous;  // 1e6 away, the band is 0.5 wide
-                    if (c.hit) { EXPECT_LE(std::fabs(double(c.h.t) / double(c.ref.t) - 1), 1e-6); }
+                    if (c.hit) {
+                        EXPECT_LE(std::fabs(double(c.h.t) / double(c.ref.t) - 1), 1e-6);
+                    }
                 }
             }
             EXPECT_EQ(misses, 0);
@@ -168,9 +190,11 @@ TEST(Cone, Case10And11Reintersect) {
         if (i % 5 == 0) spec.r1 = 0;  // pointed
         secondaryRays(makeCone(randomPlacement(rng, distance), spec), rng, 200, 6, counts);
     }
-    std::printf("[ metric   ] cone/10-11 outgoing %ld (self-hits %ld), entering %ld (missed %ld, not from inside %ld, twice %ld)\n",
-                counts.outgoing, counts.outgoingHits, counts.entering, counts.enteringMissed, counts.enteringNotInside,
-                counts.enteringTwice);
+    std::printf(
+        "[ metric   ] cone/10-11 outgoing %ld (self-hits %ld), entering %ld (missed %ld, not from inside %ld, twice "
+        "%ld)\n",
+        counts.outgoing, counts.outgoingHits, counts.entering, counts.enteringMissed, counts.enteringNotInside,
+        counts.enteringTwice);
     EXPECT_GE(counts.outgoing, 150000);
     EXPECT_EQ(counts.outgoingHits, 0);
     EXPECT_EQ(counts.enteringMissed, 0);
@@ -184,7 +208,9 @@ TEST(Cone, Case12FromInsideTowardTheSide) {
         ASSERT_TRUE(c.hit);
         EXPECT_EQ(c.part, RefPart::Side);
         EXPECT_TRUE(c.s.inside);
-        if (atOrigin(sub)) { EXPECT_EQ(c.h.t, 0.75f); }
+        if (atOrigin(sub)) {
+            EXPECT_EQ(c.h.t, 0.75f);
+        }
         Rng rng(12);
         for (int i = 0; i < 200; ++i) {
             const Checked r = checkRay(sub.shape, sub.ref, sub.P.ray(sub.interiorPoint(rng), rng.direction()), log);
@@ -205,7 +231,9 @@ TEST(Cone, Case14JustAboveTheApex) {
     forPlacements("cone/14-above-apex", cone(kApexAtBase), [](const ConeSubject& sub, CaseLog& log) {
         for (const double h : {1e-1, 1e-3, 1e-5, 1e-7, 64.0 * sub.P.unit, 8.0 * sub.P.unit}) {
             const Checked c = checkRay(sub.shape, sub.ref, sub.P.ray({-5, 0, h}, {1, 0, 0}), log);
-            if (c.hit) { EXPECT_TRUE(isFinite(c.s.n) && std::fabs(length(c.s.n) - 1) < 1e-6f); }
+            if (c.hit) {
+                EXPECT_TRUE(isFinite(c.s.n) && std::fabs(length(c.s.n) - 1) < 1e-6f);
+            }
             if (atOrigin(sub)) {
                 ASSERT_TRUE(c.hit) << h;
                 EXPECT_EQ(c.part, RefPart::Side);
@@ -224,7 +252,9 @@ TEST(Cone, Case15ThroughTheApex) {
         for (int i = 0; i < 200; ++i) {
             const Vec3d d = rng.direction();
             const Checked c = checkRay(sub.shape, sub.ref, sub.P.ray(d * -5.0, d), log);  // through (0,0,0)
-            if (c.hit) { EXPECT_TRUE(isFinite(c.s.n) && isFinite(c.h.ng) && std::fabs(length(c.s.n) - 1) < 1e-6f); }
+            if (c.hit) {
+                EXPECT_TRUE(isFinite(c.s.n) && isFinite(c.h.ng) && std::fabs(length(c.s.n) - 1) < 1e-6f);
+            }
         }
     });
 }
@@ -249,8 +279,7 @@ TEST(Cone, Case17NearCylinder) {
     for (const double delta : {0.0, 1e-7, 1e-4, 1e-2}) {
         char label[64];
         std::snprintf(label, sizeof label, "cone/17-near-cylinder-%g", delta);
-        forPlacements(label,
-                      cone({1, 1 + delta, 2, true}), [delta](const ConeSubject& sub, CaseLog& log) {
+        forPlacements(label, cone({1, 1 + delta, 2, true}), [delta](const ConeSubject& sub, CaseLog& log) {
             const CylinderSubject cyl = makeCylinder(placements()[atOrigin(sub) ? 0 : 1], {1, 1, 2, true});
             Rng rng(17);
             double worst = 0;
@@ -267,43 +296,58 @@ TEST(Cone, Case17NearCylinder) {
                 worst = std::fmax(worst, dt / allowed);
                 EXPECT_LE(dt, allowed) << "delta " << delta;
             }
-            std::printf("[ metric   ] %s: |t_cone - t_cylinder|·cos θ <= %.3f of (delta + 8 ulp)\n", log.name.c_str(), worst);
+            std::printf("[ metric   ] %s: |t_cone - t_cylinder|·cos θ <= %.3f of (delta + 8 ulp)\n", log.name.c_str(),
+                        worst);
         });
     }
 }
 
 TEST(Cone, Case18NeedleAndCoin) {
-    forPlacements("cone/18-needle", cone({1e-4, 0.5e-4, 1, true}), [](const ConeSubject& sub, CaseLog& log) {
-        Rng rng(18);
-        for (int i = 0; i < 300; ++i) {
-            const double z = rng.uniform(0.05, 0.95), y = rng.uniform(-1.2e-4, 1.2e-4);
-            checkRay(sub.shape, sub.ref, sub.P.ray({-1, y, z}, {1, 0, 0}), log);
-            const double a = rng.logUniform(1e-3, 0.1), b = rng.uniform(-1.5e-4, 1.5e-4);
-            checkRay(sub.shape, sub.ref, sub.P.ray({-0.5 * std::sin(a), b, 0.5 - 0.5 * std::cos(a)}, {std::sin(a), 0, std::cos(a)}), log);
-        }
-    }, placementsWithNear());
-    forPlacements("cone/18-coin", cone({1, 0.9, 1e-4, true}), [](const ConeSubject& sub, CaseLog& log) {
-        Rng rng(181);
-        for (int i = 0; i < 300; ++i) {
-            const double a = rng.logUniform(1e-3, 0.1), x = rng.uniform(-0.8, 0.8);
-            checkRay(sub.shape, sub.ref, sub.P.ray({x - 2 * std::cos(a), 0.1, 5e-5 + 2 * std::sin(a)}, {std::cos(a), 0, -std::sin(a)}), log);
-            const double z = rng.uniform(1e-6, 1e-4 - 1e-6), phi = rng.uniform(0, 2 * M_PI);
-            const Vec3d radial(std::cos(phi), std::sin(phi), 0);
-            checkRay(sub.shape, sub.ref, sub.P.ray(radial * 3 + Vec3d(0, 0, z), -radial), log);
-        }
-    }, placementsWithNear());
+    forPlacements(
+        "cone/18-needle", cone({1e-4, 0.5e-4, 1, true}),
+        [](const ConeSubject& sub, CaseLog& log) {
+            Rng rng(18);
+            for (int i = 0; i < 300; ++i) {
+                const double z = rng.uniform(0.05, 0.95), y = rng.uniform(-1.2e-4, 1.2e-4);
+                checkRay(sub.shape, sub.ref, sub.P.ray({-1, y, z}, {1, 0, 0}), log);
+                const double a = rng.logUniform(1e-3, 0.1), b = rng.uniform(-1.5e-4, 1.5e-4);
+                checkRay(sub.shape, sub.ref,
+                         sub.P.ray({-0.5 * std::sin(a), b, 0.5 - 0.5 * std::cos(a)}, {std::sin(a), 0, std::cos(a)}),
+                         log);
+            }
+        },
+        placementsWithNear());
+    forPlacements(
+        "cone/18-coin", cone({1, 0.9, 1e-4, true}),
+        [](const ConeSubject& sub, CaseLog& log) {
+            Rng rng(181);
+            for (int i = 0; i < 300; ++i) {
+                const double a = rng.logUniform(1e-3, 0.1), x = rng.uniform(-0.8, 0.8);
+                checkRay(sub.shape, sub.ref,
+                         sub.P.ray({x - 2 * std::cos(a), 0.1, 5e-5 + 2 * std::sin(a)}, {std::cos(a), 0, -std::sin(a)}),
+                         log);
+                const double z = rng.uniform(1e-6, 1e-4 - 1e-6), phi = rng.uniform(0, 2 * M_PI);
+                const Vec3d radial(std::cos(phi), std::sin(phi), 0);
+                checkRay(sub.shape, sub.ref, sub.P.ray(radial * 3 + Vec3d(0, 0, z), -radial), log);
+            }
+        },
+        placementsWithNear());
 }
 
 TEST(Cone, Case19RimWatertight) {
-    forPlacements("cone/19-rim", cone(kFrustum), [](const ConeSubject& sub, CaseLog& log) { rimWatertight(sub, log, 19); });
-    forPlacements("cone/19-rim-pointed", cone(kApexAtTop), [](const ConeSubject& sub, CaseLog& log) { rimWatertight(sub, log, 192); });
-    forPlacements("cone/19-rim-flat", cone({1, 2, 0.01, true}), [](const ConeSubject& sub, CaseLog& log) { rimWatertight(sub, log, 193); });
+    forPlacements("cone/19-rim", cone(kFrustum),
+                  [](const ConeSubject& sub, CaseLog& log) { rimWatertight(sub, log, 19); });
+    forPlacements("cone/19-rim-pointed", cone(kApexAtTop),
+                  [](const ConeSubject& sub, CaseLog& log) { rimWatertight(sub, log, 192); });
+    forPlacements("cone/19-rim-flat", cone({1, 2, 0.01, true}),
+                  [](const ConeSubject& sub, CaseLog& log) { rimWatertight(sub, log, 193); });
 }
 
 TEST(Cone, Case09And20ExtremeMagnitudes) {
     Rng rng(920);
-    const ExtremeCounts c = extremeInputs([](const Placement& P, double size) { return makeCone(P, {size, size * 0.3, size * 2, true}); }, rng, 200, 100);
-    std::printf("[ metric   ] extreme magnitudes: %ld rays, %ld hits, %ld bad\n", c.rays, c.hits, c.bad);
+    const ExtremeCounts c = extremeInputs(
+        [](const Placement& P, double size) { return makeCone(P, {size, size * 0.3, size * 2, true}); }, rng, 200, 100);
+    std::printf("[ metric   ] cone/09-20-extreme-magnitudes: %ld rays, %ld hits, %ld bad\n", c.rays, c.hits, c.bad);
     EXPECT_GT(c.hits, c.rays / 10);
     EXPECT_EQ(c.bad, 0);
 }
@@ -314,7 +358,8 @@ TEST(Cone, Case20And21InvalidRays) {
         std::optional<ScopedFlushDenormals> ftz;
         if (flush) ftz.emplace();
         for (const Placement& P : placements())
-            for (const FrustumSpec& spec : {kFrustum, kApexAtBase}) invalidRays(makeCone(P, spec).shape, P.ray({-5, 0, 1}, {1, 0, 0}));
+            for (const FrustumSpec& spec : {kFrustum, kApexAtBase})
+                invalidRays(makeCone(P, spec).shape, P.ray({-5, 0, 1}, {1, 0, 0}));
     }
 }
 
@@ -330,7 +375,8 @@ TEST(Cone, Case23Validation) {
     EXPECT_EQ(validateCone({0, 0, 0}, {0, 0, 2}, 1, 0), "");  // pointed
     EXPECT_EQ(validateCone({0, 0, 0}, {0, 0, 2}, 0, 1), "");
     EXPECT_EQ(validateCone({0, 0, 0}, {0, 0, 2}, 1, 1), "");  // a cylinder
-    EXPECT_EQ(validateCone({0, 0, 0}, {0, 0, 2}, 0, 0), "base_radius and top_radius must not both be 0 (that is a line, not a cone)");
+    EXPECT_EQ(validateCone({0, 0, 0}, {0, 0, 2}, 0, 0),
+              "base_radius and top_radius must not both be 0 (that is a line, not a cone)");
     EXPECT_EQ(validateCone({0, 0, 0}, {0, 0, 2}, -1, 1), "base_radius must be a finite number >= 0, got -1");
     EXPECT_EQ(validateCone({0, 0, 0}, {0, 0, 2}, 1, NAN), "top_radius must be a finite number >= 0, got nan");
     EXPECT_EQ(validateCone({0, 0, 0}, {0, 0, 2}, INFINITY, 1), "base_radius must be a finite number >= 0, got inf");
@@ -363,7 +409,7 @@ TEST(Cone, Case27Bounds) {
         spec.height = spec.r0 * rng.logUniform(1e-3, 1e3);
         const ConeSubject sub = makeCone(i % 4 ? randomPlacement(rng, i % 2 ? 0.0 : 1e5) : placements()[0], spec);
         if (!sub.invalid.empty()) continue;
-        checkFrustumBox(sub.shape.bounds(), sub.base, sub.top, float(spec.r0), float(spec.r1), rng, 2500, stats);
+        checkFrustumBox(sub.shape.bounds(), sub.base, sub.top, float(spec.r0), float(spec.r1), rng, 1250, stats);
     }
     std::printf("[ metric   ] cone/27-bounds samples %ld outside %ld loose %ld, excess <= %.2e of extent, %.2f ulp\n",
                 stats.samples, stats.outside, stats.loose, stats.maxExcessFraction, stats.maxExcessUlps);

@@ -37,7 +37,8 @@ TEST(Cylinder, Case01PlainSideHit) {
         for (int i = 0; i < 96; ++i) {
             const double phi = 2 * M_PI * i / 96, z = 0.2 + 1.6 * (i % 5) / 4, tilt = -0.4 + 0.8 * (i % 7) / 6;
             const Vec3d radial(std::cos(phi), std::sin(phi), 0);
-            const Checked r = checkRay(sub.shape, sub.ref, sub.P.ray(radial * 5 + Vec3d(0, 0, z), -radial + Vec3d(0, 0, tilt * 0.1)), log);
+            const Checked r = checkRay(sub.shape, sub.ref,
+                                       sub.P.ray(radial * 5 + Vec3d(0, 0, z), -radial + Vec3d(0, 0, tilt * 0.1)), log);
             EXPECT_TRUE(r.hit && r.part == RefPart::Side);
         }
     });
@@ -71,7 +72,9 @@ TEST(Cylinder, Case03FromInsideOnTheAxis) {
         EXPECT_TRUE(sub.shape.occluded(sub.P.ray({0, 0, 1}, {0, 0, 1})));
         EXPECT_EQ(c.part, RefPart::TopCap);
         EXPECT_TRUE(c.s.inside);
-        if (atOrigin(sub)) { EXPECT_EQ(c.h.t, 1.0f); }
+        if (atOrigin(sub)) {
+            EXPECT_EQ(c.h.t, 1.0f);
+        }
     });
 }
 
@@ -98,8 +101,11 @@ TEST(Cylinder, Case05ParallelOnTheSurface) {
             const double phi = 2 * M_PI * i / 16;
             const Vec3d radial(std::cos(phi), std::sin(phi), 0);
             for (const double off : {0.0, -far, far}) {
-                const Checked c = checkRay(sub.shape, sub.ref, sub.P.ray(radial * (1 + off) + Vec3d(0, 0, -5), {0, 0, 1}), log);
-                if (c.hit) { EXPECT_EQ(c.part, RefPart::BaseCap); }
+                const Checked c =
+                    checkRay(sub.shape, sub.ref, sub.P.ray(radial * (1 + off) + Vec3d(0, 0, -5), {0, 0, 1}), log);
+                if (c.hit) {
+                    EXPECT_EQ(c.part, RefPart::BaseCap);
+                }
             }
         }
         if (atOrigin(sub)) {  // representable exactly: the policy itself
@@ -138,7 +144,9 @@ TEST(Cylinder, Case07FarGrazing) {
     forPlacements("cylinder/07-far-grazing", cylinder(), [](const CylinderSubject& sub, CaseLog& log) {
         for (const double y : {1 - 1e-5, 1 + 1e-5, 1.01, 1.5, 0.99, 1 - 64.0 * sub.P.unit, 1 + 64.0 * sub.P.unit}) {
             const Checked c = checkRay(sub.shape, sub.ref, sub.P.ray({-1e4, y, 1}, {1, 0, 0}), log);
-            if (atOrigin(sub) || std::fabs(y - 1) > 1e-3) { EXPECT_EQ(c.hit, y < 1) << y; }
+            if (atOrigin(sub) || std::fabs(y - 1) > 1e-3) {
+                EXPECT_EQ(c.hit, y < 1) << y;
+            }
         }
     });
 }
@@ -195,10 +203,11 @@ TEST(Cylinder, Case10And11Reintersect) {
         secondaryRays(sub, rng, 560, 8, counts);
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("[ metric   ] cylinder/10-11 outgoing %ld (self-hits %ld), entering %ld (missed %ld, not from inside %ld, "
-                "twice %ld), %.2f s\n",
-                counts.outgoing, counts.outgoingHits, counts.entering, counts.enteringMissed, counts.enteringNotInside,
-                counts.enteringTwice, seconds);
+    std::printf(
+        "[ metric   ] cylinder/10-11 outgoing %ld (self-hits %ld), entering %ld (missed %ld, not from inside %ld, "
+        "twice %ld), %.2f s\n",
+        counts.outgoing, counts.outgoingHits, counts.entering, counts.enteringMissed, counts.enteringNotInside,
+        counts.enteringTwice, seconds);
     EXPECT_GE(counts.outgoing, 1000000);
     EXPECT_EQ(counts.outgoingHits, 0);
     EXPECT_EQ(counts.enteringMissed, 0);
@@ -234,44 +243,56 @@ TEST(Cylinder, Case13TRange) {
 }
 
 TEST(Cylinder, Case18NeedleAndCoin) {
-    forPlacements("cylinder/18-needle", cylinder({1e-4, 1e-4, 1, true}), [](const CylinderSubject& sub, CaseLog& log) {
-        Rng rng(18);
-        for (int i = 0; i < 300; ++i) {
-            // Across the needle, and at shallow angles to its axis (1e-3 .. 0.1 rad).
-            const double z = rng.uniform(0.05, 0.95), y = rng.uniform(-1.2e-4, 1.2e-4);
-            checkRay(sub.shape, sub.ref, sub.P.ray({-1, y, z}, {1, 0, 0}), log);
-            const double a = rng.logUniform(1e-3, 0.1), b = rng.uniform(-1.5e-4, 1.5e-4);
-            checkRay(sub.shape, sub.ref, sub.P.ray({-0.5 * std::sin(a), b, 0.5 - 0.5 * std::cos(a)}, {std::sin(a), 0, std::cos(a)}),
-                     log);
-        }
-    }, placementsWithNear());
-    forPlacements("cylinder/18-coin", cylinder({1, 1, 1e-4, true}), [](const CylinderSubject& sub, CaseLog& log) {
-        Rng rng(181);
-        int rimHits = 0;
-        for (int i = 0; i < 300; ++i) {
-            // Shallow hits on the faces, and rays at the thin side: the rim band.
-            const double a = rng.logUniform(1e-3, 0.1), x = rng.uniform(-0.9, 0.9);
-            checkRay(sub.shape, sub.ref, sub.P.ray({x - 2 * std::cos(a), 0.1, 5e-5 + 2 * std::sin(a)}, {std::cos(a), 0, -std::sin(a)}),
-                     log);
-            const double z = rng.uniform(1e-6, 1e-4 - 1e-6), phi = rng.uniform(0, 2 * M_PI);
-            const Vec3d radial(std::cos(phi), std::sin(phi), 0);
-            const Checked side = checkRay(sub.shape, sub.ref, sub.P.ray(radial * 3 + Vec3d(0, 0, z), -radial), log);
-            rimHits += side.hit && side.part == RefPart::Side;
-        }
-        if (atOrigin(sub)) { EXPECT_GT(rimHits, 250); }
-    }, placementsWithNear());
+    forPlacements(
+        "cylinder/18-needle", cylinder({1e-4, 1e-4, 1, true}),
+        [](const CylinderSubject& sub, CaseLog& log) {
+            Rng rng(18);
+            for (int i = 0; i < 300; ++i) {
+                // Across the needle, and at shallow angles to its axis (1e-3 .. 0.1 rad).
+                const double z = rng.uniform(0.05, 0.95), y = rng.uniform(-1.2e-4, 1.2e-4);
+                checkRay(sub.shape, sub.ref, sub.P.ray({-1, y, z}, {1, 0, 0}), log);
+                const double a = rng.logUniform(1e-3, 0.1), b = rng.uniform(-1.5e-4, 1.5e-4);
+                checkRay(sub.shape, sub.ref,
+                         sub.P.ray({-0.5 * std::sin(a), b, 0.5 - 0.5 * std::cos(a)}, {std::sin(a), 0, std::cos(a)}),
+                         log);
+            }
+        },
+        placementsWithNear());
+    forPlacements(
+        "cylinder/18-coin", cylinder({1, 1, 1e-4, true}),
+        [](const CylinderSubject& sub, CaseLog& log) {
+            Rng rng(181);
+            int rimHits = 0;
+            for (int i = 0; i < 300; ++i) {
+                // Shallow hits on the faces, and rays at the thin side: the rim band.
+                const double a = rng.logUniform(1e-3, 0.1), x = rng.uniform(-0.9, 0.9);
+                checkRay(sub.shape, sub.ref,
+                         sub.P.ray({x - 2 * std::cos(a), 0.1, 5e-5 + 2 * std::sin(a)}, {std::cos(a), 0, -std::sin(a)}),
+                         log);
+                const double z = rng.uniform(1e-6, 1e-4 - 1e-6), phi = rng.uniform(0, 2 * M_PI);
+                const Vec3d radial(std::cos(phi), std::sin(phi), 0);
+                const Checked side = checkRay(sub.shape, sub.ref, sub.P.ray(radial * 3 + Vec3d(0, 0, z), -radial), log);
+                rimHits += side.hit && side.part == RefPart::Side;
+            }
+            if (atOrigin(sub)) {
+                EXPECT_GT(rimHits, 250);
+            }
+        },
+        placementsWithNear());
 }
 
 TEST(Cylinder, Case19RimWatertight) {
-    forPlacements("cylinder/19-rim", cylinder(), [](const CylinderSubject& sub, CaseLog& log) { rimWatertight(sub, log, 19); });
+    forPlacements("cylinder/19-rim", cylinder(),
+                  [](const CylinderSubject& sub, CaseLog& log) { rimWatertight(sub, log, 19); });
     forPlacements("cylinder/19-rim-coin", cylinder({1, 1, 1e-3, true}),
                   [](const CylinderSubject& sub, CaseLog& log) { rimWatertight(sub, log, 191); });
 }
 
 TEST(Cylinder, Case09And20ExtremeMagnitudes) {
     Rng rng(920);
-    const ExtremeCounts c = extremeInputs([](const Placement& P, double size) { return makeCylinder(P, {size, size, size * 2, true}); }, rng, 200, 100);
-    std::printf("[ metric   ] extreme magnitudes: %ld rays, %ld hits, %ld bad\n", c.rays, c.hits, c.bad);
+    const ExtremeCounts c = extremeInputs(
+        [](const Placement& P, double size) { return makeCylinder(P, {size, size, size * 2, true}); }, rng, 200, 100);
+    std::printf("[ metric   ] cylinder/09-20-extreme-magnitudes: %ld rays, %ld hits, %ld bad\n", c.rays, c.hits, c.bad);
     EXPECT_GT(c.hits, c.rays / 10);
     EXPECT_EQ(c.bad, 0);
 }
@@ -303,7 +324,8 @@ TEST(Cylinder, Case23Validation) {
     EXPECT_EQ(validateCylinder({0, 0, 0}, {0, 0, 2}, INFINITY), "radius must be a positive finite number, got inf");
     EXPECT_EQ(validateCylinder({1, 2, 3}, {1, 2, 3}, 1), "base and top must differ, both are (1, 2, 3)");
     EXPECT_EQ(validateCylinder({0, NAN, 0}, {0, 0, 2}, 1), "base must be a finite point, got (0, nan, 0)");
-    EXPECT_EQ(validateCylinder({0, 0, 0}, {0, 0, 2e30f}, 1), "top must lie within ±1e+18 of the origin, got (0, 0, 2e+30)");
+    EXPECT_EQ(validateCylinder({0, 0, 0}, {0, 0, 2e30f}, 1),
+              "top must lie within ±1e+18 of the origin, got (0, 0, 2e+30)");
 }
 
 TEST(Cylinder, Case24OccludedAgreesWithIntersect) {
@@ -328,12 +350,14 @@ TEST(Cylinder, Case27Bounds) {
         FrustumSpec spec;
         spec.r0 = rng.logUniform(1e-3, 10);
         spec.height = spec.r0 * rng.logUniform(1e-3, 1e3);
-        const CylinderSubject sub = makeCylinder(i % 4 ? randomPlacement(rng, i % 2 ? 0.0 : 1e5) : placements()[0], spec);
+        const CylinderSubject sub =
+            makeCylinder(i % 4 ? randomPlacement(rng, i % 2 ? 0.0 : 1e5) : placements()[0], spec);
         if (!sub.invalid.empty()) continue;
         checkFrustumBox(sub.shape.bounds(), sub.base, sub.top, float(spec.r0), float(spec.r0), rng, 2500, stats);
     }
-    std::printf("[ metric   ] cylinder/27-bounds samples %ld outside %ld loose %ld, excess <= %.2e of extent, %.2f ulp\n",
-                stats.samples, stats.outside, stats.loose, stats.maxExcessFraction, stats.maxExcessUlps);
+    std::printf(
+        "[ metric   ] cylinder/27-bounds samples %ld outside %ld loose %ld, excess <= %.2e of extent, %.2f ulp\n",
+        stats.samples, stats.outside, stats.loose, stats.maxExcessFraction, stats.maxExcessUlps);
     EXPECT_EQ(stats.outside, 0);
     EXPECT_EQ(stats.loose, 0);
 }

@@ -47,8 +47,11 @@ TEST(Disk, Case05InThePlane) {
     forPlacements("disk/05-in-plane", disk(), [](const DiskSubject& sub, CaseLog& log) {
         // Policy (disk.h): a ray in the disk's plane never hits it.
         const Checked c = checkRay(sub.shape, sub.ref, sub.P.ray({-5, 0.1, 0}, {1, 0, 0}), log);
-        if (atOrigin(sub)) { EXPECT_FALSE(c.hit); }
-        for (const double z : {1e-6, -1e-6, 64.0 * sub.P.unit}) checkRay(sub.shape, sub.ref, sub.P.ray({-5, 0.1, z}, {1, 0, -z / 5}), log);
+        if (atOrigin(sub)) {
+            EXPECT_FALSE(c.hit);
+        }
+        for (const double z : {1e-6, -1e-6, 64.0 * sub.P.unit})
+            checkRay(sub.shape, sub.ref, sub.P.ray({-5, 0.1, z}, {1, 0, -z / 5}), log);
     });
 }
 
@@ -61,7 +64,9 @@ TEST(Disk, Case07FarShallow) {
             for (const double slope : {1e-2, 1e-4}) {
                 const Vec3d target(x, 0, 0), d(1, 0, -slope);
                 const Checked c = checkRay(sub.shape, sub.ref, sub.P.ray(target - d * 1e4, d), log);
-                if (atOrigin(sub) && std::fabs(x - 1) > 1e-3 && slope > 1e-3) { EXPECT_EQ(c.hit, x < 1) << x; }
+                if (atOrigin(sub) && std::fabs(x - 1) > 1e-3 && slope > 1e-3) {
+                    EXPECT_EQ(c.hit, x < 1) << x;
+                }
             }
     });
 }
@@ -82,7 +87,9 @@ TEST(Disk, Case08And09FarAndHugeT) {
                 r.d = Vec3(normalize(Vec3d(target))) * scale;
                 const Checked c = checkRay(sub.shape, sub.ref, r, log);
                 misses += !c.hit && !c.ambiguous;
-                if (c.hit) { EXPECT_LE(std::fabs(double(c.h.t) / double(c.ref.t) - 1), 1e-6); }
+                if (c.hit) {
+                    EXPECT_LE(std::fabs(double(c.h.t) / double(c.ref.t) - 1), 1e-6);
+                }
             }
         }
         EXPECT_EQ(misses, 0);
@@ -139,8 +146,9 @@ TEST(Disk, Case19RimSweeps) {
 
 TEST(Disk, Case09And20ExtremeMagnitudes) {
     Rng rng(920);
-    const ExtremeCounts c = extremeInputs([](const Placement& P, double size) { return makeDisk(P, size); }, rng, 200, 100);
-    std::printf("[ metric   ] extreme magnitudes: %ld rays, %ld hits, %ld bad\n", c.rays, c.hits, c.bad);
+    const ExtremeCounts c =
+        extremeInputs([](const Placement& P, double size) { return makeDisk(P, size); }, rng, 200, 100);
+    std::printf("[ metric   ] disk/09-20-extreme-magnitudes: %ld rays, %ld hits, %ld bad\n", c.rays, c.hits, c.bad);
     EXPECT_GT(c.hits, c.rays / 10);
     EXPECT_EQ(c.bad, 0);
 }
@@ -174,8 +182,9 @@ TEST(Disk, Case24OccludedAgreesWithIntersect) {
     long bad = 0;
     for (int i = 0; i < 200; ++i) {
         const double distance = i % 2 ? 0.0 : 1e5;
-        bad += agreement(makeDisk(randomPlacement(rng, distance), std::fmax(rng.logUniform(1e-3, 1e3), 4096 * ulpAt(distance))),
-                         rng, 500);
+        bad += agreement(
+            makeDisk(randomPlacement(rng, distance), std::fmax(rng.logUniform(1e-3, 1e3), 4096 * ulpAt(distance))), rng,
+            500);
     }
     EXPECT_EQ(bad, 0);
 }
@@ -184,8 +193,9 @@ TEST(Disk, Case27Bounds) {
     Rng rng(327);
     BoxStats stats;
     for (int i = 0; i < 200; ++i) {
-        const DiskSubject sub = makeDisk(i % 4 ? randomPlacement(rng, i % 2 ? 0.0 : rng.logUniform(1, 1e5)) : placements()[0],
-                                         rng.logUniform(1e-3, 1e3));
+        const DiskSubject sub =
+            makeDisk(i % 4 ? randomPlacement(rng, i % 2 ? 0.0 : rng.logUniform(1, 1e5)) : placements()[0],
+                     rng.logUniform(1e-3, 1e3));
         checkDiskBox(sub.shape.bounds(), sub.centre, sub.normal, float(sub.radius), rng, 1250, stats);
     }
     std::printf("[ metric   ] disk/27-bounds samples %ld outside %ld loose %ld, excess <= %.2e of extent, %.2f ulp\n",

@@ -41,7 +41,10 @@ TEST(Sphere, Case01PlainHit) {
 // The (u, v) convention of sphere.h: y up, u from +z toward +x, v = 0 at the south pole.
 TEST(Sphere, Parameterisation) {
     const Sphere s = Sphere::make({0, 0, 0}, 2);
-    struct Expect { Vec3 o, d; float u, v; };
+    struct Expect {
+        Vec3 o, d;
+        float u, v;
+    };
     for (const Expect& e : {Expect{{0, 0, 5}, {0, 0, -1}, 0.0f, 0.5f}, Expect{{5, 0, 0}, {-1, 0, 0}, 0.25f, 0.5f},
                             Expect{{0, 0, -5}, {0, 0, 1}, 0.5f, 0.5f}, Expect{{0, 5, 0.001f}, {0, -1, 0}, 0.0f, 1.0f},
                             Expect{{0.001f, -5, 0}, {0, 1, 0}, 0.25f, 0.0f}}) {
@@ -50,7 +53,9 @@ TEST(Sphere, Parameterisation) {
         EXPECT_NEAR(h.u, e.u, 1e-4f);
         EXPECT_NEAR(h.v, e.v, 1e-3f);
         const ShapeSurface su = s.surface({e.o, e.d}, h);
-        if (e.v == 0.5f) { EXPECT_GT(dot(cross(su.dpdu, su.dpdv), su.n), 0); }  // outward
+        if (e.v == 0.5f) {
+            EXPECT_GT(dot(cross(su.dpdu, su.dpdv), su.n), 0);
+        }  // outward
     }
 }
 
@@ -74,7 +79,8 @@ TEST(Sphere, Case03And12FromInside) {
 TEST(Sphere, Case06TangentSweep) {
     forPlacements("sphere/06-tangent-sweep", sphere(), [](const SphereSubject& sub, CaseLog& log) {
         int hits = 0;
-        for (const double k : sweepOffsets()) hits += checkRay(sub.shape, sub.ref, sub.P.ray({-5, 1 + k * sub.P.unit, 0}, {1, 0, 0}), log).hit;
+        for (const double k : sweepOffsets())
+            hits += checkRay(sub.shape, sub.ref, sub.P.ray({-5, 1 + k * sub.P.unit, 0}, {1, 0, 0}), log).hit;
         EXPECT_GT(hits, 10);
         EXPECT_LT(log.ambiguous, 40);
     });
@@ -84,7 +90,9 @@ TEST(Sphere, Case07FarGrazing) {
     forPlacements("sphere/07-far-grazing", sphere(), [](const SphereSubject& sub, CaseLog& log) {
         for (const double y : {1 - 1e-5, 1 + 1e-5, 1.01, 1.5, 0.99, 1 - 64.0 * sub.P.unit, 1 + 64.0 * sub.P.unit}) {
             const Checked c = checkRay(sub.shape, sub.ref, sub.P.ray({-1e4, y, 0}, {1, 0, 0}), log);
-            if (atOrigin(sub) || std::fabs(y - 1) > 1e-3) { EXPECT_EQ(c.hit, y < 1) << y; }
+            if (atOrigin(sub) || std::fabs(y - 1) > 1e-3) {
+                EXPECT_EQ(c.hit, y < 1) << y;
+            }
         }
     });
 }
@@ -105,7 +113,9 @@ TEST(Sphere, Case08And09FarAndHugeT) {
                 r.d = Vec3(normalize(Vec3d(target))) * scale;
                 const Checked c = checkRay(sub.shape, sub.ref, r, log);
                 misses += !c.hit && !c.ambiguous;
-                if (c.hit) { EXPECT_LE(std::fabs(double(c.h.t) / double(c.ref.t) - 1), 1e-6); }
+                if (c.hit) {
+                    EXPECT_LE(std::fabs(double(c.h.t) / double(c.ref.t) - 1), 1e-6);
+                }
             }
         }
         EXPECT_EQ(misses, 0);
@@ -123,9 +133,11 @@ TEST(Sphere, Case10And11Reintersect) {
         const double radius = std::fmax(rng.logUniform(1e-3, 1e3), 4096 * ulpAt(distance));
         secondaryRays(makeSphere(randomPlacement(rng, distance), radius), rng, 200, 6, counts);
     }
-    std::printf("[ metric   ] sphere/10-11 outgoing %ld (self-hits %ld), entering %ld (missed %ld, not from inside %ld, twice %ld)\n",
-                counts.outgoing, counts.outgoingHits, counts.entering, counts.enteringMissed, counts.enteringNotInside,
-                counts.enteringTwice);
+    std::printf(
+        "[ metric   ] sphere/10-11 outgoing %ld (self-hits %ld), entering %ld (missed %ld, not from inside %ld, twice "
+        "%ld)\n",
+        counts.outgoing, counts.outgoingHits, counts.entering, counts.enteringMissed, counts.enteringNotInside,
+        counts.enteringTwice);
     EXPECT_GE(counts.outgoing, 150000);
     EXPECT_EQ(counts.outgoingHits, 0);
     EXPECT_EQ(counts.enteringMissed, 0);
@@ -142,8 +154,9 @@ TEST(Sphere, Case13TRange) {
 
 TEST(Sphere, Case09And20ExtremeMagnitudes) {
     Rng rng(920);
-    const ExtremeCounts c = extremeInputs([](const Placement& P, double size) { return makeSphere(P, size); }, rng, 200, 100);
-    std::printf("[ metric   ] extreme magnitudes: %ld rays, %ld hits, %ld bad\n", c.rays, c.hits, c.bad);
+    const ExtremeCounts c =
+        extremeInputs([](const Placement& P, double size) { return makeSphere(P, size); }, rng, 200, 100);
+    std::printf("[ metric   ] sphere/09-20-extreme-magnitudes: %ld rays, %ld hits, %ld bad\n", c.rays, c.hits, c.bad);
     EXPECT_GT(c.hits, c.rays / 10);
     EXPECT_EQ(c.bad, 0);
 }
@@ -178,8 +191,9 @@ TEST(Sphere, Case24OccludedAgreesWithIntersect) {
     long bad = 0;
     for (int i = 0; i < 200; ++i) {
         const double distance = i % 2 ? 0.0 : 1e5;
-        bad += agreement(makeSphere(randomPlacement(rng, distance), std::fmax(rng.logUniform(1e-3, 1e3), 4096 * ulpAt(distance))),
-                         rng, 500);
+        bad += agreement(
+            makeSphere(randomPlacement(rng, distance), std::fmax(rng.logUniform(1e-3, 1e3), 4096 * ulpAt(distance))),
+            rng, 500);
     }
     EXPECT_EQ(bad, 0);
 }
@@ -188,7 +202,8 @@ TEST(Sphere, Case27Bounds) {
     Rng rng(227);
     BoxStats stats;
     for (int i = 0; i < 200; ++i) {
-        const SphereSubject sub = makeSphere(randomPlacement(rng, i % 2 ? 0.0 : rng.logUniform(1, 1e5)), rng.logUniform(1e-3, 1e3));
+        const SphereSubject sub =
+            makeSphere(randomPlacement(rng, i % 2 ? 0.0 : rng.logUniform(1, 1e5)), rng.logUniform(1e-3, 1e3));
         checkSphereBox(sub.shape.bounds(), sub.centre, float(sub.radius), rng, 1250, stats);
     }
     std::printf("[ metric   ] sphere/27-bounds samples %ld outside %ld loose %ld, excess <= %.2e of extent, %.2f ulp\n",

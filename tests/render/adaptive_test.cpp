@@ -58,7 +58,7 @@ void expectUnbiased(int minSamples, int maxSamples) {
         const int n = 20000;
         double sum = 0, sum2 = 0;
         for (int k = 0; k < n; ++k) {
-            const double v = estimateDirectLighting(s.scene, accel, hit, *s.scene.materials[hit.material], sampling,
+            const double v = estimateDirectLighting(s.scene, accel, hit, s.scene.materials[hit.material]->brdf(hit), sampling,
                                                     hashWords(uint64_t(k), 77), scratch).radiance.g;
             sum += v;
             sum2 += v * v;
@@ -88,7 +88,7 @@ TEST(AdaptiveShadows, SpendsRaysOnlyInThePenumbra) {
         ShadowScratch scratch;
         double rays = 0;
         for (int k = 0; k < 1000; ++k)
-            rays += estimateDirectLighting(s.scene, accel, hit, *s.scene.materials[0], sampling, hashWords(k, 5), scratch).shadowRays;
+            rays += estimateDirectLighting(s.scene, accel, hit, s.scene.materials[0]->brdf(hit), sampling, hashWords(k, 5), scratch).shadowRays;
         return rays / 1000;
     };
     EXPECT_EQ(raysAt(0.9f), 4.0);   // fully lit: the pilot agrees, never extended

@@ -35,8 +35,7 @@ const FrustumSpec kCylinder{{-0.4f, 0.4f, -0.9f}, {0.6f, 0.4f, -1.5f}, 0.4f, 0.4
 const Vec3 kSphereCentre{1.5f, 0.55f, 0.3f};
 constexpr float kSphereRadius = 0.55f;
 
-// Light radiance 5 over a 3 × 1.5 quad at height 4; albedos at most 0.8 (used by the bound below).
-constexpr double kRadiance = 5, kMaxAlbedo = 0.8, kLightArea = 4.5, kLightHeight = 4;
+const int kTriangles[] = {64, 256, 1024, 4096};  // per shape
 
 const char* kSceneHead = R"({
   "film": {"width": 96, "height": 72},
@@ -116,11 +115,10 @@ std::unique_ptr<Film> render(const LoadedScene& s) {
 }
 
 struct Difference {
-    double meanAbs = 0;      // mean over pixels of the channel-averaged |a - b|
-    double fractionOver = 0; // fraction of pixels where that exceeds kPixelThreshold
-    double largest = 0;
+    double meanAbs = 0;       // mean over pixels of the channel-averaged |a - b|
+    double fractionOver = 0;  // fraction of pixels where that exceeds kPixelThreshold
 };
-constexpr double kPixelThreshold = 0.02;  // ~4 % of a lit matte surface's radiance here
+constexpr double kPixelThreshold = 0.02;  // radiance; the lit floor is about 0.3
 
 Difference difference(const Film& a, const Film& b) {
     const PixelBounds& w = a.dataWindow();
@@ -131,7 +129,6 @@ Difference difference(const Film& a, const Film& b) {
             const Color e = a.rgb(x, y) - b.rgb(x, y);
             const double v = (std::abs(e.r) + std::abs(e.g) + std::abs(e.b)) / 3;
             d.meanAbs += v;
-            d.largest = std::max(d.largest, v);
             over += v > kPixelThreshold;
         }
     const double pixels = double(w.width()) * w.height();
@@ -142,17 +139,24 @@ Difference difference(const Film& a, const Film& b) {
 
 TEST(ShapeRender, TessellationsConvergeToTheAnalyticShapes) {
     const std::unique_ptr<Film> analytic = render(load(analyticObjects()));
-    Difference previous{INFINITY, INFINITY, INFINITY};
-    for (int triangles : {64, 256, 1024, 4096}) {
+    Difference previous{INFINITY, INFINITY};
+    for (int triangles : kTriangles) {
         const Tessellated t = tessellatedScene(triangles);
         const Difference d = difference(*analytic, *render(t.scene));
-        std::printf("%5d triangles: maxError %.6f mean |diff| %.6f over %.4f largest %.4f\n", triangles, t.maxError,
-                    d.meanAbs, d.fractionOver, d.largest);
-        EXPECT_LT(d.meanAbs, previous.meanAbs) << triangles << " triangles";
-        EXPECT_LE(d.fractionOver, previous.fractionOver) << triangles << " triangles";
+        testing::Test::RecordProperty("mean_abs_" + std::to_string(triangles), std::to_string(d.meanAbs));
+        testing::Test::RecordProperty("fraction_over_" + std::to_string(triangles), std::to_string(d.fractionOver));
+        EXPECT_LT(d.meanAbs, previous.meanAbs) << triangles << " triangles, max error " << t.maxError;
+        EXPECT_LE(d.fractionOver, previous.fractionOver) << triangles << " triangles, max error " << t.maxError;
         previous = d;
     }
+    // The finest meshes are at most 0.0013 units (the sphere's maxError; 0.02 px here) inside the
+    // true surfaces. Calibration of what such an offset shows: scaling the analytic sphere's
+    // radius by 1.003 (0.0017 units) instead gives mean 1.4e-4 and 4 pixels over the threshold
+    // against the 4096-triangle render, by 1.01 (0.0055 units) 2.5e-4 and 11 pixels; the finest
+    // meshes themselves give 1.0e-4 and 1 pixel. The bounds lie between: an analytic shape off by
+    // more than about half a percent of its size, or shaded with wrong normals, fails.
+    EXPECT_LT(previous.meanAbs, 1.5e-4);
+    EXPECT_LE(previous.fractionOver, 0.001);  // 7 of 6912 pixels
 }
-
 }  // namespace
 }  // namespace penumbra

@@ -28,7 +28,8 @@ void finish(const Bounds3& box, const V3L& lo, const V3L& hi, BoxStats& stats) {
             const double unit = ulpAt(std::max(double(std::fabs(face)), double(extent)));
             stats.maxExcessUlps = std::max(stats.maxExcessUlps, double(excess) / unit);
             // The fraction only where the box is resolved: 3 ulps below 0.1% of its extent.
-            if (3 * unit < 1e-3 * extent) stats.maxExcessFraction = std::max(stats.maxExcessFraction, double(excess / extent));
+            if (3 * unit < 1e-3 * extent)
+                stats.maxExcessFraction = std::max(stats.maxExcessFraction, double(excess / extent));
             if (excess > 0.01L * extent + 3 * unit) ++stats.loose;
         }
     }

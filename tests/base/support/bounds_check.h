@@ -5,8 +5,8 @@
 // (3 ulps) at the face: a box 1e5 from the origin cannot be tighter than its coordinates' ulp.
 #pragma once
 
-#include "support/shape_check.h"
 #include "geometry/bounds.h"
+#include "support/shape_check.h"
 
 namespace penumbra::test {
 

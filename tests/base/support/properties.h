@@ -13,9 +13,9 @@
 #include <cmath>
 #include <limits>
 
+#include "math/float_error.h"
 #include "support/shape_check.h"
 #include "support/subjects.h"
-#include "math/float_error.h"
 
 namespace penumbra::test {
 
@@ -40,8 +40,10 @@ template <class Subject>
 Ray primaryRay(const Subject& sub, Rng& rng, bool fromInside) {
     const Vec3d target = rng.uniform() < 0.25 ? sub.rimPoint(rng) : sub.interiorPoint(rng);
     Vec3d o;
-    if (fromInside) o = sub.interiorPoint(rng);
-    else o = target - rng.direction() * (sub.size() * rng.uniform(2, 20));
+    if (fromInside)
+        o = sub.interiorPoint(rng);
+    else
+        o = target - rng.direction() * (sub.size() * rng.uniform(2, 20));
     Ray r;
     r.o = sub.P.point(o);
     r.d = Vec3(normalize(Vec3d(sub.P.point(target)) - Vec3d(r.o)));
@@ -192,8 +194,8 @@ void invalidRays(const Shape& shape, const Ray& good) {
     for (const Ray& b : bad) {
         const ShapeHit sentinel{1.5f, Vec3(1, 2, 3), 0.5f, 0.5f};
         ShapeHit h = sentinel;
-        EXPECT_FALSE(shape.intersect(b, h)) << "o " << b.o.x << " " << b.o.y << " " << b.o.z << " d " << b.d.x << " "
-                                             << b.d.y << " " << b.d.z;
+        EXPECT_FALSE(shape.intersect(b, h))
+            << "o " << b.o.x << " " << b.o.y << " " << b.o.z << " d " << b.d.x << " " << b.d.y << " " << b.d.z;
         EXPECT_TRUE(sameBits(h, sentinel));
         EXPECT_FALSE(shape.occluded(b));
     }

@@ -130,9 +130,7 @@ Real refDistance(const RefFrustum& k, const V3& p) {
     return d;
 }
 
-Real refScale(const RefFrustum& k) {
-    return maxR(maxR(maxAbs(k.base), maxAbs(k.top)), maxR(k.r0, k.r1));
-}
+Real refScale(const RefFrustum& k) { return maxR(maxR(maxAbs(k.base), maxAbs(k.top)), maxR(k.r0, k.r1)); }
 
 // ---------------------------------------------------------------------------------------------
 

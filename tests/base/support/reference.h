@@ -32,8 +32,8 @@ enum class RefPart { None, Side, BaseCap, TopCap };
 struct RefHit {
     bool hit = false;
     Real t = 0;
-    V3 p;             // o + t·d
-    V3 n;             // outward unit normal of the part hit (zero where it is undefined: a cone's apex)
+    V3 p;  // o + t·d
+    V3 n;  // outward unit normal of the part hit (zero where it is undefined: a cone's apex)
     RefPart part = RefPart::None;
 };
 
@@ -47,7 +47,7 @@ RefFrustum refFrustum(const Vec3& base, const Vec3& top, float r0, float r1, boo
 RefHit refIntersect(const RefFrustum& k, const RefRay& ray);
 V3 refNormal(const RefFrustum& k, RefPart part, const V3& p);  // zero vector where undefined
 Real refDistance(const RefFrustum& k, const V3& p);            // distance from p to the surface
-Real refScale(const RefFrustum& k);                             // largest coordinate or radius
+Real refScale(const RefFrustum& k);                            // largest coordinate or radius
 
 struct RefSphere {
     V3 c;

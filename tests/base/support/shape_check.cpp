@@ -31,10 +31,12 @@ Placement makePlacement(const std::string& name, const Vec3d& axis, double angle
     // Rodrigues' rotation about `axis` by `angle`.
     const Vec3d k = normalize(axis);
     const double c = std::cos(angle), s = std::sin(angle), C = 1 - c;
-    Placement p{name, {{c + k.x * k.x * C, k.x * k.y * C - k.z * s, k.x * k.z * C + k.y * s},
-                       {k.y * k.x * C + k.z * s, c + k.y * k.y * C, k.y * k.z * C - k.x * s},
-                       {k.z * k.x * C - k.y * s, k.z * k.y * C + k.x * s, c + k.z * k.z * C}},
-                shift, 0};
+    Placement p{name,
+                {{c + k.x * k.x * C, k.x * k.y * C - k.z * s, k.x * k.z * C + k.y * s},
+                 {k.y * k.x * C + k.z * s, c + k.y * k.y * C, k.y * k.z * C - k.x * s},
+                 {k.z * k.x * C - k.y * s, k.z * k.y * C + k.x * s, c + k.z * k.z * C}},
+                shift,
+                0};
     p.unit = float(ulpAt(std::fmax(maxComponent(abs(shift)), 1.0)));
     return p;
 }
@@ -49,9 +51,10 @@ const std::vector<Placement>& placements() {
 }
 
 void CaseLog::report() const {
-    std::printf("[ metric   ] %-38s rays %5d hits %5d band %4d | t %5.3f (%5.2f of t)  point %5.3f  residual %5.3f ulp | "
-                "normal %.1e rad\n",
-                name.c_str(), rays, hits, ambiguous, maxTUlps, maxTOwnUlps, maxPointUlps, maxResidualUlps, maxNormalRad);
+    std::printf(
+        "[ metric   ] %-38s rays %5d hits %5d band %4d | t %5.3f (%5.2f of t)  point %5.3f  residual %5.3f ulp | "
+        "normal %.1e rad\n",
+        name.c_str(), rays, hits, ambiguous, maxTUlps, maxTOwnUlps, maxPointUlps, maxResidualUlps, maxNormalRad);
     ::testing::Test::RecordProperty(name + ".t_ulps", std::to_string(maxTUlps));
     ::testing::Test::RecordProperty(name + ".residual_ulps", std::to_string(maxResidualUlps));
     ::testing::Test::RecordProperty(name + ".normal_rad", std::to_string(maxNormalRad));

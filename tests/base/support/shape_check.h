@@ -24,12 +24,12 @@
 #include <string>
 #include <vector>
 
-#include "support/reference.h"
 #include "geometry/axial_solid.h"
 #include "geometry/cone.h"
 #include "geometry/cylinder.h"
 #include "geometry/disk.h"
 #include "geometry/sphere.h"
+#include "support/reference.h"
 
 namespace penumbra::test {
 
@@ -89,9 +89,12 @@ struct Checked {
 // The part a hit reports, read from v as axial_solid.h documents.
 inline RefPart axialPartOf(const ShapeHit& h) {
     switch (partFromV(h.v)) {
-        case AxialPart::BaseCap: return RefPart::BaseCap;
-        case AxialPart::TopCap: return RefPart::TopCap;
-        default: return RefPart::Side;
+        case AxialPart::BaseCap:
+            return RefPart::BaseCap;
+        case AxialPart::TopCap:
+            return RefPart::TopCap;
+        default:
+            return RefPart::Side;
     }
 }
 inline RefPart partOf(const Cylinder&, const ShapeHit& h) { return axialPartOf(h); }
@@ -112,8 +115,10 @@ bool inBand(const Ref& ref, const RefRay& ray, const RefHit& centre, Real band, 
     partDiffers = false;
     auto probe = [&](const RefRay& r) {
         const RefHit h = refIntersect(ref, r);
-        if (h.hit != centre.hit) differs = true;
-        else if (h.hit && h.part != centre.part) partDiffers = true;
+        if (h.hit != centre.hit)
+            differs = true;
+        else if (h.hit && h.part != centre.part)
+            partDiffers = true;
     };
     for (int i = -1; i <= 1; ++i)
         for (int j = -1; j <= 1; ++j)
@@ -140,7 +145,9 @@ Checked checkRay(const Shape& shape, const Ref& ref, const Ray& ray, CaseLog& lo
     out.h = sentinel;
     out.hit = shape.intersect(ray, out.h);
     EXPECT_EQ(out.hit, shape.occluded(ray)) << "intersect and occluded disagree";
-    if (!out.hit) { EXPECT_TRUE(sameBits(out.h, sentinel)) << "a miss wrote the hit record"; }
+    if (!out.hit) {
+        EXPECT_TRUE(sameBits(out.h, sentinel)) << "a miss wrote the hit record";
+    }
     ++log.rays;
 
     const RefRay rr = toRef(ray);
@@ -155,7 +162,9 @@ Checked checkRay(const Shape& shape, const Ref& ref, const Ray& ray, CaseLog& lo
     // At a cone's apex (normal undefined) side and zero-radius cap are the same point.
     if (out.ref.hit && !(dot(out.ref.n, out.ref.n) > 0)) partAmbiguous = true;
     if (out.ambiguous) ++log.ambiguous;
-    if (!out.ambiguous) { EXPECT_EQ(out.hit, out.ref.hit) << "hit/miss differs from the reference"; }
+    if (!out.ambiguous) {
+        EXPECT_EQ(out.hit, out.ref.hit) << "hit/miss differs from the reference";
+    }
     if (!out.hit) return out;
 
     ++log.hits;
@@ -190,7 +199,9 @@ Checked checkRay(const Shape& shape, const Ref& ref, const Ray& ray, CaseLog& lo
     log.maxPointUlps = std::fmax(log.maxPointUlps, offUlps);
     // Next to a rim the point is moved up to a few ulps inward (ShapeFrame::edgeMargin).
     EXPECT_LE(offUlps, tol.tUlps * cond + (partAmbiguous ? 8 : 0)) << "hit point away from the reference hit point";
-    if (!partAmbiguous) { EXPECT_EQ(int(out.part), int(out.ref.part)) << "wrong part"; }
+    if (!partAmbiguous) {
+        EXPECT_EQ(int(out.part), int(out.ref.part)) << "wrong part";
+    }
     if (dot(nRef, nRef) > 0) {  // undefined at a cone's apex
         const long double angle = angleBetween(Vec3T<long double>(s.n), toLD(nRef));
         const long double angleNg = angleBetween(Vec3T<long double>(out.h.ng), toLD(nRef));

@@ -9,12 +9,12 @@
 #include <cstdio>
 #include <string>
 
-#include "support/reference.h"
-#include "support/shape_check.h"
 #include "geometry/cone.h"
 #include "geometry/cylinder.h"
 #include "geometry/disk.h"
 #include "geometry/sphere.h"
+#include "support/reference.h"
+#include "support/shape_check.h"
 
 namespace penumbra::test {
 
@@ -44,7 +44,7 @@ struct FrustumSubject {
     RefFrustum ref;
     Placement P;
     FrustumSpec spec;
-    Vec3 base, top;  // the float inputs
+    Vec3 base, top;       // the float inputs
     std::string invalid;  // validate*'s message: the float inputs are not a shape (e.g. base == top)
 
     double radiusAt(double z) const { return spec.r0 + (spec.r1 - spec.r0) * z / spec.height; }
