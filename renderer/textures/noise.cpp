@@ -17,7 +17,7 @@ constexpr uint64_t kPermutationStream = 0x6e6f6973652d7065ull;  // "noise-pe"
 
 // Cube-edge gradients, ordered so that h mod 12 (which picks indices 0..3 for 22 of the 256
 // hash values and the others for 21) still gives g and −g the same weight: 0↔3, 1↔2, 4↔7,
-// 5↔6, 8↔11, 9↔10 are opposite pairs. Symmetry is what makes the mean exactly 0.
+// 5↔6, 8↔11, 9↔10 are opposite pairs, so no direction is favoured over its opposite.
 constexpr float kGradients[12][3] = {
     {1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0},  //
     {1, 0, 1}, {-1, 0, 1}, {1, 0, -1}, {-1, 0, -1},  //

@@ -15,11 +15,13 @@
 //     n = 0 at every lattice point. Bound: |n| ≤ kGradientNoiseBound = 1.0364, the supremum of
 //     Σ_c w_c(t)·max_g |g·(t − c)| over the cell (numerically maximised; reached near
 //     t = (0.4815, 0.6447, 0.5) when all eight corners pick their best gradient), so it holds
-//     for every seed. Mean 0: the gradient set is symmetric under g → −g.
+//     for every seed. Its mean over a period is exactly 0 for every seed: each corner's term
+//     g·(p − c) is odd about c while its weight is even.
 //   Interpolation::Cosine — value noise, the origin text's scheme: the lattice value
-//     v(c) = (2h + 1)/256 − 1 (the 256 hash values spread evenly over (−1,1), so the values are
-//     exactly zero-mean and stratified), blended with the cosine weight
-//     s(t) = (1 − cos πt)/2. |n| ≤ 255/256 < 1 (a convex combination of lattice values).
+//     v(c) = (2h + 1)/256 − 1 (the 256 hash values spread evenly over (−1,1)), blended with
+//     the cosine weight s(t) = (1 − cos πt)/2. |n| ≤ 255/256 < 1 (a convex combination of
+//     lattice values). Over a period every hash value occurs equally often (perm is a
+//     bijection), so the lattice values, and hence n, average exactly 0.
 //
 // gradient(p) is the analytic ∇n: with ∂w_c/∂t_a from s′ (30t²(t−1)² or (π/2)·sin πt) and, for
 // gradient noise, the corner's own linear term: ∇n = Σ_c [∇w_c · n_c + w_c · g_c].

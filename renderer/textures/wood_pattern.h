@@ -5,8 +5,8 @@
 // drops back to 0 — the sharp late-wood/early-wood boundary; a colour ramp gives it its colours.
 // With T = 0 the noise drops out: value(p) = fract(F·ρ), rings at ρ = k/F.
 // The origin text only says "a variant for wood-like patterns is in the source (RTNoise.cpp)";
-// that source is not part of the text, so this is the classic construction it refers to, kept
-// in the text's style (noise added to the argument of a periodic function).
+// that source is not part of the text, so this is a reconstruction: the classic wood of the
+// period, in the text's style (noise added to the argument of a periodic function).
 // gradient(p) = F·(x, y, 0)/ρ + T·∇fbm(p): exact away from the ring boundaries (where the value
 // jumps by −1) and the axis (where the radial term is undefined and taken as 0).
 //

@@ -2,31 +2,45 @@
 // RTC_GEOMETRY_TYPE_CONE_LINEAR_CURVE, a linear curve segment whose cross-section is a circle of
 // linearly varying radius: a cone frustum. Embree's kernel (kernels/geometry/coneline_intersector.h)
 // closes a segment end with a flat disk exactly when the segment has no neighbour there (the
-// RTC_CURVE_FLAG_NEIGHBOR_* flags, which Embree derives from the index buffer when no flags
-// buffer is given: a lone segment has none), so one segment is the same closed solid as a capped
-// Cone, caps included; it reports the first crossing in [tnear, tfar] and the exit when the ray
-// starts inside, as ours does. It is float arithmetic with the origin moved to the ray's closest
-// approach to the segment's centre, so it is accurate to a few float roundings of the problem's
-// scale, ill-conditioned near tangency, and it decides side against cap separately at the rims.
+// RTC_CURVE_FLAG_NEIGHBOR_* flags, which Embree derives from the index buffer when no flags buffer
+// is given: a lone segment has none). So one segment is the same closed solid as a capped Cone,
+// caps included (checked by experiment: rays along the axis hit the caps, Ng = ∓(p1 − p0)). It
+// reports the first crossing in [tnear, tfar], the exit when the ray starts inside, as ours does.
 //
-// Ground truth for *whether* a ray is near an ambiguous case is independent of both: the least
-// signed distance to the solid along the ray, in double (the exact distance to the frustum's
-// meridian trapezoid, convex along a line, minimised by ternary search). Rays within kBand of
-// grazing (silhouettes, rims) may go either way; outside it hit/miss must agree, t must agree to
-// the tolerance below, and normals must agree for hits away from the rims.
+// Embree works in float with the ray origin moved to its closest approach to the segment's
+// centre, so its errors are some tens of float roundings of the problem's numbers; it decides
+// side against caps separately at the rims, and it degrades near an apex (r → 0). Ground truth
+// for which rays are ambiguous comes from neither intersector: the least signed distance to the
+// solid along the ray, in double (the exact distance to the frustum's meridian trapezoid, convex
+// along a line, minimised by golden-section search), and the crossing from bisection of it.
+//
+// Scale: S = |o − centre| + max|centre_i| + size, the largest numbers either float intersector
+// rounds; ε = 2^-24. Measured over these rays (t errors against the double crossing, in ε·S):
+// ours ≤ 0.8; Embree ≤ 127 (up to 7e-6 of t at the origin, 6e-5 at 1e2 from it). Embree's normals
+// are within 1.6e-4 rad of ours away from rims. Within 0.05·size of an apex Embree's t is off by
+// up to 3e3 ε·S and it misses rays that pass 1e3 ε·S inside the solid, so such rays are checked
+// against the double oracle only. The tolerances below sit a factor of 2-3 above what is measured.
 #include <gtest/gtest.h>
 #include <embree3/rtcore.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <vector>
+#include <string>
 
 #include "geometry/cone.h"
 #include "math/hash.h"
 
 namespace penumbra {
 namespace {
+
+constexpr double kEps = 0x1p-24;
+constexpr double kBand = 64;             // ε·S: closer to grazing than this, either answer is right
+constexpr double kOursT = 2;             // ε·S: our t against the double crossing
+constexpr double kEmbreeT = 256;         // ε·S: Embree's t against ours
+constexpr double kEmbreeNormal = 5e-4;   // rad, hits farther than kRimZone from a rim
+constexpr double kRimZone = 1e-4;        // of size: side or cap is a coin toss this near a rim
+constexpr double kApexZone = 0.05;       // of size: Embree is not compared this near an apex
+constexpr int kRaysPerCase = 4000;
 
 struct ConeCase {
     const char* name;
@@ -43,9 +57,8 @@ const ConeCase kCases[] = {
     {"nearCylinder", {-1, 0.5f, 0.2f}, {0.8f, 0.1f, 1.4f}, 0.5f, 0.5000005f},
     {"pointed", {0.3f, -1, 0.2f}, {-0.4f, 0.9f, 0.5f}, 0.7f, 0},
 };
-constexpr int kRaysPerCase = 6000;
 
-// Exact geometry of the frustum in double: the meridian half-plane (ρ, z) about its axis.
+// The exact frustum in double, through the meridian half-plane (ρ, z) about its axis.
 struct Frustum {
     Vec3d centre, axis;
     double h, r0, r1;
@@ -55,47 +68,74 @@ struct Frustum {
           h(0.5 * length(Vec3d(c.top) - Vec3d(c.base))), r0(c.baseRadius), r1(c.topRadius) {}
 
     double size() const { return h + std::max(r0, r1); }
+    double radiusAt(double z) const { return r0 + (r1 - r0) * (z + h) / (2 * h); }
     void meridian(const Vec3d& p, double& rho, double& z) const {
         const Vec3d f = p - centre;
         z = dot(f, axis);
         rho = length(f - axis * z);
     }
-    // Signed distance: negative inside. The boundary is the base cap, the side and the top cap
-    // segments of the trapezoid (0,-h) (r0,-h) (r1,h) (0,h); the axis is no boundary.
+    // Signed distance, negative inside: to the nearest of the base cap, side and top cap segments
+    // of the trapezoid (0,-h) (r0,-h) (r1,h) (0,h) (the axis is no boundary).
     double distance(const Vec3d& p) const {
         double rho, z;
         meridian(p, rho, z);
         const double d = std::min({segment(rho, z, 0, -h, r0, -h), segment(rho, z, r0, -h, r1, h),
                                    segment(rho, z, r1, h, 0, h)});
-        const bool inside = std::abs(z) <= h && rho <= r0 + (r1 - r0) * (z + h) / (2 * h);
-        return inside ? -d : d;
+        return std::abs(z) <= h && rho <= radiusAt(z) ? -d : d;
     }
-    // Distance from the point to the nearer rim circle.
     double rimDistance(const Vec3d& p) const {
         double rho, z;
         meridian(p, rho, z);
         return std::min(std::hypot(rho - r0, z + h), std::hypot(rho - r1, z - h));
     }
+    // Distance from the ray o + t·d (t >= 0, d unit) to an apex; infinite when there is none.
+    double apexDistance(const Vec3d& o, const Vec3d& d) const {
+        if (r0 > 0 && r1 > 0) return INFINITY;
+        const Vec3d apex = centre + axis * (r1 > 0 ? -h : h);
+        return length(o + d * std::max(0.0, dot(apex - o, d)) - apex);
+    }
+
+    // Along the ray o + t·d (t >= 0, d unit): the least signed distance (below zero the ray meets
+    // the solid) and, when it meets it, the first crossing of the surface.
+    struct Along {
+        double least, tCross;
+    };
+    Along along(const Vec3d& o, const Vec3d& d) const {
+        auto at = [&](double t) { return distance(o + d * t); };
+        const double end = length(o - centre) + 2 * size();
+        // Golden-section search: the bracket shrinks by 0.618 a step, to 1e-18 of `end` after 90.
+        const double g = (std::sqrt(5.0) - 1) / 2;
+        double a = 0, b = end, x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = at(x1), f2 = at(x2);
+        for (int i = 0; i < 90; ++i) {
+            if (f1 < f2) {
+                b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = at(x1);
+            } else {
+                a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a), f2 = at(x2);
+            }
+        }
+        const double tLeast = f1 < f2 ? x1 : x2;
+        Along r{std::min(f1, f2), NAN};
+        if (r.least >= 0) return r;
+        // Convex along the line: one sign change, before tLeast (entering) or after it (leaving).
+        const bool inside = at(0) < 0;
+        double lo = inside ? tLeast : 0, hi = inside ? end : tLeast;
+        for (int i = 0; i < 100; ++i) {
+            const double m = 0.5 * (lo + hi);
+            ((at(m) < 0) == inside ? lo : hi) = m;
+        }
+        r.tCross = 0.5 * (lo + hi);
+        return r;
+    }
+
+  private:
     static double segment(double x, double y, double ax, double ay, double bx, double by) {
         const double ex = bx - ax, ey = by - ay;
         const double s = std::clamp(((x - ax) * ex + (y - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
         return std::hypot(x - ax - s * ex, y - ay - s * ey);
     }
-    // The least signed distance along the ray o + t·d, t >= 0 (d unit): below zero it enters.
-    double leastDistance(const Vec3d& o, const Vec3d& d) const {
-        double lo = 0, hi = length(o - centre) + 2 * size();
-        for (int i = 0; i < 160; ++i) {
-            const double a = lo + (hi - lo) / 3, b = hi - (hi - lo) / 3;
-            if (distance(o + d * a) < distance(o + d * b))
-                hi = b;
-            else
-                lo = a;
-        }
-        return distance(o + d * (0.5 * (lo + hi)));
-    }
 };
 
-// One Embree scene holding the frustum as a single cone linear curve segment.
+// An Embree device and scene holding the frustum as one cone linear curve segment.
 class EmbreeCone {
   public:
     explicit EmbreeCone(const ConeCase& c) : device_(rtcNewDevice(nullptr)), scene_(rtcNewScene(device_)) {
@@ -116,6 +156,8 @@ class EmbreeCone {
         rtcReleaseScene(scene_);
         rtcReleaseDevice(device_);
     }
+    EmbreeCone(const EmbreeCone&) = delete;
+    EmbreeCone& operator=(const EmbreeCone&) = delete;
     bool valid() const { return rtcGetDeviceError(device_) == RTC_ERROR_NONE; }
 
     bool intersect(const Ray& ray, float& t, Vec3& ng) const {
@@ -145,24 +187,24 @@ class EmbreeCone {
 };
 
 struct RandomRays {
-    SampleStream rng;
-    double uniform() { return rng.next(); }
+    SampleStream stream;
+    double uniform() { return stream.next(); }
     Vec3d direction() {
         const double z = 2 * uniform() - 1, phi = 2 * M_PI * uniform(), s = std::sqrt(1 - z * z);
         return {s * std::cos(phi), s * std::sin(phi), z};
     }
+    Vec3d radial(const Frustum& f) { return normalize(cross(f.axis, direction())); }
 };
 
-// A point of the frustum: a random height, a random radius fraction `fill` of the way out.
+// At a random height, `fill` of the way from the axis to the side.
 Vec3d pointIn(const Frustum& f, RandomRays& rng, double fill) {
-    const double z = f.h * (2 * rng.uniform() - 1), r = f.r0 + (f.r1 - f.r0) * (z + f.h) / (2 * f.h);
-    Vec3d radial = cross(f.axis, rng.direction());
-    radial = normalize(radial);
-    return f.centre + f.axis * z + radial * (r * fill);
+    const double z = f.h * (2 * rng.uniform() - 1);
+    return f.centre + f.axis * z + rng.radial(f) * (f.radiusAt(z) * fill);
 }
 
-// Rays of three kinds: from outside at a random point of the solid or just beyond it (so that many
-// graze the side), from outside at a point near a rim, and from inside. Unit float directions.
+// 20 % from inside; 30 % from outside at a point within 0.02·size of a rim (an apex, for a
+// pointed end); 50 % from outside at a point of the solid or up to 20 % beyond its side, so that
+// many graze it. Origins 2-6 sizes away; unit float directions.
 Ray randomRay(const Frustum& f, RandomRays& rng) {
     const double kind = rng.uniform();
     Vec3d o, target;
@@ -170,12 +212,13 @@ Ray randomRay(const Frustum& f, RandomRays& rng) {
         o = pointIn(f, rng, 0.95 * rng.uniform());
         target = o + rng.direction();
     } else {
-        const bool top = rng.uniform() < 0.5;
-        const double rimRadius = top ? f.r1 : f.r0;
-        Vec3d radial = normalize(cross(f.axis, rng.direction()));
-        target = kind < 0.5 ? f.centre + f.axis * (top ? f.h : -f.h) + radial * rimRadius +
-                                  rng.direction() * (0.02 * f.size() * rng.uniform())
-                            : pointIn(f, rng, 1.2 * std::sqrt(rng.uniform()));
+        if (kind < 0.5) {
+            const bool top = rng.uniform() < 0.5;
+            target = f.centre + f.axis * (top ? f.h : -f.h) + rng.radial(f) * (top ? f.r1 : f.r0) +
+                     rng.direction() * (0.02 * f.size() * rng.uniform());
+        } else {
+            target = pointIn(f, rng, 1.2 * std::sqrt(rng.uniform()));
+        }
         o = target - rng.direction() * (f.size() * (2 + 4 * rng.uniform()));
     }
     Ray r;
@@ -191,38 +234,44 @@ TEST(CurveDifferential, CappedConeAgreesWithEmbreeConeLinearCurve) {
         const EmbreeCone embree(c);
         ASSERT_TRUE(embree.valid()) << c.name;
         RandomRays rng{SampleStream(hashWords(0xc0e, uint64_t(&c - kCases)))};
-        int disagree = 0, inBand = 0, hits = 0;
-        double worstT = 0, worstNormal = 0, worstDisagreeMargin = 0;
+        int compared = 0, apexOnly = 0;
+        double worstEmbreeT = 0, worstNormal = 0;
         for (int i = 0; i < kRaysPerCase; ++i) {
             const Ray ray = randomRay(f, rng);
+            const Vec3d o(ray.o), d(ray.d);
+            const Frustum::Along truth = f.along(o, d);
+            const double S = length(o - f.centre) + maxComponent(abs(f.centre)) + f.size();
+            if (std::abs(truth.least) < kBand * kEps * S) continue;
+            const bool hits = truth.least < 0;
+
             ShapeHit ours;
-            float tEmbree = 0;
-            Vec3 ngEmbree;
-            const bool hitOurs = cone.intersect(ray, ours);
-            const bool hitEmbree = embree.intersect(ray, tEmbree, ngEmbree);
-            const double margin = f.leastDistance(Vec3d(ray.o), Vec3d(ray.d)) / f.size();
-            if (hitOurs != hitEmbree || (std::abs(margin) > 1e-5 && hitOurs && hitEmbree && std::abs(tEmbree-ours.t) > 1e-4)) {
-                double rho, z; f.meridian(Vec3d(ray.o) + Vec3d(ray.d) * double(hitOurs ? ours.t : tEmbree), rho, z);
-                std::printf("  %s ours %d t %.7g embree %d t %.7g margin %.3g  hit rho %.4g z %.4g (h %.4g) ng %g %g %g vs %g %g %g\n", c.name, hitOurs, hitOurs ? ours.t : 0.f, hitEmbree, tEmbree, margin, rho, z, f.h, ours.ng.x, ours.ng.y, ours.ng.z, ngEmbree.x, ngEmbree.y, ngEmbree.z);
-                ++disagree;
-                worstDisagreeMargin = std::max(worstDisagreeMargin, std::abs(margin));
+            ASSERT_EQ(cone.intersect(ray, ours), hits) << c.name << " ray " << i << ", least distance " << truth.least;
+            if (hits) {
+                EXPECT_NEAR(ours.t, truth.tCross, kOursT * kEps * S) << c.name << " ray " << i;
             }
-            if (std::abs(margin) < 1e-5) {
-                ++inBand;
+            if (f.apexDistance(o, d) < kApexZone * f.size()) {
+                ++apexOnly;
                 continue;
             }
-            if (!(hitOurs && hitEmbree)) continue;
-            ++hits;
-            const double scale = std::max(double(ours.t), f.size());
-            worstT = std::max(worstT, std::abs(double(tEmbree) - ours.t) / scale);
-            const Vec3d p = Vec3d(ray.o) + Vec3d(ray.d) * double(ours.t);
-            if (f.rimDistance(p) > 1e-3 * f.size()) {
+
+            float tEmbree = 0;
+            Vec3 ngEmbree;
+            ++compared;
+            ASSERT_EQ(embree.intersect(ray, tEmbree, ngEmbree), hits) << c.name << " ray " << i;
+            if (!hits) continue;
+            worstEmbreeT = std::max(worstEmbreeT, std::abs(double(tEmbree) - ours.t) / (kEps * S));
+            EXPECT_NEAR(tEmbree, ours.t, kEmbreeT * kEps * S) << c.name << " ray " << i;
+            if (f.rimDistance(o + d * truth.tCross) > kRimZone * f.size()) {
                 const double cosAngle = dot(normalize(Vec3d(ngEmbree)), normalize(Vec3d(ours.ng)));
                 worstNormal = std::max(worstNormal, std::acos(std::min(1.0, cosAngle)));
             }
         }
-        std::printf("%-12s disagree %d (worst margin %.3g) band %d hits %d worst t %.3g normal %.3g\n", c.name,
-                    disagree, worstDisagreeMargin, inBand, hits, worstT, worstNormal);
+        EXPECT_LT(worstNormal, kEmbreeNormal) << c.name;
+        // Most rays must reach the comparison: a generator that only grazed would prove nothing.
+        EXPECT_GT(compared, kRaysPerCase / 2) << c.name;
+        testing::Test::RecordProperty(std::string(c.name) + "_embree_t_eps_S", std::to_string(worstEmbreeT));
+        testing::Test::RecordProperty(std::string(c.name) + "_embree_normal_rad", std::to_string(worstNormal));
+        testing::Test::RecordProperty(std::string(c.name) + "_apex_only", apexOnly);
     }
 }
 

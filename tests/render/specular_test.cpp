@@ -111,6 +111,62 @@ TEST(Specular, MirrorShowsTheLightWhereReflectionPutsIt) {
     EXPECT_EQ(r.stats.rays.refraction, 0u);
 }
 
+TEST(Specular, GlassSphereCentreTransmitsLikeASlab) {
+    // Seen through its centre, a glass sphere is a slab at normal incidence: every internal
+    // reflection retraces the diameter, so the centre pixel converges to L·(1−R)/(1+R). The
+    // pixel spans 0.002° around the axis, where R differs from R(0°) by < 1e-9.
+    const std::string scene = R"({
+      "film": {"width": 2, "height": 2}, "camera": {"position": [0, 0, -5], "look_at": [0, 0, 0], "vfov": 0.004},
+      "render": {"spp": 4, "max_depth": 32, "throughput_cutoff": 1e-9},
+      "materials": {"glass": {"type": "glass", "ior": 1.5}},
+      "lights": [{"type": "quad", "corner": [-50, -50, 10], "edge_u": [0, 100, 0], "edge_v": [100, 0, 0], "radiance": 3}],
+      "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "glass"}]})";
+    const Rendered r = renderText(scene);
+    const double R = 0.04;
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 2; ++x) EXPECT_NEAR(r.film->rgb(x, y).g, 3 * (1 - R) / (1 + R), 3e-5) << x << "," << y;
+}
+
+TEST(Specular, MirrorShowsTheTexturedFloorAsTheMirroredCameraSeesIt) {
+    // Half a checkered floor (x < 0) lit by a point light, a mirror in the plane x = 0. Camera A
+    // at x = -1.5 looks down at the mirror; camera B, A mirrored to x = +1.5, looks at the floor
+    // with the mirror removed. Where A's ray meets the mirror before the floor, A's pixel (x, y) sees
+    // what B's pixel (W−1−x, y) sees, times the mirror's 0.9 — up to antialiasing noise on
+    // checker edges, since the two renders jitter their samples independently.
+    const std::string common = R"(
+      "render": {"spp": 256},
+      "materials": {"floor": {"type": "matte", "color": {"texture": "checker", "scale": 0.5, "colors": [0.8, 0.2]}},
+                    "mirror": {"type": "mirror", "color": 0.9}},
+      "lights": [{"type": "point", "position": [-2, 3, 0.5], "intensity": 6}],
+      "objects": [{"type": "quad", "corner": [-5, 0, -5], "edge_u": [0, 0, 10], "edge_v": [5, 0, 0], "material": "floor"})";
+    const std::string a = R"({"film": {"width": 48, "height": 32},
+      "camera": {"position": [-1.5, 2, 0], "look_at": [0.5, 0, 0], "vfov": 40},)" + common +
+        R"(, {"type": "quad", "corner": [0, -1, -6], "edge_u": [0, 0, 12], "edge_v": [0, 7, 0], "material": "mirror"}]})";
+    const std::string b = R"({"film": {"width": 48, "height": 32},
+      "camera": {"position": [1.5, 2, 0], "look_at": [-0.5, 0, 0], "vfov": 40},)" + common + "]}";
+    const Rendered ra = renderText(a), rb = renderText(b);
+    const PerspectiveCamera camera(ra.scene.camera, 48, 32);
+    int compared = 0, off = 0;
+    double sumRelative = 0;
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 48; ++x) {
+            bool mirrorFirst = true;  // at all four pixel corners
+            for (int c = 0; c < 4; ++c) {
+                const Vec3 d = camera.generateRay(float(x + (c & 1)), float(y + (c >> 1))).d;
+                mirrorFirst = mirrorFirst && d.x > 0 && (d.y >= 0 || 1.5f / d.x < 2 / -d.y);
+            }
+            const float va = ra.film->rgb(x, y).g, vb = 0.9f * rb.film->rgb(47 - x, y).g;
+            if (!mirrorFirst || vb <= 0) continue;
+            ++compared;
+            const double relative = std::abs(va - vb) / vb;
+            sumRelative += relative;
+            off += relative > 0.02;
+        }
+    ASSERT_GT(compared, 300);
+    EXPECT_LT(sumRelative / compared, 0.005);
+    EXPECT_LT(double(off) / compared, 0.05);  // only pixels on checker edges may differ
+}
+
 TEST(Specular, DiffuseSceneTracesNoSpecularRays) {
     const Rendered r = renderText(R"({"film": {"width": 16, "height": 16},
       "lights": [{"type": "point", "position": [0, 3, 0], "intensity": 1}],
