@@ -4,7 +4,7 @@
 //    "colors": [c0, c1, ...] (ramp; default [0, 1] grey), "seed": n (0),
 //    "interpolation": "gradient" | "cosine" (gradient: Perlin noise; cosine: the seed's value noise),
 //    "octaves" (4), "persistence" (0.5), "frequency" (1), "amplitude" (1),
-//    "turbulence": T (marble 0.5, wood 0.25), "ring_frequency": F (wood, 4)}
+//    "turbulence": T (marble 0.25, wood 0.25), "ring_frequency": F (wood, 4)}
 // Noise values are signed; as a colour, noise maps (n + 1)/2 into the ramp.
 // "bump": the same keys (no "colors") plus "amount": the height scale (scene units per unit of
 // texture value, default 0.05).

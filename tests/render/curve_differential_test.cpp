@@ -15,11 +15,13 @@
 // along a line, minimised by golden-section search), and the crossing from bisection of it.
 //
 // Scale: S = |o − centre| + max|centre_i| + size, the largest numbers either float intersector
-// rounds; ε = 2^-24. Measured over these rays (t errors against the double crossing, in ε·S):
-// ours ≤ 0.8; Embree ≤ 127 (up to 7e-6 of t at the origin, 6e-5 at 1e2 from it). Embree's normals
-// are within 1.6e-4 rad of ours away from rims. Within 0.05·size of an apex Embree's t is off by
-// up to 3e3 ε·S and it misses rays that pass 1e3 ε·S inside the solid, so such rays are checked
-// against the double oracle only. The tolerances below sit a factor of 2-3 above what is measured.
+// rounds; ε = 2^-24. Measured over these rays: our t is within 0.8 ε·S of the double crossing;
+// Embree's t within 21-62 ε·S of ours for the frustums with two rims, 143 for the pointed one
+// outside its apex zone (relative to t: ~1e-6 for t of order S, up to 5e-4 for rays that start
+// just off the surface). Embree's normals are within 1e-4 rad of ours away from rims, 3.3e-4 rad
+// on the pointed cone. Within 0.05·size of an apex Embree's t is off by up to 3e3 ε·S and it
+// misses rays that pass 1e3 ε·S inside the solid, so such rays are checked against the double
+// oracle only. The tolerances below sit a factor of 2-3 above what is measured.
 #include <gtest/gtest.h>
 #include <embree3/rtcore.h>
 
@@ -37,7 +39,7 @@ constexpr double kEps = 0x1p-24;
 constexpr double kBand = 64;             // ε·S: closer to grazing than this, either answer is right
 constexpr double kOursT = 2;             // ε·S: our t against the double crossing
 constexpr double kEmbreeT = 256;         // ε·S: Embree's t against ours
-constexpr double kEmbreeNormal = 5e-4;   // rad, hits farther than kRimZone from a rim
+constexpr double kEmbreeNormal = 1e-3;   // rad, hits farther than kRimZone from a rim
 constexpr double kRimZone = 1e-4;        // of size: side or cap is a coin toss this near a rim
 constexpr double kApexZone = 0.05;       // of size: Embree is not compared this near an apex
 constexpr int kRaysPerCase = 4000;
