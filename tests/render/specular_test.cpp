@@ -5,6 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "support/render_text.h"
 
@@ -165,6 +169,21 @@ TEST(Specular, MirrorShowsTheTexturedFloorAsTheMirroredCameraSeesIt) {
     ASSERT_GT(compared, 300);
     EXPECT_LT(sumRelative / compared, 0.005);
     EXPECT_LT(double(off) / compared, 0.05);  // only pixels on checker edges may differ
+}
+
+TEST(Specular, BumpAmountZeroIsBitIdenticalToNoBump) {
+    std::ifstream in(PENUMBRA_SOURCE_DIR "/scenes/seed.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::vector<std::string> small = {"film.width=64", "film.height=48", "render.spp=1"};
+    std::vector<std::string> zero = small;
+    zero.push_back(R"(materials.bumpy_red.bump={"texture": "noise", "scale": 9, "amount": 0})");
+    const Rendered a = renderText(text.str(), zero);
+    nlohmann::json scene = nlohmann::json::parse(text.str(), nullptr, true, true);
+    scene["materials"]["bumpy_red"].erase("bump");
+    const Rendered c = renderText(scene.dump(), small);
+    ASSERT_EQ(a.film->rgbBuffer().size(), c.film->rgbBuffer().size());
+    EXPECT_EQ(std::memcmp(a.film->rgbBuffer().data(), c.film->rgbBuffer().data(), a.film->rgbBuffer().size() * sizeof(Color)), 0);
 }
 
 TEST(Specular, DiffuseSceneTracesNoSpecularRays) {

@@ -145,6 +145,38 @@ TEST(Parser, OverridesApplyBeforeValidation) {
     EXPECT_NE(loadError("{}", {"nonsense"}).find("expected key.path=value"), std::string::npos);
 }
 
+TEST(Parser, TextureErrorsNameTheKey) {
+    EXPECT_EQ(loadError(R"({"materials": {"m": {"type": "matte", "color": {"texture": "granite"}}}})"),
+              "test.json: /materials/m/color/texture: unknown value \"granite\"; allowed: \"noise\", \"turbulence\", "
+              "\"marble\", \"wood\", \"checker\"");
+    EXPECT_NE(loadError(R"({"materials": {"m": {"type": "matte", "color": {"texture": "marble", "octave": 3}}}})")
+                  .find("/materials/m/color/octave: unknown key \"octave\""),
+              std::string::npos);
+    EXPECT_NE(loadError(R"({"materials": {"m": {"type": "matte", "color": {"texture": "noise", "persistence": 2}}}})")
+                  .find("/materials/m/color/persistence: persistence must be in [0, 1]"),
+              std::string::npos);
+    EXPECT_NE(loadError(R"({"materials": {"m": {"type": "matte", "bump": {"texture": "noise", "colors": [0, 1]}}}})")
+                  .find("/materials/m/bump/colors: unknown key"),
+              std::string::npos);
+}
+
+TEST(Parser, ShapeErrorsNameTheKey) {
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "cylinder", "base": [0,0,0], "top": [0,0,0], "radius": 1}]})"),
+              "test.json: /objects/0/top: top must differ from base (the axis would have no direction)");
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "sphere", "center": [0,0,0], "radius": -2}]})"),
+              "test.json: /objects/0/radius: expected a positive number, got -2");
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "cone", "base": [0,0,0], "top": [0,1,0], "base_radius": 0, "top_radius": 0}]})"),
+              "test.json: /objects/0/top_radius: base_radius and top_radius cannot both be 0");
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "disk", "center": [0,0,0], "normal": [0,0,0], "radius": 1}]})"),
+              "test.json: /objects/0/normal: the normal must not be zero");
+}
+
+TEST(Parser, PlasticMustConserveEnergy) {
+    EXPECT_NE(loadError(R"({"materials": {"p": {"type": "plastic", "color": 0.8, "specular": 0.3}}})")
+                  .find("/materials/p: color + specular must be <= 1"),
+              std::string::npos);
+}
+
 TEST(Parser, MeshLoadsAndTransforms) {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "penumbra_parser_test";
     std::filesystem::create_directories(dir);
