@@ -6,17 +6,14 @@
 namespace penumbra {
 
 void parseConeObject(JsonObject& object, SceneBuilder& builder) {
-    const Vec3 base = object.required("base").vec3();
-    const JsonValue topKey = object.required("top");
-    const Vec3 top = topKey.vec3();
-    if (base == top) topKey.fail("top must differ from base (the axis would have no direction)");
+    const Axis axis = parseAxis(object);
     const float baseRadius = float(object.required("base_radius").nonNegativeNumber());
     const JsonValue topRadiusKey = object.required("top_radius");
     const float topRadius = float(topRadiusKey.nonNegativeNumber());
     if (baseRadius == 0 && topRadius == 0) topRadiusKey.fail("base_radius and top_radius cannot both be 0");
     const auto caps = object.optional("caps");
-    checkShape(object, validateCone(base, top, baseRadius, topRadius));
-    builder.scene().cones.add(Cone::make(base, top, baseRadius, topRadius, caps ? caps->boolean() : true),
+    checkShape(object, validateCone(axis.base, axis.top, baseRadius, topRadius));
+    builder.scene().cones.add(Cone::make(axis.base, axis.top, baseRadius, topRadius, caps ? caps->boolean() : true),
                               builder.material(object));
 }
 

@@ -5,14 +5,12 @@
 namespace penumbra {
 
 void parseCylinderObject(JsonObject& object, SceneBuilder& builder) {
-    const Vec3 base = object.required("base").vec3();
-    const JsonValue topKey = object.required("top");
-    const Vec3 top = topKey.vec3();
-    if (base == top) topKey.fail("top must differ from base (the axis would have no direction)");
+    const Axis axis = parseAxis(object);
     const float radius = float(object.required("radius").positiveNumber());
     const auto caps = object.optional("caps");
-    checkShape(object, validateCylinder(base, top, radius));
-    builder.scene().cylinders.add(Cylinder::make(base, top, radius, caps ? caps->boolean() : true), builder.material(object));
+    checkShape(object, validateCylinder(axis.base, axis.top, radius));
+    builder.scene().cylinders.add(Cylinder::make(axis.base, axis.top, radius, caps ? caps->boolean() : true),
+                                  builder.material(object));
 }
 
 }  // namespace penumbra

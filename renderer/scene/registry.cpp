@@ -39,6 +39,14 @@ void checkShape(JsonObject& object, const std::string& problem) {
     if (!problem.empty()) object.value().fail(problem);
 }
 
+Axis parseAxis(JsonObject& object) {
+    const Vec3 base = object.required("base").vec3();
+    const JsonValue topKey = object.required("top");
+    const Vec3 top = topKey.vec3();
+    if (base == top) topKey.fail("top must differ from base (the axis would have no direction)");
+    return {base, top};
+}
+
 std::filesystem::path SceneBuilder::resolve(const std::string& path) const {
     const std::filesystem::path p(path);
     return p.is_absolute() ? p : baseDir_ / p;

@@ -67,6 +67,11 @@ Transform parseTransform(const JsonValue& value);
 // Shared by the analytic-shape parsers: fails at the object's path with the shape's own
 // validation message (geometry/<shape>.h) when it is not empty.
 void checkShape(JsonObject& object, const std::string& problem);
+// "base" and "top" of an axial shape (cylinder, cone), which must differ.
+struct Axis {
+    Vec3 base, top;
+};
+Axis parseAxis(JsonObject& object);
 
 // Shared by parsers: a parallelogram from "corner", "edge_u", "edge_v" with positive area.
 Parallelogram parseParallelogram(JsonObject& object);
