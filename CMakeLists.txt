@@ -102,3 +102,11 @@ if(benchmark_FOUND)
     target_link_libraries(penumbra_bench PRIVATE penumbra_integrator penumbra_scene embree benchmark::benchmark)
   endif()
 endif()
+
+# The hard-case report (tools/hardcase_report.sh): our analytic shapes against the textbook float
+# formulas, with the unit tests' binary128 reference and placements (tests/base/support, which
+# needs GoogleTest's headers and library but not its main).
+file(GLOB _hardcase_sources CONFIGURE_DEPENDS tools/hardcases/*.cpp tests/base/support/*.cpp)
+add_executable(hardcase_report ${_hardcase_sources})
+target_include_directories(hardcase_report PRIVATE tests/base renderer)
+target_link_libraries(hardcase_report PRIVATE penumbra_base GTest::gtest)

@@ -21,11 +21,10 @@ struct Ring {
     bool isPoint() const { return segments == 1; }
 };
 
+// Appends to `mesh`, whose `segments` must be set, in the local frame `local`.
 class Builder {
   public:
-    Builder(Tessellation& mesh, const ShapeFrame& local, int segments) : mesh_(mesh), local_(local), k_(segments) {
-        mesh_.segments = segments;
-    }
+    Builder(Tessellation& mesh, const ShapeFrame& local) : mesh_(mesh), local_(local), k_(mesh.segments) {}
 
     Ring ring(double z, double radius) {
         Ring r{uint32_t(mesh_.positions.size()), radius > 0 ? k_ : 1};
@@ -121,7 +120,8 @@ Tessellation tessellateCone(const Vec3& base, const Vec3& top, float baseRadius,
     const int perSegment = (baseRing && topRing ? 2 : 1) + (caps ? int(baseRing) + int(topRing) : 0);
 
     Tessellation mesh;
-    Builder build(mesh, local, segmentsFor(triangles, perSegment));
+    mesh.segments = segmentsFor(triangles, perSegment);
+    Builder build(mesh, local);
     mesh.maxError = circleChordError(std::max(baseRadius, topRadius), mesh.segments);
     const Ring lower = build.ring(-halfHeight, baseRadius), upper = build.ring(halfHeight, topRadius);
     build.band(lower, upper);
@@ -155,8 +155,9 @@ Tessellation tessellateSphere(const Vec3& centre, float radius, int triangles) {
     // Sphere's axes as a frame about +y with φ = 0 at +z (sphere.h): s = +z, t = +x, n = +y.
     const ShapeFrame local{Vec3d(centre), {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}}};
     Tessellation mesh;
-    Builder build(mesh, local, bestK);
+    mesh.segments = bestK;
     mesh.bands = bestBands;
+    Builder build(mesh, local);
     mesh.maxError = sphereGridError(radius, bestK, bestBands);
     Ring lower = build.ring(-double(radius), 0);
     for (int j = 1; j <= bestBands; ++j) {
@@ -172,7 +173,8 @@ Tessellation tessellateSphere(const Vec3& centre, float radius, int triangles) {
 Tessellation tessellateDisk(const Vec3& centre, const Vec3& normal, float radius, int triangles) {
     const ShapeFrame local = ShapeFrame::make(Vec3d(centre), Vec3d(normal));
     Tessellation mesh;
-    Builder build(mesh, local, segmentsFor(triangles, 1));
+    mesh.segments = segmentsFor(triangles, 1);
+    Builder build(mesh, local);
     mesh.maxError = circleChordError(radius, mesh.segments);
     const uint32_t centreVertex = build.vertex({0, 0, 0});
     build.fan(centreVertex, build.ring(0, radius), true);

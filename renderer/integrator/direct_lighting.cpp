@@ -10,14 +10,17 @@
 namespace penumbra {
 
 // One stream of light samples: points of its own Owen-scrambled Sobol' sequence over the
-// light's (u, v) square, with the running sum of estimates and the per-channel range of the
-// light reaching the point (Le·V) that the seed's stopping criterion looks at.
+// light's (u, v) square. It keeps the visible contributions split into the diffuse and glossy
+// lobes, the diffuse integrand's weight with and without visibility (for the ratio estimator),
+// and the per-channel range of the light reaching the point (Le·V) that the seed's stopping
+// criterion looks at.
 struct LightStream {
     explicit LightStream(uint64_t streamSeed) : seed(streamSeed) {}
 
     uint64_t seed;
     int count = 0;
-    Color sum;
+    Color diffuseVisible, glossyVisible;
+    double diffuseWeightVisible = 0, diffuseWeightAll = 0;
     Color seenMin{INFINITY, INFINITY, INFINITY};
     Color seenMax{0, 0, 0};
 
@@ -30,7 +33,7 @@ struct LightStream {
         }
         return c;
     }
-    Color mean() const { return count > 0 ? sum / float(count) : Color(); }
+    float inverseCount() const { return count > 0 ? 1.0f / float(count) : 0.0f; }
 };
 
 namespace {
@@ -41,49 +44,75 @@ struct SampleRange {
     int end;
 };
 
-// Adds the samples of every range, tracing their shadow rays together in batches so one
-// Embree packet call serves both streams of a light.
+float channelSum(const Color& c) { return c.r + c.g + c.b; }
+
+// Adds the samples of every range: light points for a whole batch at once, then their shadow
+// rays together, so one Embree packet call serves both streams of a light.
 void extend(std::initializer_list<SampleRange> ranges, const Light& light, const Accel& accel, const SurfaceHit& hit,
             const Brdf& brdf, ShadowScratch& scratch, int& shadowRays) {
-    int pending = 0, traced = 0;
+    int pending = 0;
     auto flush = [&] {
+        light.sample(hit.p, pending, scratch.u, scratch.v, scratch.samples);
+        int traced = 0;
+        for (int i = 0; i < pending; ++i) {
+            const LightSample& ls = scratch.samples[i];
+            const Color w = ls.weight * std::abs(dot(hit.ns, ls.wi));
+            scratch.diffuse[i] = brdf.diffuse(hit.ns, hit.wo, ls.wi) * w;
+            scratch.glossy[i] = brdf.glossy(hit.ns, hit.wo, ls.wi) * w;
+            scratch.slot[i] = -1;
+            if (scratch.diffuse[i].isBlack() && scratch.glossy[i].isBlack()) continue;  // behind the surface or the light
+            Ray& ray = scratch.rays[traced];
+            ray.o = hit.spawnOrigin(ls.wi);
+            ray.d = ls.pLight - ray.o;  // t = 1 at the light; emitters never block shadow rays
+            ray.tMin = 0;
+            ray.tMax = 1;
+            scratch.slot[i] = traced++;
+        }
         if (traced > 0) accel.occluded(scratch.rays, traced, scratch.blocked);
         shadowRays += traced;
         for (int i = 0; i < pending; ++i) {
             LightStream& stream = *scratch.stream[i];
-            const int slot = scratch.slot[i];
-            const bool visible = slot >= 0 && !scratch.blocked[slot];
-            const Color seen = visible ? scratch.arriving[i] : Color();
+            const bool visible = scratch.slot[i] >= 0 && !scratch.blocked[scratch.slot[i]];
+            const Color seen = visible ? scratch.samples[i].Le : Color();
             stream.seenMin = min(stream.seenMin, seen);
             stream.seenMax = max(stream.seenMax, seen);
-            if (visible) stream.sum += scratch.unoccluded[i];
+            const float diffuseWeight = channelSum(scratch.diffuse[i]);
+            stream.diffuseWeightAll += diffuseWeight;
+            if (visible) {
+                stream.diffuseVisible += scratch.diffuse[i];
+                stream.glossyVisible += scratch.glossy[i];
+                stream.diffuseWeightVisible += diffuseWeight;
+            }
             ++stream.count;
         }
-        pending = traced = 0;
+        pending = 0;
     };
-    for (const SampleRange& range : ranges) {
+    for (const SampleRange& range : ranges)
         for (int index = range.stream->count; index < range.end; ++index) {
-            float u, v;
-            sobol2D(uint32_t(index), range.stream->seed, u, v);
-            const LightSample ls = light.sample(hit.p, u, v);
-            const Color f = brdf.eval(hit.ns, hit.wo, ls.wi);
-            const Color unoccluded = f * ls.weight * std::abs(dot(hit.ns, ls.wi));
+            sobol2D(uint32_t(index), range.stream->seed, scratch.u[pending], scratch.v[pending]);
             scratch.stream[pending] = range.stream;
-            scratch.unoccluded[pending] = unoccluded;
-            scratch.arriving[pending] = ls.Le;
-            scratch.slot[pending] = -1;
-            if (!unoccluded.isBlack()) {  // else the light is behind the surface or shows its back
-                Ray& ray = scratch.rays[traced];
-                ray.o = hit.spawnOrigin(ls.wi);
-                ray.d = ls.pLight - ray.o;  // t = 1 at the light; emitters never block shadow rays
-                ray.tMin = 0;
-                ray.tMax = 1;
-                scratch.slot[pending] = traced++;
-            }
             if (++pending == ShadowScratch::kBatch) flush();
         }
-    }
-    flush();
+    if (pending > 0) flush();
+}
+
+// The estimate from the two streams. Plain Monte Carlo: the average of the streams' means of
+// visible contributions. Ratio (Heitz, Hill, McGuire 2018): the diffuse lobe's unshadowed
+// light in closed form (Lambert's polygon formula, Light::unoccludedIrradiance) times the
+// fraction of it the samples found visible, Σ f·Le·V/pdf / Σ f·Le/pdf — the same samples in
+// numerator and denominator, so lit and umbra points get no noise at all. It is a ratio of
+// estimates: consistent, with a bias that vanishes as the sample count grows (measured in
+// tests/render/adaptive_test.cpp). The glossy lobe keeps the plain estimate.
+Color combine(const LightStream& a, const LightStream& b, const Light& light, const SurfaceHit& hit, const Brdf& brdf,
+              bool ratio) {
+    const Color glossy = (a.glossyVisible * a.inverseCount() + b.glossyVisible * b.inverseCount()) * 0.5f;
+    const Color diffuse = (a.diffuseVisible * a.inverseCount() + b.diffuseVisible * b.inverseCount()) * 0.5f;
+    if (!ratio) return diffuse + glossy;
+    const double all = a.diffuseWeightAll * a.inverseCount() + b.diffuseWeightAll * b.inverseCount();
+    const double visible = a.diffuseWeightVisible * a.inverseCount() + b.diffuseWeightVisible * b.inverseCount();
+    Color irradiance;
+    if (!(all > 0) || !light.unoccludedIrradiance(hit.p, hit.ns, irradiance)) return diffuse + glossy;
+    return brdf.kd * float(1.0 / M_PI) * irradiance * float(visible / all) + glossy;
 }
 
 // The seed's adaptive shadow sampling, made unbiased by a cross-decision:
@@ -103,12 +132,14 @@ Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit
     const bool extendA = b.contrast() > sampling.tolerance;
     const bool extendB = a.contrast() > sampling.tolerance;
     extend({{&a, extendA ? full : pilot}, {&b, extendB ? full : pilot}}, light, accel, hit, brdf, scratch, shadowRays);
-    return (a.mean() + b.mean()) * 0.5f;
+    return combine(a, b, light, hit, brdf, sampling.ratioEstimator);
 }
 
 Color estimateDeltaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Brdf& brdf,
                          int& shadowRays) {
-    const LightSample ls = light.sample(hit.p, 0, 0);
+    LightSample ls;
+    const float none = 0;
+    light.sample(hit.p, 1, &none, &none, &ls);
     const Color contribution = brdf.eval(hit.ns, hit.wo, ls.wi) * ls.weight * std::abs(dot(hit.ns, ls.wi));
     if (contribution.isBlack()) return {};
     Ray ray;
@@ -123,15 +154,15 @@ Color estimateDeltaLight(const Light& light, const Accel& accel, const SurfaceHi
 }  // namespace
 
 DirectLightingResult estimateDirectLighting(const RenderScene& scene, const Accel& accel, const SurfaceHit& hit,
-                                            const Brdf& brdf, const ShadowSampling& sampling,
-                                            uint64_t sampleKey, ShadowScratch& scratch) {
+                                            const Brdf& brdf, const ShadowSampling& sampling, uint64_t sampleKey,
+                                            ShadowScratch& scratch) {
     DirectLightingResult result;
     for (size_t l = 0; l < scene.lights.size(); ++l) {
         const Light& light = *scene.lights[l];
         result.radiance += light.isDelta()
                                ? estimateDeltaLight(light, accel, hit, brdf, result.shadowRays)
-                               : estimateAreaLight(light, accel, hit, brdf, sampling, hashWords(sampleKey, l),
-                                                   scratch, result.shadowRays);
+                               : estimateAreaLight(light, accel, hit, brdf, sampling, hashWords(sampleKey, l), scratch,
+                                                   result.shadowRays);
     }
     return result;
 }

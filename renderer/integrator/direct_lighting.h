@@ -20,12 +20,13 @@ struct LightStream;
 // shading point, so the hot path never allocates or clears arrays.
 struct ShadowScratch {
     static constexpr int kBatch = 32;  // enough for two full 16-wide Embree packets
+    float u[kBatch], v[kBatch];
+    LightStream* stream[kBatch];
+    LightSample samples[kBatch];
+    Color diffuse[kBatch], glossy[kBatch];  // f·|cos|·Le/pdf per lobe, if the ray is not blocked
+    int slot[kBatch];                       // ray index of a sample, -1 when it needs no ray
     Ray rays[kBatch];
     uint8_t blocked[kBatch];
-    LightStream* stream[kBatch];
-    Color unoccluded[kBatch];  // f·|cos|·Le/pdf: the contribution if the ray is not blocked
-    Color arriving[kBatch];    // Le: what reaches the point if the ray is not blocked
-    int slot[kBatch];          // ray index of a sample, -1 when it needs no ray
 };
 
 struct DirectLightingResult {

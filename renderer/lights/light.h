@@ -1,9 +1,12 @@
 // Light: an emitter the integrator samples with shadow rays.
-// sample() picks a point pLight on the light for the receiving point pRef from a 2D sample
-// (u, v) ∈ [0,1)², and returns the radiance Le that arrives along wi if nothing blocks it,
-// plus `weight` = Le / pdf(wi) (pdf with respect to solid angle at pRef), so the direct-light
-// estimate of a sample is f(wo, wi) · |cos θi| · weight · visibility.
+// sample() picks, for the receiving point pRef, one point pLight on the light per 2D sample
+// (u[i], v[i]) ∈ [0,1)², and returns the radiance Le that arrives along wi if nothing blocks
+// it, plus `weight` = Le / pdf(wi) (pdf with respect to solid angle at pRef), so the
+// direct-light estimate of a sample is f(wo, wi) · |cos θi| · weight · visibility. Samples
+// come in batches so per-point set-up (a spherical rectangle) is done once per batch.
 // Delta lights (points) ignore (u, v) and need exactly one sample.
+// unoccludedIrradiance() gives, where a light knows it in closed form, the exact irradiance
+// at p on a surface with normal n ignoring visibility (for the ratio estimator).
 // New lights derive from this class in their own file in lights/ and get a parser entry
 // in scene/registry.cpp.
 #pragma once
@@ -24,7 +27,8 @@ class Light {
   public:
     virtual ~Light() = default;
     virtual bool isDelta() const = 0;
-    virtual LightSample sample(const Vec3& pRef, float u, float v) const = 0;
+    virtual void sample(const Vec3& pRef, int count, const float* u, const float* v, LightSample* out) const = 0;
+    virtual bool unoccludedIrradiance(const Vec3& p, const Vec3& n, Color& irradiance) const { return false; }
     // Radiance leaving the light's surface toward a viewer in direction wo (unit, pointing
     // away from the light); only lights with a surface (not points) can be seen.
     virtual Color emitted(const Vec3& wo) const = 0;

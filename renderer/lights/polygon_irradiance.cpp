@@ -7,29 +7,30 @@ namespace penumbra {
 
 namespace {
 
-// Sutherland–Hodgman against the plane dot(n, x - p) >= 0.
-std::vector<Vec3d> clipToHemisphere(const Vec3d& p, const Vec3d& n, const std::vector<Vec3d>& poly) {
-    std::vector<Vec3d> out;
-    const size_t count = poly.size();
-    for (size_t i = 0; i < count; ++i) {
+// Sutherland–Hodgman against the plane dot(n, x - p) >= 0; returns the vertex count of `out`.
+int clipToHemisphere(const Vec3d& p, const Vec3d& n, const Vec3d* poly, int count, Vec3d* out) {
+    int m = 0;
+    for (int i = 0; i < count; ++i) {
         const Vec3d& a = poly[i];
         const Vec3d& b = poly[(i + 1) % count];
         const double da = dot(n, a - p), db = dot(n, b - p);
-        if (da >= 0) out.push_back(a);
-        if ((da >= 0) != (db >= 0)) out.push_back(a + (b - a) * (da / (da - db)));
+        if (da >= 0) out[m++] = a;
+        if ((da >= 0) != (db >= 0)) out[m++] = a + (b - a) * (da / (da - db));
     }
-    return out;
+    return m;
 }
 
 }  // namespace
 
-double polygonProjectedSolidAngle(const Vec3d& p, const Vec3d& n, const std::vector<Vec3d>& vertices) {
-    const std::vector<Vec3d> clipped = clipToHemisphere(p, n, vertices);
-    if (clipped.size() < 3) return 0.0;
+double polygonProjectedSolidAngle(const Vec3d& p, const Vec3d& n, const Vec3d* vertices, int count) {
+    if (count > kMaxPolygonVertices) count = kMaxPolygonVertices;
+    Vec3d clipped[kMaxPolygonVertices + 1];
+    const int m = clipToHemisphere(p, n, vertices, count, clipped);
+    if (m < 3) return 0.0;
     double sum = 0;
-    for (size_t i = 0; i < clipped.size(); ++i) {
+    for (int i = 0; i < m; ++i) {
         const Vec3d ui = normalize(clipped[i] - p);
-        const Vec3d uj = normalize(clipped[(i + 1) % clipped.size()] - p);
+        const Vec3d uj = normalize(clipped[(i + 1) % m] - p);
         const Vec3d c = cross(ui, uj);
         const double sinTheta = length(c);
         if (sinTheta == 0) continue;  // an edge seen end-on contributes nothing

@@ -11,6 +11,13 @@
 
 namespace penumbra {
 
-double polygonProjectedSolidAngle(const Vec3d& p, const Vec3d& n, const std::vector<Vec3d>& vertices);
+// At most kMaxPolygonVertices vertices (clipping adds at most one); no allocation, so the
+// integrator can call it per shading point.
+constexpr int kMaxPolygonVertices = 15;
+double polygonProjectedSolidAngle(const Vec3d& p, const Vec3d& n, const Vec3d* vertices, int count);
+
+inline double polygonProjectedSolidAngle(const Vec3d& p, const Vec3d& n, const std::vector<Vec3d>& vertices) {
+    return polygonProjectedSolidAngle(p, n, vertices.data(), int(vertices.size()));
+}
 
 }  // namespace penumbra

@@ -1,8 +1,13 @@
 // QuadLight: a one-sided parallelogram emitter of constant radiance L (W·sr⁻¹·m⁻² per
-// channel), emitting on the side of normalize(edgeU × edgeV). Sampled uniformly by area
-// (pdf 1/A on the quad, converted to solid angle: r² / (A·cosθl)); the 2D sample (u, v) maps
-// straight to the quad's (u, v), so stratified (u, v) give stratified points on the light.
-// The quad is also Embree geometry, visible to camera rays.
+// channel), emitting on the side of normalize(edgeU × edgeV). Two ways to pick shadow-ray
+// targets from stratified (u, v):
+//  - Area: uniform by area, pdf 1/A on the quad (r² / (A·cosθl) in solid angle); (u, v) map
+//    straight to the quad's (u, v).
+//  - SolidAngle: uniform in the solid angle the quad subtends (Ureña et al. 2013,
+//    lights/spherical_rectangle.h), pdf 1/Ω, which removes the cos/r² variation from the
+//    estimate; used for rectangles (perpendicular edges), area sampling otherwise and where
+//    the subtended angle is too small for the construction.
+// The quad is also Embree geometry, visible to camera and reflection rays.
 #pragma once
 
 #include "geometry/parallelogram.h"
@@ -10,31 +15,28 @@
 
 namespace penumbra {
 
+enum class LightSampling { Area, SolidAngle };
+
 class QuadLight final : public Light {
   public:
-    QuadLight(const Parallelogram& shape, const Color& radiance)
-        : shape_(shape), n_(shape.normal()), area_(shape.area()), radiance_(radiance) {}
+    QuadLight(const Parallelogram& shape, const Color& radiance, LightSampling sampling);
 
     bool isDelta() const override { return false; }
-    LightSample sample(const Vec3& pRef, float u, float v) const override {
-        const Vec3 pLight = shape_.point(u, v);
-        const Vec3 d = pLight - pRef;
-        const float r2 = lengthSquared(d);
-        const Vec3 wi = d / std::sqrt(r2);
-        const float cosLight = -dot(wi, n_);
-        if (!(cosLight > 0)) return {pLight, wi, Color(), Color()};
-        return {pLight, wi, radiance_, radiance_ * (area_ * cosLight / r2)};
-    }
+    void sample(const Vec3& pRef, int count, const float* u, const float* v, LightSample* out) const override;
+    bool unoccludedIrradiance(const Vec3& p, const Vec3& n, Color& irradiance) const override;
     Color emitted(const Vec3& wo) const override { return dot(wo, n_) > 0 ? radiance_ : Color(); }
 
     const Parallelogram& shape() const { return shape_; }
     const Color& radiance() const { return radiance_; }
 
   private:
+    LightSample toSample(const Vec3& pRef, const Vec3& pLight, float solidAnglePerSample) const;
+
     Parallelogram shape_;
     Vec3 n_;
     float area_;
     Color radiance_;
+    bool solidAngle_;  // sample by solid angle (a rectangle, and asked for)
 };
 
 }  // namespace penumbra

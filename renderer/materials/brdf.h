@@ -21,15 +21,17 @@ struct Brdf {
 
     bool isBlack() const { return kd.isBlack() && ks.isBlack(); }
 
-    Color eval(const Vec3& ns, const Vec3& wo, const Vec3& wi) const {
-        if (!(dot(ns, wi) > 0 && dot(ns, wo) > 0)) return {};
-        Color f = kd * float(1.0 / M_PI);
-        if (!ks.isBlack()) {
-            const float cosH = std::max(0.0f, dot(ns, normalize(wo + wi)));
-            f += ks * float((exponent + 8) / (8 * M_PI) * std::pow(cosH, exponent));
-        }
-        return f;
+    static bool reflects(const Vec3& ns, const Vec3& wo, const Vec3& wi) { return dot(ns, wi) > 0 && dot(ns, wo) > 0; }
+
+    Color diffuse(const Vec3& ns, const Vec3& wo, const Vec3& wi) const {
+        return reflects(ns, wo, wi) ? kd * float(1.0 / M_PI) : Color();
     }
+    Color glossy(const Vec3& ns, const Vec3& wo, const Vec3& wi) const {
+        if (ks.isBlack() || !reflects(ns, wo, wi)) return {};
+        const float cosH = std::max(0.0f, dot(ns, normalize(wo + wi)));
+        return ks * float((exponent + 8) / (8 * M_PI) * std::pow(cosH, exponent));
+    }
+    Color eval(const Vec3& ns, const Vec3& wo, const Vec3& wi) const { return diffuse(ns, wo, wi) + glossy(ns, wo, wi); }
 };
 
 }  // namespace penumbra

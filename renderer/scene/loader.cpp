@@ -123,6 +123,9 @@ void parseRender(JsonObject render, LoadedScene& out) {
     if (auto v = render.optional("seed")) r.seed = v->unsignedInteger();
     if (auto v = render.optional("tile_size")) r.tileSize = int(v->integer(1, 1024));
     if (auto v = render.optional("throughput_cutoff")) r.throughputCutoff = float(v->nonNegativeNumber());
+    if (auto v = render.optional("light_sampling"))
+        r.lightSampling = v->choice({"area", "solid_angle"}) == "area" ? LightSampling::Area : LightSampling::SolidAngle;
+    if (auto v = render.optional("estimator")) r.shadow.ratioEstimator = v->choice({"monte_carlo", "ratio"}) == "ratio";
     if (auto v = render.optional("shadow_samples")) {
         JsonObject s(*v);
         // Rounded up to even: the estimator splits samples into two equal streams.
@@ -218,7 +221,7 @@ LoadedScene loadSceneFromText(const std::string& text, const std::string& file, 
     const std::string stem = std::filesystem::path(file).stem().string();
     parseOutput(sectionOrEmpty("output"), out, stem.empty() ? "penumbra" : stem);
 
-    SceneBuilder builder(out.scene, std::filesystem::path(baseDir));
+    SceneBuilder builder(out.scene, out.render, std::filesystem::path(baseDir));
     if (const auto materials = top.optional("materials")) {
         JsonObject table(*materials);
         for (auto it = materials->raw().begin(); it != materials->raw().end(); ++it) {

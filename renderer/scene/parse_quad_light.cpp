@@ -10,7 +10,7 @@ void parseQuadLight(JsonObject& object, SceneBuilder& builder) {
     const Color radiance = object.required("radiance").color();
     RenderScene& scene = builder.scene();
     scene.emitters.push_back({shape, uint32_t(scene.lights.size())});
-    scene.lights.push_back(std::make_unique<QuadLight>(shape, radiance));
+    scene.lights.push_back(std::make_unique<QuadLight>(shape, radiance, builder.settings().lightSampling));
 }
 
 }  // namespace penumbra

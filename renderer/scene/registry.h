@@ -17,9 +17,12 @@ namespace penumbra {
 // What parsers may touch while the scene is built.
 class SceneBuilder {
   public:
-    SceneBuilder(RenderScene& scene, std::filesystem::path baseDir) : scene_(scene), baseDir_(std::move(baseDir)) {}
+    SceneBuilder(RenderScene& scene, const RenderSettings& settings, std::filesystem::path baseDir)
+        : scene_(scene), settings_(settings), baseDir_(std::move(baseDir)) {}
 
     RenderScene& scene() { return scene_; }
+    // The "render" section, parsed before any light or object.
+    const RenderSettings& settings() const { return settings_; }
     // Resolves a relative path against the scene file's folder.
     std::filesystem::path resolve(const std::string& path) const;
     // The optional "material" key: a name from "materials", or the default grey matte.
@@ -28,6 +31,7 @@ class SceneBuilder {
 
   private:
     RenderScene& scene_;
+    const RenderSettings& settings_;
     std::filesystem::path baseDir_;
     int defaultMaterial_ = -1;
 };

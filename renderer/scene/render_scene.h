@@ -16,6 +16,7 @@
 #include "geometry/parallelogram.h"
 #include "geometry/sphere.h"
 #include "lights/light.h"
+#include "lights/quad_light.h"
 #include "materials/material.h"
 
 namespace penumbra {
@@ -56,6 +57,7 @@ struct ShadowSampling {
     int minSamples = 4;    // per quad light per shading point; even, >= 2
     int maxSamples = 64;   // even, >= minSamples
     float tolerance = 0.05f;
+    bool ratioEstimator = false;  // Heitz et al. 2018: exact unshadowed diffuse light × sampled visibility
 };
 
 struct RenderSettings {
@@ -65,6 +67,7 @@ struct RenderSettings {
     uint64_t seed = 0;
     int tileSize = 16;
     ShadowSampling shadow;
+    LightSampling lightSampling = LightSampling::Area;
 };
 
 struct RenderScene {

@@ -40,39 +40,82 @@ double exactRadiance(const Vec3d& p) {
     return visible / M_PI;
 }
 
-void expectUnbiased(int minSamples, int maxSamples) {
-    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
+struct Moments {
+    double mean, standardError, exact;
+};
+
+// Mean and standard error of n independent estimates at floor point (x, 0, 0.05).
+Moments estimateAt(const LoadedScene& s, const Accel& accel, const ShadowSampling& sampling, double x, int n) {
+    Ray probe;
+    probe.o = {float(x), 0.5f, 0.05f};
+    probe.d = {0, -1, 0};
+    HitRecord record;
+    EXPECT_TRUE(accel.intersect(probe, record));
+    const SurfaceHit hit = accel.surfaceHit(probe, record);
+    ShadowScratch scratch;
+    double sum = 0, sum2 = 0;
+    for (int k = 0; k < n; ++k) {
+        const double v = estimateDirectLighting(s.scene, accel, hit, s.scene.materials[hit.material]->brdf(hit), sampling,
+                                                hashWords(uint64_t(k), 77), scratch).radiance.g;
+        sum += v;
+        sum2 += v * v;
+    }
+    const double mean = sum / n, var = std::max(0.0, sum2 / n - mean * mean);
+    return {mean, std::sqrt(var / n), exactRadiance(Vec3d(hit.p))};
+}
+
+// Points across the penumbra (x from near the umbra to near the lit edge) and one lit.
+const double kProbes[] = {-0.28, -0.2, -0.12, 0.15, 0.25, 0.5};
+
+void expectUnbiased(int minSamples, int maxSamples, const std::string& sampling = "area") {
+    std::string scene = kScene;
+    LoadedScene s = loadSceneFromText(scene, "adaptive.json", ".", {"render.light_sampling=\"" + sampling + "\""});
     const Accel accel(s.scene);
-    ShadowSampling sampling;
-    sampling.minSamples = minSamples;
-    sampling.maxSamples = maxSamples;
-    // Points across the penumbra (x from near the umbra to near the lit edge) and one lit.
-    for (double x : {-0.28, -0.2, -0.12, 0.15, 0.25, 0.5}) {
-        Ray probe;
-        probe.o = {float(x), 0.5f, 0.05f};
-        probe.d = {0, -1, 0};
-        HitRecord record;
-        ASSERT_TRUE(accel.intersect(probe, record));
-        const SurfaceHit hit = accel.surfaceHit(probe, record);
-        ShadowScratch scratch;
-        const int n = 20000;
-        double sum = 0, sum2 = 0;
-        for (int k = 0; k < n; ++k) {
-            const double v = estimateDirectLighting(s.scene, accel, hit, s.scene.materials[hit.material]->brdf(hit), sampling,
-                                                    hashWords(uint64_t(k), 77), scratch).radiance.g;
-            sum += v;
-            sum2 += v * v;
-        }
-        const double mean = sum / n, var = std::max(0.0, sum2 / n - mean * mean);
-        const double exact = exactRadiance(Vec3d(hit.p));
-        const double standardError = std::sqrt(var / n);
-        EXPECT_LE(std::abs(mean - exact), 5 * standardError + 1e-4 * exact)
-            << "x = " << x << ": mean " << mean << " exact " << exact << " standard error " << standardError;
+    ShadowSampling shadow;
+    shadow.minSamples = minSamples;
+    shadow.maxSamples = maxSamples;
+    for (double x : kProbes) {
+        const Moments m = estimateAt(s, accel, shadow, x, 20000);
+        EXPECT_LE(std::abs(m.mean - m.exact), 5 * m.standardError + 1e-4 * m.exact)
+            << "x = " << x << ": mean " << m.mean << " exact " << m.exact << " standard error " << m.standardError;
     }
 }
 
 TEST(AdaptiveShadows, AdaptiveEstimatorIsUnbiased) { expectUnbiased(4, 64); }
 TEST(AdaptiveShadows, FixedEstimatorIsUnbiased) { expectUnbiased(16, 16); }
+TEST(AdaptiveShadows, SolidAngleSamplingIsUnbiased) { expectUnbiased(4, 64, "solid_angle"); }
+
+TEST(RatioEstimator, NoiseFreeWhereLitOrInUmbra) {
+    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
+    const Accel accel(s.scene);
+    ShadowSampling shadow;
+    shadow.ratioEstimator = true;
+    const Moments lit = estimateAt(s, accel, shadow, 0.9, 200);
+    EXPECT_NEAR(lit.mean, lit.exact, 1e-6 * lit.exact);
+    EXPECT_LT(lit.standardError, 1e-6 * lit.exact);
+    const Moments umbra = estimateAt(s, accel, shadow, 0.0, 200);
+    EXPECT_EQ(umbra.mean, 0.0);
+    EXPECT_EQ(umbra.standardError, 0.0);
+}
+
+TEST(RatioEstimator, ConsistentBiasShrinksWithSamples) {
+    // A ratio of two estimates from the same samples is biased at finite counts but converges:
+    // with 64 samples per point its mean is within 1% of the exact value at every probe (the
+    // measured bias), and never farther than with 4.
+    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
+    const Accel accel(s.scene);
+    for (double x : kProbes) {
+        ShadowSampling few, many;
+        few.ratioEstimator = many.ratioEstimator = true;
+        few.minSamples = few.maxSamples = 4;
+        many.minSamples = many.maxSamples = 64;
+        const Moments a = estimateAt(s, accel, few, x, 20000), b = estimateAt(s, accel, many, x, 20000);
+        const double biasFew = std::abs(a.mean - a.exact), biasMany = std::abs(b.mean - b.exact);
+        EXPECT_LT(biasMany, 0.01 * b.exact + 5 * b.standardError) << "x = " << x;
+        EXPECT_LE(biasMany, biasFew + 5 * (a.standardError + b.standardError)) << "x = " << x;
+        testing::Test::RecordProperty("bias_at_" + std::to_string(x), std::to_string(biasMany / b.exact));
+    }
+}
 
 TEST(AdaptiveShadows, SpendsRaysOnlyInThePenumbra) {
     LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");

@@ -40,11 +40,14 @@ Color pixelAverage(const PerspectiveCamera& camera, const Reference& reference, 
     return sum / float(n * n);
 }
 
-void expectMatchesReference(const std::string& lights, const Reference& reference) {
+void expectMatchesReference(const std::string& lights, const Reference& reference,
+                            const std::vector<std::string>& overrides = {}) {
     const std::string json = std::string(kFloorScene) + lights + "}";
     std::vector<std::vector<Color>> values(kSize * kSize);
     for (int k = 0; k < kSeeds; ++k) {
-        const Rendered r = renderText(json, {"render.seed=" + std::to_string(k)});
+        std::vector<std::string> settings = overrides;
+        settings.push_back("render.seed=" + std::to_string(k));
+        const Rendered r = renderText(json, settings);
         for (int y = 0; y < kSize; ++y)
             for (int x = 0; x < kSize; ++x) values[size_t(y * kSize + x)].push_back(r.film->rgb(x, y));
     }
@@ -79,17 +82,27 @@ void expectMatchesReference(const std::string& lights, const Reference& referenc
     EXPECT_LT(std::abs(sumRelative / (kSize * kSize * 3)), 0.01);
 }
 
-TEST(Analytic, QuadLightOverMatteFloorMatchesLambertPolygon) {
-    // HARD_CASES.md's rectangle: 2 × 3 at height 1.5 with a corner above the origin.
+// HARD_CASES.md's rectangle: 2 × 3 at height 1.5 with a corner above the origin, under each
+// light-sampling strategy and estimator.
+void expectQuadLightMatches(const std::vector<std::string>& overrides) {
     const Color radiance(1.0f, 2.0f, 3.0f), albedo(0.8f, 0.5f, 0.2f);
     const std::string lights =
         R"("lights": [{"type": "quad", "corner": [0, 1.5, 0], "edge_u": [2, 0, 0], "edge_v": [0, 0, 3], "radiance": [1, 2, 3]}])";
     const std::vector<Vec3d> quad = {{0, 1.5, 0}, {2, 1.5, 0}, {2, 1.5, 3}, {0, 1.5, 3}};
-    expectMatchesReference(lights, [&](const Vec3d& p) {
-        const double psa = polygonProjectedSolidAngle(p, {0, 1, 0}, quad);
-        return albedo * radiance * float(psa / M_PI);
-    });
+    expectMatchesReference(
+        lights,
+        [&](const Vec3d& p) {
+            const double psa = polygonProjectedSolidAngle(p, {0, 1, 0}, quad);
+            return albedo * radiance * float(psa / M_PI);
+        },
+        overrides);
 }
+
+TEST(Analytic, QuadLightOverMatteFloorMatchesLambertPolygon) { expectQuadLightMatches({"render.light_sampling=\"area\""}); }
+
+TEST(Analytic, QuadLightWithSolidAngleSampling) { expectQuadLightMatches({"render.light_sampling=\"solid_angle\""}); }
+
+TEST(Analytic, QuadLightWithRatioEstimator) { expectQuadLightMatches({"render.estimator=\"ratio\""}); }
 
 TEST(Analytic, PointLightOverMatteFloorIsCosineOverDistanceSquared) {
     const Color intensity(2.0f, 1.0f, 0.5f), albedo(0.8f, 0.5f, 0.2f);

@@ -4,8 +4,8 @@
 // closes a segment end with a flat disk exactly when the segment has no neighbour there (the
 // RTC_CURVE_FLAG_NEIGHBOR_* flags, which Embree derives from the index buffer when no flags buffer
 // is given: a lone segment has none). So one segment is the same closed solid as a capped Cone,
-// caps included (checked by experiment: rays along the axis hit the caps, Ng = ∓(p1 − p0)). It
-// reports the first crossing in [tnear, tfar], the exit when the ray starts inside, as ours does.
+// caps included (the normals compared below include cap hits: Ng = ∓(p1 − p0) there). It reports
+// the first crossing in [tnear, tfar], the exit when the ray starts inside, as ours does.
 //
 // Embree works in float with the ray origin moved to its closest approach to the segment's
 // centre, so its errors are some tens of float roundings of the problem's numbers; it decides
