@@ -7,7 +7,7 @@ same expected image in both renderers; tools/compare_mitsuba.py checks that per 
     python3 tools/export_mitsuba.py SCENE.json OUT.xml [--spp N] [--seed N]
 
 writes OUT.xml (Mitsuba 3 XML, for `mitsuba OUT.xml` and for the record) and, beside it, a
-PLY file per cone. In Python, `mitsuba_dict(scene_path, out_dir)` returns the same scene as
+PLY file per cone (the side's mesh). In Python, `mitsuba_dict(scene_path, out_dir)` returns the same scene as
 a dictionary for `mi.load_dict` (a Mitsuba variant must be set first).
 
 The conversion first builds a neutral tree of plugin dictionaries whose values are plain
@@ -26,7 +26,8 @@ Mapping (Penumbra → Mitsuba):
                a black BSDF (Penumbra's lights do not reflect)
   point light  point emitter
   sphere       sphere;  disk: disk;  cylinder: open cylinder plus two disks when caps is true
-  cone         a triangle mesh (PLY, `cone_segments` around, analytic vertex normals, caps)
+  cone         side: a triangle mesh (PLY beside the XML, `cone_segments` = 2048 around, cut
+               along the axis into rings, analytic vertex normals); caps: disks (exact)
   mesh         obj with the same transform; face_normals unless every face has normals
   render       direct integrator (emitter and BSDF sampling combined by MIS: the same
                expectation as Penumbra's direct lighting), independent sampler
@@ -211,36 +212,34 @@ def disk_matrix(center, normal, radius):
 # Cone frustum mesh
 
 
-def frustum_mesh(base, top, base_radius, top_radius, caps, segments):
-    """Triangles of a cone frustum: (positions, normals, faces), counter-clockwise outside.
+def frustum_side_mesh(base, top, base_radius, top_radius, segments, stacks):
+    """The side of a cone frustum as triangles: (positions, normals, faces), counter-clockwise
+    seen from outside, with analytic vertex normals (h·ρ̂ + (r_b − r_t)·â).
 
-    The side has analytic vertex normals (h·ρ̂ + (r_b − r_t)·â); a triangle whose edge lies at a
-    zero radius (the apex) is left out; caps are flat fans where the radius is positive.
+    The side is cut into `stacks` rings along the axis so that no triangle is a sliver
+    spanning the whole height (their bounding boxes would overlap and slow every ray down);
+    a triangle with an edge at a zero radius (the apex) is left out.
     """
     base, top = np.asarray(base, float), np.asarray(top, float)
     height = np.linalg.norm(top - base)
     e1, e2, axis = orthonormal_frame(top - base)
     theta = 2 * math.pi * np.arange(segments) / segments
     radial = np.outer(np.cos(theta), e1) + np.outer(np.sin(theta), e2)
-    side_normal = normalize_rows(height * radial + (base_radius - top_radius) * axis)
-    positions = [base + base_radius * radial, top + top_radius * radial]
-    normals = [side_normal, side_normal]
+    normal = normalize_rows(height * radial + (base_radius - top_radius) * axis)
+    t = np.linspace(0.0, 1.0, stacks + 1)
+    radius = base_radius + t * (top_radius - base_radius)
+    positions = (base + t[:, None, None] * (top - base) + radius[:, None, None] * radial).reshape(-1, 3)
+    normals = np.tile(normal, (stacks + 1, 1))
     i = np.arange(segments)
-    b0, b1, t0, t1 = i, (i + 1) % segments, segments + i, segments + (i + 1) % segments
     faces = []
-    if base_radius > 0:
-        faces.append(np.stack([b0, b1, t1], axis=1))
-    if top_radius > 0:
-        faces.append(np.stack([b0, t1, t0], axis=1))
-    for center, radius, ring, sign in ((base, base_radius, positions[0], -1.0), (top, top_radius, positions[1], 1.0)):
-        if caps and radius > 0:
-            hub = sum(len(p) for p in positions)
-            positions += [center[None, :], ring]
-            normals.append(np.tile(sign * axis, (segments + 1, 1)))
-            rim0, rim1 = hub + 1 + i, hub + 1 + (i + 1) % segments
-            hubs = np.full(segments, hub)
-            faces.append(np.stack([hubs, rim0, rim1] if sign > 0 else [hubs, rim1, rim0], axis=1))
-    return np.concatenate(positions), np.concatenate(normals), np.concatenate(faces)
+    for k in range(stacks):
+        b0, b1 = k * segments + i, k * segments + (i + 1) % segments
+        t0, t1 = b0 + segments, b1 + segments
+        if radius[k] > 0:
+            faces.append(np.stack([b0, b1, t1], axis=1))
+        if radius[k + 1] > 0:
+            faces.append(np.stack([b0, t1, t0], axis=1))
+    return positions, normals, np.concatenate(faces)
 
 
 def normalize_rows(a):
@@ -297,10 +296,25 @@ def cylinder_plugins(desc, bsdf):
 
 
 def cone_plugins(desc, bsdf, ply_path, segments):
-    mesh = frustum_mesh(desc["base"], desc["top"], float(desc["base_radius"]), float(desc["top_radius"]),
-                        desc.get("caps", True), segments)
-    write_ply(ply_path, *mesh)
-    return [{"type": "ply", "filename": File(ply_path), "face_normals": False, "bsdf": bsdf}]
+    """A cone frustum: its side as a PLY triangle mesh, its caps as (exact) disks."""
+    base, top = np.asarray(desc["base"], float), np.asarray(desc["top"], float)
+    base_radius, top_radius = float(desc["base_radius"]), float(desc["top_radius"])
+    write_ply(ply_path, *frustum_side_mesh(base, top, base_radius, top_radius, segments,
+                                           side_stacks(base, top, base_radius, top_radius, segments)))
+    shapes = [{"type": "ply", "filename": File(ply_path), "face_normals": False, "bsdf": bsdf}]
+    if desc.get("caps", True):
+        axis = top - base
+        shapes += [{"type": "disk", "to_world": Matrix(disk_matrix(center, normal, radius)), "bsdf": bsdf}
+                   for center, normal, radius in ((base, -axis, base_radius), (top, axis, top_radius)) if radius > 0]
+    return shapes
+
+
+def side_stacks(base, top, base_radius, top_radius, segments, max_aspect=64, max_stacks=256):
+    """Rings along a frustum's side so that its triangles are at most max_aspect times longer
+    (along the side) than wide (around it)."""
+    slant = math.hypot(np.linalg.norm(top - base), base_radius - top_radius)
+    width = 2 * math.pi * max(base_radius, top_radius) / segments
+    return int(min(max_stacks, max(1, math.ceil(slant / (max_aspect * width)))))
 
 
 def object_plugins(index, desc, bsdf, scene_dir, mesh_stem, segments):

@@ -62,6 +62,7 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options) {
     stats.renderSeconds = render.seconds;
     stats.rays = render.rays;
     stats.spp = render.samplesPerPixel;
+    stats.meanSpp = render.meanSamplesPerPixel;
 
     start = std::chrono::steady_clock::now();
     ImageMetadata meta;

@@ -17,6 +17,7 @@ struct JobStats {
     int width = 0, height = 0;
     int cropX0 = 0, cropX1 = 0, cropY0 = 0, cropY1 = 0;
     int spp = 0;
+    double meanSpp = 0;
     int threads = 0;
     size_t triangles = 0, quads = 0, lights = 0;
     double loadSeconds = 0, buildSeconds = 0, renderSeconds = 0, writeSeconds = 0;

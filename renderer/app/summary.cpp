@@ -21,8 +21,8 @@ double mraysPerSecond(const JobStats& s) { return s.renderSeconds > 0 ? double(s
 
 void printSummary(const JobStats& s) {
     fmt::print(stderr, "Penumbra {}: {}\n", kVersion, s.scene);
-    fmt::print(stderr, "  image      {}x{}, pixels [{},{})x[{},{}), {} spp, {} threads\n", s.width, s.height, s.cropX0,
-               s.cropX1, s.cropY0, s.cropY1, s.spp, s.threads);
+    fmt::print(stderr, "  image      {}x{}, pixels [{},{})x[{},{}), {} spp (mean {:.1f}), {} threads\n", s.width, s.height,
+               s.cropX0, s.cropX1, s.cropY0, s.cropY1, s.spp, s.meanSpp, s.threads);
     fmt::print(stderr, "  scene      {} triangles, {} quads, {} lights\n", s.triangles, s.quads, s.lights);
     fmt::print(stderr, "  load       {:8.3f} s\n", s.loadSeconds);
     fmt::print(stderr, "  BVH build  {:8.3f} s   Embree memory {:.1f} MiB\n", s.buildSeconds, double(s.embreeBytes) / kMiB);
@@ -40,7 +40,7 @@ std::string statsJson(const JobStats& s) {
         {"penumbra_version", kVersion},
         {"scene", s.scene},
         {"output", {{"exr", s.exrPath}, {"preview", s.previewPath}}},
-        {"image", {{"width", s.width}, {"height", s.height}, {"pixel_bounds", {s.cropX0, s.cropX1, s.cropY0, s.cropY1}}, {"spp", s.spp}}},
+        {"image", {{"width", s.width}, {"height", s.height}, {"pixel_bounds", {s.cropX0, s.cropX1, s.cropY0, s.cropY1}}, {"spp", s.spp}, {"mean_spp", s.meanSpp}}},
         {"threads", s.threads},
         {"scene_size", {{"triangles", s.triangles}, {"quads", s.quads}, {"lights", s.lights}}},
         {"seconds", {{"load", s.loadSeconds}, {"build", s.buildSeconds}, {"render", s.renderSeconds}, {"write", s.writeSeconds}}},

@@ -136,7 +136,7 @@ Tessellation tessellateCylinder(const Vec3& base, const Vec3& top, float radius,
 
 Tessellation tessellateSphere(const Vec3& centre, float radius, int triangles) {
     // 2·k·(bands - 1) triangles. Among the grids closest to the budget, the most accurate: for
-    // 2048 that is 64 × 17 rather than 32 × 33 (longitude and latitude errors balanced).
+    // 2048, 64 segments × 17 bands (maxError 0.0055 r) rather than 32 × 33 (0.0059 r).
     int bestK = 3, bestBands = 2;
     long bestMiss = std::numeric_limits<long>::max();
     double bestError = std::numeric_limits<double>::infinity();

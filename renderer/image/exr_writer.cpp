@@ -67,6 +67,8 @@ std::vector<Channel> channelsOf(const Film& film, PixelFormat beautyFormat) {
     }
     // Counts can exceed half's exact-integer range (2048), so float.
     if (hasAov(aovs, Aov::Samples)) ch.push_back({"samples.Y", OIIO::TypeDesc::FLOAT, film.samplesBuffer().data(), 1});
+    if (hasAov(aovs, Aov::Spp)) ch.push_back({"spp.Y", OIIO::TypeDesc::FLOAT, film.sppBuffer().data(), 1});
+    if (hasAov(aovs, Aov::Error)) ch.push_back({"error.Y", OIIO::TypeDesc::FLOAT, film.errorBuffer().data(), 1});
     return ch;
 }
 

@@ -11,6 +11,8 @@ Film::Film(int fullWidth, int fullHeight, const PixelBounds& dataWindow, AovSet 
     if (hasAov(aovs, Aov::Normal)) normal_.resize(n);
     if (hasAov(aovs, Aov::Albedo)) albedo_.resize(n);
     if (hasAov(aovs, Aov::Samples)) samples_.resize(n);
+    if (hasAov(aovs, Aov::Spp)) spp_.resize(n);
+    if (hasAov(aovs, Aov::Error)) error_.resize(n);
 }
 
 void Film::set(int x, int y, const FilmPixel& px) {
@@ -21,6 +23,8 @@ void Film::set(int x, int y, const FilmPixel& px) {
     if (!normal_.empty()) normal_[i] = px.normal;
     if (!albedo_.empty()) albedo_[i] = px.albedo;
     if (!samples_.empty()) samples_[i] = px.samples;
+    if (!spp_.empty()) spp_[i] = px.spp;
+    if (!error_.empty()) error_[i] = px.error;
 }
 
 }  // namespace penumbra

@@ -20,6 +20,8 @@ enum class Aov : uint32_t {
     Normal = 1u << 1,   // "N.X,N.Y,N.Z": world-space shading normal, sample average
     Albedo = 1u << 2,   // "albedo.R,G,B": material albedo, sample average
     Samples = 1u << 3,  // "samples.Y": shadow rays per camera sample, pixel average
+    Spp = 1u << 4,      // "spp.Y": camera samples taken in the pixel (varies with adaptive sampling)
+    Error = 1u << 5,    // "error.Y": standard error of the pixel's luminance estimate
 };
 using AovSet = uint32_t;
 constexpr bool hasAov(AovSet set, Aov aov) { return (set & uint32_t(aov)) != 0; }
@@ -38,6 +40,8 @@ struct FilmPixel {
     Vec3 normal;
     Color albedo;
     float samples = 0;
+    float spp = 0;
+    float error = 0;
 };
 
 class Film {
@@ -61,6 +65,8 @@ class Film {
     const std::vector<Vec3>& normalBuffer() const { return normal_; }
     const std::vector<Color>& albedoBuffer() const { return albedo_; }
     const std::vector<float>& samplesBuffer() const { return samples_; }
+    const std::vector<float>& sppBuffer() const { return spp_; }
+    const std::vector<float>& errorBuffer() const { return error_; }
 
   private:
     size_t index(int x, int y) const { return size_t(y - window_.y0) * size_t(window_.width()) + size_t(x - window_.x0); }
@@ -74,6 +80,8 @@ class Film {
     std::vector<Vec3> normal_;
     std::vector<Color> albedo_;
     std::vector<float> samples_;
+    std::vector<float> spp_;
+    std::vector<float> error_;
 };
 
 // What the EXR header records about how an image was made.

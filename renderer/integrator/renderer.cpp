@@ -10,6 +10,7 @@
 #include "integrator/direct_lighting.h"
 #include "integrator/pixel_sampler.h"
 #include "math/hash.h"
+#include "math/sobol2d.h"
 
 namespace penumbra {
 
@@ -83,28 +84,50 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
     return L;
 }
 
+// Position of camera sample s inside the pixel: jittered strata of the grid (a new
+// stratification every grid.count() samples), or Owen-scrambled Sobol' points keyed by the
+// pixel — both pure functions of (pixel, s, seed).
+void cameraSampleOffset(const TileContext& c, uint64_t pixelKey, int s, SampleStream& stream, float& ox, float& oy) {
+    const float jx = stream.next(), jy = stream.next();
+    if (c.settings.cameraSampling == CameraSampling::Sobol)
+        sobol2D(uint32_t(s), pixelKey, ox, oy);
+    else
+        c.grid.position(s % c.grid.count(), jx, jy, ox, oy);
+}
+
 FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch, RayCounts& rays) {
-    const int spp = c.grid.count();
     const AovSet aovs = c.film.aovs();
+    const AdaptiveSampling& adaptive = c.settings.adaptive;
+    const int round = c.grid.count();
+    const int maxSpp = adaptive.enabled ? std::max(round, adaptive.maxSpp) : round;
+    const uint64_t pixelKey = hashWords(c.settings.seed, uint64_t(uint32_t(x)) << 32 | uint32_t(y));
     FilmPixel px;
     px.depth = std::numeric_limits<float>::infinity();
-    int hits = 0;
+    int hits = 0, spp = 0;
+    double sumY = 0, sumY2 = 0;  // luminance moments, for the error estimate and adaptivity
     SampleState state{scratch, rays};
-    for (int s = 0; s < spp; ++s) {
-        const uint64_t sampleKey = hashWords(c.settings.seed, uint64_t(uint32_t(x)) << 32 | uint32_t(y), uint64_t(s));
-        SampleStream stream(sampleKey);
-        float ox, oy;
-        const float jx = stream.next(), jy = stream.next();
-        c.grid.position(s, jx, jy, ox, oy);
-        const Ray ray = c.camera.generateRay(float(x) + ox, float(y) + oy);
-        ++rays.camera;
-        FirstHit first;
-        px.rgb += radiance(c, ray, 0, 1.0f, stream.nextBits(), state, &first);
-        if (!first.hit) continue;
-        ++hits;
-        if (hasAov(aovs, Aov::Depth)) px.depth = std::min(px.depth, first.depth);
-        if (hasAov(aovs, Aov::Normal)) px.normal += first.normal;
-        if (hasAov(aovs, Aov::Albedo)) px.albedo += first.albedo;
+    for (int target = round;; target = std::min(target + round, maxSpp)) {
+        for (; spp < target; ++spp) {
+            SampleStream stream(hashWords(pixelKey, uint64_t(spp)));
+            float ox, oy;
+            cameraSampleOffset(c, pixelKey, spp, stream, ox, oy);
+            const Ray ray = c.camera.generateRay(float(x) + ox, float(y) + oy);
+            ++rays.camera;
+            FirstHit first;
+            const Color L = radiance(c, ray, 0, 1.0f, stream.nextBits(), state, &first);
+            px.rgb += L;
+            sumY += L.luminance();
+            sumY2 += double(L.luminance()) * L.luminance();
+            if (!first.hit) continue;
+            ++hits;
+            if (hasAov(aovs, Aov::Depth)) px.depth = std::min(px.depth, first.depth);
+            if (hasAov(aovs, Aov::Normal)) px.normal += first.normal;
+            if (hasAov(aovs, Aov::Albedo)) px.albedo += first.albedo;
+        }
+        if (spp >= maxSpp) break;
+        if (spp < 2) continue;  // no variance from one sample
+        const double mean = sumY / spp, variance = std::max(0.0, sumY2 / spp - mean * mean) * spp / (spp - 1);
+        if (std::sqrt(variance / spp) <= std::max(double(adaptive.targetError) * mean, 1e-3)) break;
     }
     rays.shadow += uint64_t(state.shadowRays);
     const float invSpp = 1.0f / float(spp);
@@ -112,6 +135,10 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
     px.albedo *= invSpp;
     px.alpha = float(hits) * invSpp;
     px.samples = float(state.shadowRays) * invSpp;
+    px.spp = float(spp);
+    // The i.i.d. standard error; stratified samples have less, so it errs on the safe side.
+    const double mean = sumY / spp;
+    px.error = spp > 1 ? float(std::sqrt(std::max(0.0, sumY2 / spp - mean * mean) / (spp - 1))) : 0.0f;
     if (hits > 0 && lengthSquared(px.normal) > 0) px.normal = normalize(px.normal);
     return px;
 }
@@ -145,6 +172,7 @@ RenderStats renderImage(const RenderScene& scene, const Accel& accel, const Pers
     RenderStats stats;
     for (const RayCounts& r : tileRays) stats.rays += r;
     stats.samplesPerPixel = context.grid.count();
+    stats.meanSamplesPerPixel = double(stats.rays.camera) / double(std::max<size_t>(1, size_t(window.width()) * size_t(window.height())));
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return stats;
 }

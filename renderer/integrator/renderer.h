@@ -25,7 +25,8 @@ struct RenderProgress {
 struct RenderStats {
     RayCounts rays;
     double seconds = 0;
-    int samplesPerPixel = 0;  // camera samples actually used (the stratum grid's count)
+    int samplesPerPixel = 0;         // camera samples per pixel before adaptivity (the stratum grid's count)
+    double meanSamplesPerPixel = 0;  // camera samples actually taken, per pixel
 };
 
 RenderStats renderImage(const RenderScene& scene, const Accel& accel, const PerspectiveCamera& camera,

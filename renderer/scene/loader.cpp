@@ -126,6 +126,17 @@ void parseRender(JsonObject render, LoadedScene& out) {
     if (auto v = render.optional("light_sampling"))
         r.lightSampling = v->choice({"area", "solid_angle"}) == "area" ? LightSampling::Area : LightSampling::SolidAngle;
     if (auto v = render.optional("estimator")) r.shadow.ratioEstimator = v->choice({"monte_carlo", "ratio"}) == "ratio";
+    if (auto v = render.optional("camera_sampling"))
+        r.cameraSampling = v->choice({"stratified", "sobol"}) == "sobol" ? CameraSampling::Sobol : CameraSampling::Stratified;
+    if (auto v = render.optional("adaptive")) {
+        // More camera samples where a pixel's own samples disagree: rounds of spp samples until
+        // the relative standard error is at most target_error, or max_spp.
+        JsonObject a(*v);
+        r.adaptive.enabled = true;
+        if (auto m = a.optional("max_spp")) r.adaptive.maxSpp = int(m->integer(1, 1 << 20));
+        if (auto t = a.optional("target_error")) r.adaptive.targetError = float(t->positiveNumber());
+        a.finish();
+    }
     if (auto v = render.optional("shadow_samples")) {
         JsonObject s(*v);
         // Rounded up to even: the estimator splits samples into two equal streams.
@@ -151,7 +162,8 @@ void parseOutput(JsonObject output, LoadedScene& out, const std::string& sceneSt
     if (auto v = output.optional("preview")) o.preview = v->isNull() ? std::string() : v->string();
     if (auto v = output.optional("aovs")) {
         static const std::vector<std::pair<std::string, Aov>> names = {
-            {"depth", Aov::Depth}, {"normal", Aov::Normal}, {"albedo", Aov::Albedo}, {"samples", Aov::Samples}};
+            {"depth", Aov::Depth},     {"normal", Aov::Normal}, {"albedo", Aov::Albedo},
+            {"samples", Aov::Samples}, {"spp", Aov::Spp},       {"error", Aov::Error}};
         std::vector<std::string> allowed;
         for (const auto& n : names) allowed.push_back(n.first);
         for (size_t i = 0; i < v->size(); ++i) {

@@ -60,6 +60,17 @@ struct ShadowSampling {
     bool ratioEstimator = false;  // Heitz et al. 2018: exact unshadowed diffuse light × sampled visibility
 };
 
+enum class CameraSampling { Stratified, Sobol };
+
+// Adaptive anti-aliasing: a pixel takes rounds of `spp` camera samples until the standard
+// error of its luminance is at most targetError × its mean (and at least 1e-3 absolute), or
+// maxSpp samples.
+struct AdaptiveSampling {
+    bool enabled = false;
+    int maxSpp = 256;
+    float targetError = 0.02f;
+};
+
 struct RenderSettings {
     int spp = 16;
     int maxDepth = 8;               // specular bounces followed
@@ -68,6 +79,8 @@ struct RenderSettings {
     int tileSize = 16;
     ShadowSampling shadow;
     LightSampling lightSampling = LightSampling::Area;
+    CameraSampling cameraSampling = CameraSampling::Stratified;
+    AdaptiveSampling adaptive;
 };
 
 struct RenderScene {

@@ -10,6 +10,7 @@
 // left is the tessellation's error, which must fall with every refinement.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <memory>

@@ -5,10 +5,11 @@
 // Each scene holds kShapes cones, cylinders or spheres of size ~1, placed at random (seeded) in a
 // box 80 units wide, so a ray traverses a real BVH and meets few shapes; the tessellated scenes
 // hold all of them in one TriangleMesh. Rays are made up front (kRays per pool, no allocation in
-// the timed loop), each aimed from 2-4 sizes away at a random shape: "hit" rays at a point inside
-// it, "miss" rays at a point of its bounding box outside it, kept only if the analytic scene
-// agrees that they hit something / nothing, so a miss costs traversal, the box tests and the
-// shape's own rejection. The tessellated scenes trace the same rays.
+// the timed loop), each aimed from 2-4 sizes away at a random point of the cube around a random
+// shape (half-width: half its length plus its largest radius): "hit" rays at points inside the
+// shape, "miss" rays at points outside it, kept only if the analytic scene agrees that they hit
+// something / nothing, so a miss pays for traversal, box tests and the shape's own rejection.
+// The tessellated scenes trace the same rays.
 //
 // Counters: ns_per_ray; silhouette_error, the tessellation's maxError relative to the shape's
 // largest radius (0 for the analytic shape); bytes_per_shape, Accel::embreeBytes() / kShapes;
@@ -16,7 +17,9 @@
 // timed).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>

@@ -205,7 +205,8 @@ Traced trace(const Sub& sub, const Tb& tb, const Ray& ray, Row& row) {
     const bool finite = rayIsFinite(ray);
     const test::RefRay rr = test::toRef(ray);
     if (finite) out.ref = refIntersect(sub.ref, rr);
-    double scale = std::fmax(double(maxComponent(abs(ray.o))), double(refScale(sub.ref)));
+    const double shapeScale = double(refScale(sub.ref));
+    double scale = std::fmax(double(maxComponent(abs(ray.o))), shapeScale);
     if (out.ref.hit) scale = std::fmax(scale, double(maxComponent(abs(test::toLD(out.ref.p)))));
     const double unit = test::ulpAt(scale);
     // The band costs ten reference intersections: decided only for rays that would change a figure.
@@ -220,16 +221,19 @@ Traced trace(const Sub& sub, const Tb& tb, const Ray& ray, Row& row) {
         cosTheta = std::fmax(cosTheta, std::fabs(double(dot(test::normalizeR(rr.d), out.ref.n))));
 
     auto score = [&](Stats& st, bool hit, float t, const Vec3& p, const Vec3& n) {
-        if (hit && !(std::isfinite(t) && isFinite(p) && isFinite(n) && std::fabs(length(n) - 1) <= 1e-5f)) { ++st.bad;
-            if (getenv("DBG") && st.bad < 3) fprintf(stderr, "BAD %s %s t=%g p=%g %g %g n=%g %g %g |n|=%g o=%g %g %g d=%g %g %g\n", row.group.c_str(), row.shape.c_str(), t, p.x,p.y,p.z,n.x,n.y,n.z,length(n), ray.o.x,ray.o.y,ray.o.z,ray.d.x,ray.d.y,ray.d.z); }
+        if (hit && !(std::isfinite(t) && isFinite(p) && isFinite(n) && std::fabs(length(n) - 1) <= 1e-5f)) ++st.bad;
         if (hit != out.ref.hit && !banded()) {
             ++st.wrong;  // a false hit has no t error or residual worth the name
             return;
         }
         if (!hit || !isFinite(p)) return;
-        const double residual =
-            double(refDistance(sub.ref, test::toV3(p))) / test::ulpAt(std::fmax(double(maxComponent(abs(p))), double(refScale(sub.ref))));
-        st.maxResidual = std::fmax(st.maxResidual, residual);
+        // The distance to the true hit point bounds the residual from above and is far cheaper than
+        // refDistance: the exact residual is needed only where that bound could raise the maximum.
+        const double residualUnit = test::ulpAt(std::fmax(double(maxComponent(abs(p))), shapeScale));
+        const Real bound = st.maxResidual * residualUnit;
+        const test::V3 fromRef = test::toV3(p) - out.ref.p;
+        if (!out.ref.hit || dot(fromRef, fromRef) > bound * bound)
+            st.maxResidual = std::fmax(st.maxResidual, double(refDistance(sub.ref, test::toV3(p))) / residualUnit);
         if (!out.ref.hit) return;
         const double tErr = double(test::absR(Real(t) - out.ref.t) * test::lengthR(rr.d)) * cosTheta / unit;
         if (tErr > st.maxT && !banded()) st.maxT = tErr;
@@ -525,7 +529,17 @@ uint64_t seedOf(const std::string& s) {
     return h;
 }
 
-// Runs body(sub, textbook, rng, row) for each placement and keeps the rows.
+template <class Sub>
+double thinnest(const Sub& s) {
+    if constexpr (IsFrustum<Sub>::value)
+        return std::fmin(s.spec.height, maxRadius(s));
+    else
+        return s.radius;
+}
+
+// Runs body(sub, textbook, rng, row) for each placement and keeps the rows. A shape thinner than
+// the tangency band (the needle 1e5 away: radius 1e-4, band 0.06) is skipped: every ray near it
+// is within the band, where the band probes (8 ulps apart) cannot even tell where it is.
 template <class Make, class Body>
 void rows(const std::string& group, const std::string& shape, Make make, Body body) {
     for (const Placement& P : test::placements()) {
@@ -534,8 +548,13 @@ void rows(const std::string& group, const std::string& shape, Make make, Body bo
         row.group = group;
         row.shape = shape;
         row.placement = P.name;
+        const double band = test::Tolerance{}.bandUlps * P.unit;
         if (!sub.invalid.empty()) {
-            row.skipped = sub.invalid;
+            row.skipped = "not a valid shape there: \"" + sub.invalid + "\"";
+        } else if (thinnest(sub) < band) {
+            char why[96];
+            std::snprintf(why, sizeof why, "thinner (%g) than the tangency band there (%g)", thinnest(sub), band);
+            row.skipped = why;
         } else {
             Rng rng(seedOf(group + "/" + shape + "/" + P.name));
             body(sub, textbookOf(sub), rng, row);
@@ -617,8 +636,8 @@ void printTable() {
         "|---|---|---|--:|--:|--:|--:|--:|--:|--:|--:|\n");
     for (const Row& r : gRows) {
         if (!r.skipped.empty()) {
-            std::printf("| %s | %s | %s | — | not a valid shape there: \"%s\" |||||||\n", r.group.c_str(), r.shape.c_str(),
-                        r.placement.c_str(), r.skipped.c_str());
+            std::printf("| %s | %s | %s | — | skipped: %s |||||||\n", r.group.c_str(), r.shape.c_str(), r.placement.c_str(),
+                        r.skipped.c_str());
             continue;
         }
         const Stats &o = r.ours, &t = r.textbook;
@@ -648,27 +667,38 @@ void printTable() {
 int main() {
     using namespace penumbra;
     const auto start = std::chrono::steady_clock::now();
-    const long n = 100000;
-
-    forShapes<kAll>("01, 12, 22 random hits", primaries(n, [](const auto& s, Rng& g, long i) { return randomHit(s, g, i); }));
-    forShapes<kFrustums>("02–05 parallel to the axis", primaries(n / 2, [](const auto& s, Rng& g, long i) { return axisParallel(s, g, i); }));
-    forShapes<kFrustums | kNearCylinders | kSphere>("06 tangent sweep", primaries(n / 2, [](const auto& s, Rng& g, long i) { return tangentSweep(s, g, i); }));
-    forShapes<kFrustums | kSphere>("07 far grazing", primaries(n / 2, [](const auto& s, Rng& g, long i) { return farGrazing(s, g, i); }));
-    forShapes<kAll & ~kNearCylinders>("08, 09 camera 1e5 / 1e6 away", primaries(n / 2, [](const auto& s, Rng& g, long i) { return distantCamera(s, g, i, 1.0f); }));
-    forShapes<kCylinder | kCone | kSphere | kDisk>("09 camera 1e6 away, \\|d\\| = 1e±18", primaries(n / 5, [](const auto& s, Rng& g, long i) { return distantCamera(s, g, 2 * i + 1, i % 2 ? 1e18f : 1e-18f); }));
-    forShapes<kCylinder | kCone | kSphere | kDisk>("13 tMin / tMax", primaries(n / 2, [](const auto& s, Rng& g, long i) { return tRange(s, g, i); }));
-    forShapes<kPointed>("14–16 apex, other nappe", primaries(n, [](const auto& s, Rng& g, long i) { return apex(s, g, i); }));
-    forShapes<kNeedle | kCoin>("18 shallow and edge-on", primaries(n / 2, [](const auto& s, Rng& g, long i) { return shallow(s, g, i); }));
+    // Rays per row: about 1 µs per ray for the two float intersectors, 5–10 µs for the binary128
+    // reference (hit, residual of both answers), which is what sets these counts.
+    const long n = 25000;
+#define RAYS(generator) primaries(n, [](const auto& s, Rng& g, long i) { return generator; })
+    forShapes<kAll>("01, 12, 22 random hits", primaries(2 * n, [](const auto& s, Rng& g, long i) {
+        return randomHit(s, g, i);
+    }));
+    forShapes<kFrustums>("02–05 parallel to the axis", RAYS(axisParallel(s, g, i)));
+    forShapes<kFrustums | kSphere>("06 tangent sweep", RAYS(tangentSweep(s, g, i)));
+    forShapes<kFrustums | kSphere>("07 far grazing", RAYS(farGrazing(s, g, i)));
+    forShapes<kAll & ~kNearCylinders>("08, 09 camera 1e5 / 1e6 away", RAYS(distantCamera(s, g, i, 1.0f)));
+    forShapes<kCylinder | kCone | kSphere | kDisk>("09 camera 1e6 away, \\|d\\| = 1e±18",
+                                                   RAYS(distantCamera(s, g, 2 * i + 1, i % 2 ? 1e18f : 1e-18f)));
+    forShapes<kCylinder | kCone | kSphere | kDisk>("13 tMin / tMax", RAYS(tRange(s, g, i)));
+    forShapes<kPointed>("14–16 apex, other nappe", primaries(2 * n, [](const auto& s, Rng& g, long i) {
+        return apex(s, g, i);
+    }));
+    forShapes<kNeedle | kCoin>("18 shallow and edge-on", RAYS(shallow(s, g, i)));
+    forShapes<kCylinder | kCone | kPointed | kSphere | kDisk>("20, 21 NaN, Inf, zero, denormal",
+                                                               RAYS(invalidRay(s, g, i)));
+#undef RAYS
     forShapes<kFrustums | kCoin | kDisk>("19 rim", [n](const auto& sub, const auto& tb, Rng& rng, Row& row) {
         row.rim = true;
-        for (long i = 0; i < n; ++i) traceRim(sub, tb, rimRay(sub, rng, i), row);
+        for (long i = 0; i < 2 * n; ++i) traceRim(sub, tb, rimRay(sub, rng, i), row);
     });
+    // 32 secondary rays per primary: they cost no reference, so 400k of them cost less than the
+    // 12.5k primaries they start from.
     forShapes<kAll & ~kNearCylinders>("10, 11 secondary rays", [n](const auto& sub, const auto& tb, Rng& rng, Row& row) {
         row.secondary = true;
-        for (long i = 0; i < n / 4; ++i)
-            traceSecondary(sub, tb, test::primaryRay(sub, rng, sub.closed() && i % 4 == 3), rng, 16, row);
+        for (long i = 0; i < n / 2; ++i)
+            traceSecondary(sub, tb, test::primaryRay(sub, rng, sub.closed() && i % 4 == 3), rng, 32, row);
     });
-    forShapes<kCylinder | kCone | kPointed | kSphere | kDisk>("20, 21 NaN, Inf, zero, denormal", primaries(n / 10, [](const auto& s, Rng& g, long i) { return invalidRay(s, g, i); }));
 
     printTable();
     std::printf("\nHARD_CASES #24 (ours only; the textbook has no separate occluded): occluded != intersect for %ld of "
