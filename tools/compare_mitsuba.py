@@ -10,18 +10,24 @@ compared the same way (per-run image means, Welch t). The scene agrees when
 
     outlier fraction <= --max-outlier-fraction   and   |t| of the image mean <= --sigma.
 
-(With K runs the per-pixel statistic has heavy, Student-t-like tails: at K = 8 and 5 σ about
-0.2 % of pixels per channel exceed it by chance, hence the default allowance of 1 %. A
-mirrored image, a wrong light side or a 2 % BRDF error fails by far; tests showed so.)
+With K runs the per-pixel statistic has Student-t-like tails: at K = 8 and 5 σ up to about
+0.2 % of pixels per channel exceed it by chance, hence the default allowance of 1 %. Measured
+on scenes/compare_cones.json (K = 8): as rendered 0.04 % outliers, |t| < 2; Mitsuba's image
+mirrored 64 % outliers; shifted by one pixel 13 %; scaled by 0.98 12 % and t ≈ 210; scaled by
+0.995 t ≈ 50.
 
 Timing, at the same thread count (--threads) for both: render time per run (Penumbra's
 "render" seconds from --stats; Mitsuba's mi.render, the first call — JIT compilation in the
 LLVM variant — reported apart), time per sample per pixel, and the time to reach relMSE 1e-3:
-relMSE of one run = mean over pixels and channels of Var[pixel] / (ref² + 0.01) (pbrt's imgtool
-form), Var from the K runs, ref the mean of both renderers' means; since both are unbiased
-(what this script checks), that is the expected relMSE against the true image. The time to
-1e-3 extrapolates with relMSE ∝ 1/spp, which is exact for Mitsuba's independent sampler and
-conservative for Penumbra's stratified one.
+relMSE of one run = mean over pixels and channels of Var[pixel] / (ref² + 0.01) (ε = 0.01
+keeps dark pixels from dominating), Var from the K runs, ref the mean of both renderers'
+means; since both are unbiased (what this script checks), that is the expected relMSE of one
+run against the true image. The time to 1e-3 extrapolates with relMSE ∝ 1/spp: exact for
+Mitsuba's independent sampler; for Penumbra's stratified sampler (which converges faster) it
+overestimates the spp needed above the spp measured and underestimates it below. One Penumbra
+sample per pixel carries 4–64 shadow rays per quad light (adaptive), one Mitsuba sample one
+emitter and one BSDF sample, so ms/spp compares cost per sample, not per ray; the time to a
+relMSE is the fair comparison.
 
 Exit status: 0 agreement, 1 disagreement, 2 usage or setup error.
 """
@@ -235,6 +241,15 @@ def report(args, variant_note, stats, xml_check, timings):
 
 def main(argv=None):
     args = parse_args(argv)
+    try:
+        return compare(args)
+    except (subprocess.CalledProcessError, OSError, ValueError) as e:
+        print(f"compare_mitsuba: {args.scene}: {e}", file=sys.stderr)
+        return 2
+
+
+def compare(args):
+    """Render, compare, report; 0 when the renderers agree, else 1."""
     os.makedirs(args.out_dir, exist_ok=True)
     variant, why = choose_variant(args.variant)
     import drjit as dr

@@ -54,7 +54,8 @@ TEST(Parser, CommentsAreAllowed) {
 TEST(Parser, UnknownKeyNamesPathAndAllowedKeys) {
     const std::string e = loadError(R"({"render": {"sppp": 4}})");
     EXPECT_EQ(e, "test.json: /render/sppp: unknown key \"sppp\"; allowed here: \"spp\", \"max_depth\", \"seed\", "
-                 "\"tile_size\", \"throughput_cutoff\", \"light_sampling\", \"estimator\", \"shadow_samples\"");
+                 "\"tile_size\", \"throughput_cutoff\", \"light_sampling\", \"estimator\", \"camera_sampling\", "
+                 "\"adaptive\", \"shadow_samples\"");
 }
 
 TEST(Parser, UnknownTopLevelKey) {
