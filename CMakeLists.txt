@@ -95,6 +95,12 @@ penumbra_test_binary(render_tests render penumbra_integrator penumbra_scene Open
 target_compile_definitions(render_tests PRIVATE PENUMBRA_BINARY="$<TARGET_FILE:penumbra>")
 add_dependencies(render_tests penumbra)
 
+# Agreement with an independent renderer (Mitsuba 3's direct integrator) on diffuse scenes;
+# the script installs Mitsuba from PyPI into .venv-tools/ and exits 77 (skipped) where it cannot.
+add_test(NAME MitsubaAgreement
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_mitsuba_agreement.sh --penumbra $<TARGET_FILE:penumbra>)
+set_tests_properties(MitsubaAgreement PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE LABELS "mitsuba;slow")
+
 if(benchmark_FOUND)
   file(GLOB _bench_sources CONFIGURE_DEPENDS tools/bench/*.cpp)
   if(_bench_sources)

@@ -8,13 +8,19 @@ per-pixel mean and, from their spread, its standard error. A pixel is an outlier
 means differ by more than --sigma combined standard errors on any channel. The image mean is
 compared the same way (per-run image means, Welch t). The scene agrees when
 
-    outlier fraction <= --max-outlier-fraction   and   |t| of the image mean <= --sigma.
+    outlier fraction <= --max-outlier-fraction   and   |t| of the image mean <= --sigma,
+
+and the Mitsuba XML written to disk renders what the in-process dictionary renders.
 
 With K runs the per-pixel statistic has Student-t-like tails: at K = 8 and 5 σ up to about
 0.2 % of pixels per channel exceed it by chance, hence the default allowance of 1 %. Measured
 on scenes/compare_cones.json (K = 8): as rendered 0.04 % outliers, |t| < 2; Mitsuba's image
 mirrored 64 % outliers; shifted by one pixel 13 %; scaled by 0.98 12 % and t ≈ 210; scaled by
 0.995 t ≈ 50.
+
+Penumbra renders with the scene's own render settings plus any --penumbra-set overrides. The
+comparison scenes use the unbiased defaults; render.estimator "ratio" and render.adaptive are
+consistent but not unbiased, so with them a small, real difference can show.
 
 Timing, at the same thread count (--threads) for both: render time per run (Penumbra's
 "render" seconds from --stats; Mitsuba's mi.render, the first call — JIT compilation in the
@@ -48,6 +54,7 @@ import export_mitsuba  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RELMSE_EPSILON = 0.01
 RELMSE_TARGET = 1e-3
+XML_MISMATCH_ALLOWED = 1e-3  # an edge sample may land on the other surface after float rounding
 PROBE_SCENE = ("{'type': 'scene', 'integrator': {'type': 'direct'}, 'e': {'type': 'constant'},"
                " 's': {'type': 'sphere'}, 'sensor': {'type': 'perspective',"
                " 'film': {'type': 'hdrfilm', 'width': 8, 'height': 8}}}")
@@ -66,6 +73,8 @@ def parse_args(argv):
     p.add_argument("--max-outlier-fraction", type=float, default=0.01,
                    help="largest fraction of outlier pixels that still agrees (default 0.01)")
     p.add_argument("--penumbra", default=os.path.join(ROOT, "build", "penumbra"), help="Penumbra binary")
+    p.add_argument("--penumbra-set", action="append", default=[], metavar="KEY=VALUE",
+                   help="a scene override for Penumbra only (its --set), e.g. render.light_sampling=solid_angle")
     p.add_argument("--out-dir", help="working folder (default out/mitsuba/<scene stem>)")
     args = p.parse_args(argv)
     if args.runs < 2:
@@ -115,13 +124,14 @@ def read_rgb(path):
 def render_penumbra(args):
     """K Penumbra runs: (images (K, h, w, 3), render seconds per run, spp used)."""
     images, seconds, spp = [], [], None
+    overrides = [arg for override in args.penumbra_set for arg in ("--set", override)]
     for seed in range(1, args.runs + 1):
         exr = os.path.join(args.out_dir, f"penumbra_seed{seed}.exr")
         stats_path = os.path.join(args.out_dir, f"penumbra_seed{seed}.json")
         subprocess.run([args.penumbra, args.scene, "-o", exr, "--spp", str(args.penumbra_spp),
                         "--seed", str(seed), "-t", str(args.threads), "-q", f"--stats={stats_path}",
                         "--set", "output.format=float", "--set", "output.preview=null",
-                        "--set", "output.aovs=[]"], check=True)
+                        "--set", "output.aovs=[]", *overrides], check=True)
         with open(stats_path) as f:
             stats = json.load(f)
         images.append(read_rgb(exr))
@@ -130,7 +140,7 @@ def render_penumbra(args):
     return np.stack(images), seconds, spp
 
 
-def mitsuba_seconds(mi, scene, spp, seed):
+def timed_render(mi, scene, spp, seed):
     start = time.perf_counter()
     image = np.asarray(mi.render(scene, spp=spp, seed=seed))  # the conversion waits for the result
     return image, time.perf_counter() - start
@@ -143,7 +153,7 @@ def render_mitsuba(args, mi):
     load = time.perf_counter() - start
     images, seconds = [], []
     for seed in range(1, args.runs + 1):
-        image, elapsed = mitsuba_seconds(mi, scene, args.mitsuba_spp, seed)
+        image, elapsed = timed_render(mi, scene, args.mitsuba_spp, seed)
         exr = os.path.join(args.out_dir, f"mitsuba_seed{seed}.exr")
         mi.util.write_bitmap(exr, image, write_async=False)
         images.append(read_rgb(exr))
@@ -151,14 +161,16 @@ def render_mitsuba(args, mi):
     return np.stack(images), seconds[1:], seconds[0], load
 
 
-def xml_matches_dict(args, mi):
-    """Render 1 spp from the XML on disk and from the dictionary, same seed: same image?"""
+def xml_mismatch(args, mi):
+    """Render 1 spp from the XML written to disk and from the dictionary, same seed: the
+    fraction of pixels that differ by more than float rounding (should be 0), and the XML."""
     xml = os.path.join(args.out_dir, "scene.xml")
     export_mitsuba.export_xml(args.scene, xml, spp=args.mitsuba_spp)
     from_xml = np.asarray(mi.render(mi.load_file(xml), spp=1, seed=0))
     from_dict = np.asarray(mi.render(mi.load_dict(export_mitsuba.mitsuba_dict(args.scene, args.out_dir)),
                                      spp=1, seed=0))
-    return float(np.abs(from_xml - from_dict).max()), xml
+    differs = np.abs(from_xml - from_dict) > 1e-4 * np.maximum(np.abs(from_xml), np.abs(from_dict)) + 1e-6
+    return float(differs.any(axis=2).mean()), xml
 
 
 # ---------------------------------------------------------------------------------------------
@@ -220,14 +232,16 @@ def write_z_map(path, z_pixel):
 
 
 # ---------------------------------------------------------------------------------------------
+# Report and driver
 
 
 def report(args, variant_note, stats, xml_check, timings):
     channels = "RGB"
-    print(f"scene      {args.scene}: {args.runs} runs each, {args.threads} threads")
+    print(f"scene      {args.scene}: {args.runs} runs each, {args.threads} threads"
+          + "".join(f"; Penumbra --set {o}" for o in args.penumbra_set))
     print(f"mitsuba    variant {variant_note}")
-    print(f"xml        {xml_check[1]} reproduces the in-process scene: max |difference| at 1 spp "
-          f"{xml_check[0]:.2e}")
+    print(f"xml        {xml_check[1]}: pixels unlike the in-process scene's at 1 spp "
+          f"{100 * xml_check[0]:.3f} % (allowed {100 * XML_MISMATCH_ALLOWED:g} %)")
     print(f"pixels     outliers (> {args.sigma:g} σ on any channel) {100 * stats['outlier_fraction']:.3f} % "
           f"(allowed {100 * args.max_outlier_fraction:g} %), > 3 σ {100 * stats['fraction_over_3']:.2f} %, "
           f"max {stats['max_z']:.2f} σ")
@@ -235,7 +249,7 @@ def report(args, variant_note, stats, xml_check, timings):
         print(f"image mean {channels[c]}: Penumbra/Mitsuba - 1 = {100 * stats['mean_rel_diff'][c]:+.3f} % "
               f"± {100 * stats['mean_rel_se'][c]:.3f} % (t = {stats['mean_t'][c]:+.2f})")
     print(f"timing     render only, {args.threads} threads; Mitsuba scene load {timings['load']:.2f} s, "
-          f"first render (incl. JIT) {timings['first']:.2f} s, not counted")
+          f"first render (LLVM: incl. JIT compilation) {timings['first']:.2f} s, not counted")
     print_table(timings["rows"])
 
 
@@ -272,10 +286,11 @@ def compare(args):
     rows = [header, timing_row("Penumbra", p_seconds, p_spp, relmse_per_run(penumbra, reference)),
             timing_row(f"Mitsuba {variant}", m_seconds, args.mitsuba_spp,
                        relmse_per_run(mitsuba, reference))]
-    report(args, f"{variant} ({why})", stats, xml_matches_dict(args, mi),
-           {"load": m_load, "first": m_first, "rows": rows})
+    xml_check = xml_mismatch(args, mi)
+    report(args, f"{variant} ({why})", stats, xml_check, {"load": m_load, "first": m_first, "rows": rows})
 
-    agrees = stats["outlier_fraction"] <= args.max_outlier_fraction and np.all(np.abs(stats["mean_t"]) <= args.sigma)
+    agrees = (stats["outlier_fraction"] <= args.max_outlier_fraction
+              and bool(np.all(np.abs(stats["mean_t"]) <= args.sigma)) and xml_check[0] <= XML_MISMATCH_ALLOWED)
     print("AGREE" if agrees else "DISAGREE", f"(z map: {os.path.join(args.out_dir, 'zscore.exr')})")
     return 0 if agrees else 1
 

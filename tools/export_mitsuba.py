@@ -7,8 +7,8 @@ same expected image in both renderers; tools/compare_mitsuba.py checks that per 
     python3 tools/export_mitsuba.py SCENE.json OUT.xml [--spp N] [--seed N]
 
 writes OUT.xml (Mitsuba 3 XML, for `mitsuba OUT.xml` and for the record) and, beside it, a
-PLY file per cone (the side's mesh). In Python, `mitsuba_dict(scene_path, out_dir)` returns the same scene as
-a dictionary for `mi.load_dict` (a Mitsuba variant must be set first).
+PLY file per cone (the side's mesh). In Python, `mitsuba_dict(scene_path, out_dir)` returns
+the same scene as a dictionary for `mi.load_dict` (a Mitsuba variant must be set first).
 
 The conversion first builds a neutral tree of plugin dictionaries whose values are plain
 Python numbers, strings, nested plugins or the small value classes below; `write_xml` and
@@ -33,8 +33,10 @@ Mapping (Penumbra → Mitsuba):
                expectation as Penumbra's direct lighting), independent sampler
 
 Differences that remain: in Penumbra lights cast no shadows, in Mitsuba an emitter's
-rectangle is an occluder (it matters only with several lights); only matte materials
-without textures or bump mapping can be exported (anything else is an error).
+rectangle is an occluder. That matters only with several lights: in scenes/default.json the
+quad light's rectangle shadows the point light on the wall in Mitsuba (about 1 % of the pixels
+differ); with the point light removed the scene agrees. Only matte materials without textures
+or bump mapping can be exported (anything else is an error).
 """
 import argparse
 import json
@@ -445,14 +447,15 @@ def xml_value(name, value, xml_dir, indent):
     if isinstance(value, File):
         return [f'{pad}<string name="{name}" value="{attribute(os.path.relpath(value.path, xml_dir))}"/>']
     if isinstance(value, Ref):
-        return [f'{pad}<ref name="{name}" id="{value.id}"/>']
+        return [f'{pad}<ref name="{name}" id="{attribute(value.id)}"/>']
     raise TypeError(f"{name}: cannot write {type(value).__name__} to XML")
 
 
 def xml_plugin(plugin, xml_dir, indent, name=None, id_=None):
     pad = " " * indent
     tag = PLUGIN_TAGS[plugin["type"]]
-    attributes = f' type="{plugin["type"]}"' + (f' id="{id_}"' if id_ else "") + (f' name="{name}"' if name else "")
+    attributes = (f' type="{plugin["type"]}"' + (f' id="{attribute(id_)}"' if id_ else "")
+                  + (f' name="{name}"' if name else ""))
     lines = [f"{pad}<{tag}{attributes}>"]
     for key, value in plugin.items():
         if key != "type":

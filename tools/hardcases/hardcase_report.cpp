@@ -1,34 +1,35 @@
 // The hard-case report (shared/HARD_CASES.md): our analytic intersectors (renderer/geometry) and
-// the textbook float formulas side by side, against the binary128 ground truth of
-// tests/base/support/reference.h. Prints a markdown table on stdout (tools/hardcase_report.sh
-// adds the page header); progress and timings go to stderr.
+// the textbook float formulas side by side, both against the binary128 ground truth of
+// tests/base/support/reference.h. Prints markdown on stdout (tools/hardcase_report.sh adds the
+// page header and writes tools/reports/hardcases.md); per-group timings go to stderr.
 //
-// Every row is one group of hard cases for one shape in one placement: "origin" (the canonical
-// shape at the origin on the z axis) or "far-oblique" (moved 1e5 away onto an oblique axis),
-// exactly the placements of the unit tests (support/shape_check.h). Rays are built in double
-// from canonical descriptions, rounded to float, and the reference works from those floats, so
-// what is measured is each intersector's error, not input rounding. Seeds are fixed (FNV-1a of
-// the row's name), so the page is reproducible bit for bit. What each column measures:
-//   t err    max |t − t_ref|·|d|·max(|cos θ|, 1e-3) in ulps of the problem scale (the largest
-//            coordinate of ray origin, shape and true hit point), over hits both sides agree on.
-//            The cos θ factor is the conditioning of a ray meeting a surface at angle θ, the
-//            same allowance the unit tests make (tUlps·cond): without it every row's maximum
-//            would be a near-grazing ray whose t no algorithm can pin down.
-//   residual max distance of the returned hit point from the true surface, in ulps of
-//            max(|p|, shape): ours is ShapeSurface::p (reprojected), the textbook's is o + t·d.
-//   wrong    hit/miss disagreements with the ground truth outside the tangency band (8 ulps of
-//            the scale: the reference re-run with the ray moved that far across itself and its
-//            tMin/tMax moved that far, support/shape_check.h inBand); count and per million.
-//   bad      hits with a non-finite t, point or normal, or a normal off unit length by > 1e-5.
-//   self     outgoing secondary rays (leaving the convex solid, or either side of the disk)
-//            that hit the shape again, per million. Ours start at offsetRayOrigin(p, pError,
-//            n, w); the textbook's at its plain o + t·d with the common "t > 1e-4" epsilon.
-//   refr     refracted (entering) secondary rays that do not meet exactly one exit, per million
-//            (ours: the exit must say `inside`; both: nothing beyond the exit).
-//   leaks    rays aimed at rim points that the reference says enter the solid but that get no
-//            hit or an odd number of crossings (traced on with tMin = the last hit), per million
-//            of the rays the reference says enter.
-// A textbook intersector of the same formulas as reference.cpp, in float, lives below.
+// Each row is one group of hard cases for one shape in one placement: "origin" (the canonical
+// shape at the origin on the z axis) or "far-oblique" (moved 1e5 away onto an oblique axis), the
+// placements of the unit tests (support/shape_check.h). Rays are built in double from canonical
+// descriptions and rounded to float, and the reference works from those floats, so what is
+// measured is each intersector's own error, not input rounding. Seeds are fixed (FNV-1a of the
+// row's name), so a build gives the same figures every run, timings aside. Each row also times
+// both intersectors on its primary rays (ns/ray). The columns (printLegend() says it for the page):
+//   t err     max |t − t_ref|·|d|·max(|cos θ|, 1e-3) in ulps of the problem scale (the largest
+//             coordinate of ray origin, shape and true hit point), over the hits where both the
+//             intersector and the reference hit, outside the band. The cos θ factor is the
+//             conditioning of a ray meeting a surface at angle θ, the allowance the unit tests
+//             make (tUlps·cond): without it every maximum would be a near-grazing ray whose t no
+//             algorithm can pin down.
+//   residual  max distance of the returned hit point from the true surface, in ulps of
+//             max(|p|, shape); ours: ShapeSurface::p (reprojected), the textbook's: o + t·d.
+//   wrong     hit/miss disagreements with the reference outside the tangency band (8 ulps of the
+//             scale: the reference re-run with the ray moved that far across itself and with its
+//             tMin/tMax moved that far, support/shape_check.h inBand), as a count and per million.
+//   bad       hits with a non-finite t, point or normal, or a normal off unit length by > 1e-5.
+//   self      outgoing secondary rays (leaving the convex solid, or either side of the disk) that
+//             hit the shape again, per million. Ours start at offsetRayOrigin(p, pError, n, w); the
+//             textbook's at its own o + t·d with the common "t > 1e-4" epsilon.
+//   refr      entering (refracted) secondary rays without exactly one exit, per million (ours:
+//             the exit must say `inside`; both: nothing beyond the exit).
+//   leaks     rays aimed at rim points that the reference says enter the solid but that get no
+//             hit or an odd number of crossings (traced on with tMin = the last hit), per million
+//             of the rays the reference says enter; only outside the band.
 #include <cfloat>
 #include <chrono>
 #include <cmath>
@@ -173,7 +174,9 @@ struct Row {
     std::string group, shape, placement, skipped;
     long rays = 0, shouldEnter = 0;
     Stats ours, textbook;
+    double oursNs = 0, textbookNs = 0;  // per primary ray
     bool secondary = false, rim = false;
+    std::vector<Ray> primaries;  // kept for the timing pass
 };
 
 long gOccludedDisagrees = 0, gRaysTraced = 0;  // HARD_CASES #24, over every ray of the report
@@ -189,12 +192,14 @@ struct Traced {
     ShapeSurface s{};
     TextbookHit textbook;
     RefHit ref;
+    double unit;  // ulp of the problem scale
 };
 
 template <class Sub, class Tb>
 Traced trace(const Sub& sub, const Tb& tb, const Ray& ray, Row& row) {
     Traced out;
     ++row.rays;
+    row.primaries.push_back(ray);
     ++gRaysTraced;
     ShapeHit h{};
     out.ours = sub.shape.intersect(ray, h);
@@ -208,12 +213,13 @@ Traced trace(const Sub& sub, const Tb& tb, const Ray& ray, Row& row) {
     const double shapeScale = double(refScale(sub.ref));
     double scale = std::fmax(double(maxComponent(abs(ray.o))), shapeScale);
     if (out.ref.hit) scale = std::fmax(scale, double(maxComponent(abs(test::toLD(out.ref.p)))));
-    const double unit = test::ulpAt(scale);
+    const double unit = out.unit = test::ulpAt(scale);
     // The band costs ten reference intersections: decided only for rays that would change a figure.
     int band = -1;
     auto banded = [&] {
         bool partDiffers;
-        if (band < 0) band = finite && test::inBand(sub.ref, rr, out.ref, Real(unit * test::Tolerance{}.bandUlps), partDiffers);
+        if (band < 0)
+            band = finite && test::inBand(sub.ref, rr, out.ref, Real(unit * test::Tolerance{}.bandUlps), partDiffers);
         return band == 1;
     };
     double cosTheta = 1e-3;
@@ -269,9 +275,8 @@ void traceRim(const Sub& sub, const Tb& tb, const Ray& ray, Row& row) {
     const bool oursLeaks = ours == 0 || ours % 2, textbookLeaks = textbook == 0 || textbook % 2;
     if (!oursLeaks && !textbookLeaks) return;
     // Within the band either answer is right (the reference itself flips there).
-    const Real unit = test::ulpAt(std::fmax(double(maxComponent(abs(ray.o))), double(refScale(sub.ref))));
     bool partDiffers;
-    if (test::inBand(sub.ref, test::toRef(ray), c.ref, unit * Real(test::Tolerance{}.bandUlps), partDiffers)) return;
+    if (test::inBand(sub.ref, test::toRef(ray), c.ref, Real(c.unit * test::Tolerance{}.bandUlps), partDiffers)) return;
     row.ours.leaks += oursLeaks;
     row.textbook.leaks += textbookLeaks;
 }
@@ -431,9 +436,15 @@ Ray tRange(const Sub& sub, Rng& rng, long i) {
     const float margin = float(16 * test::ulpAt(std::fmax(scale, double(maxComponent(abs(test::toLD(first.p)))))));
     const float t1 = float(first.t);
     switch (i % 4) {
-        case 0: r.tMax = t1 - margin; break;
-        case 1: r.tMax = t1 + margin; break;
-        case 2: r.tMin = t1 + margin; break;
+        case 0:
+            r.tMax = t1 - margin;
+            break;
+        case 1:
+            r.tMax = t1 + margin;
+            break;
+        case 2:
+            r.tMin = t1 + margin;
+            break;
         default: {
             rr.tMin = first.t + Real(margin);
             const RefHit second = refIntersect(sub.ref, rr);
@@ -460,7 +471,8 @@ Ray apex(const Sub& sub, Rng& rng, long i) {
         return sub.P.ray(d * -5.0, d);
     }
     const double z = -rng.uniform(0.01, 3);
-    return sub.P.ray(aroundZ({-5, rng.uniform(-1, 1) * kappa * -z, z}, phi), aroundZ({1, 0, rng.uniform(-0.1, 0.1)}, phi));
+    return sub.P.ray(aroundZ({-5, rng.uniform(-1, 1) * kappa * -z, z}, phi),
+                     aroundZ({1, 0, rng.uniform(-0.1, 0.1)}, phi));
 }
 
 // #18: the needle at shallow angles (1e-3..0.1 rad) to its axis and across it; the coin at
@@ -475,7 +487,8 @@ Ray shallow(const Sub& sub, Rng& rng, long i) {
     }
     if (i % 2) {
         const double x = rng.uniform(-0.9, 0.9) * r;
-        return sub.P.ray({x - 2 * r * std::cos(a), 0.1 * r, H / 2 + 2 * r * std::sin(a)}, {std::cos(a), 0, -std::sin(a)});
+        return sub.P.ray({x - 2 * r * std::cos(a), 0.1 * r, H / 2 + 2 * r * std::sin(a)},
+                         {std::cos(a), 0, -std::sin(a)});
     }
     const Vec3d radial = aroundZ({1, 0, 0}, rng.uniform(0, 2 * M_PI));
     return sub.P.ray(radial * (3 * r) + Vec3d(0, 0, H * rng.uniform(0.01, 0.99)), -radial);
@@ -508,12 +521,27 @@ Ray invalidRay(const Sub& sub, Rng& rng, long i) {
     const float values[] = {NAN, INFINITY, -INFINITY};
     const int axis = int(i / 10) % 3;
     switch (i % 10) {
-        case 0: case 1: case 2: r.o[axis] = values[i % 10]; break;
-        case 3: case 4: case 5: r.d[axis] = values[i % 10 - 3]; break;
-        case 6: r.tMin = NAN; break;
-        case 7: r.tMax = NAN; break;
-        case 8: r.d = (i / 10) % 2 ? Vec3(0, 0, 0) : Vec3(-0.0f, 0, -0.0f); break;
-        default: r.d = normalize(r.d) * (FLT_MIN / float(2 << int(i / 10 % 8))); break;
+        case 0:
+        case 1:
+        case 2:
+            r.o[axis] = values[i % 10];
+            break;
+        case 3:
+        case 4:
+        case 5:
+            r.d[axis] = values[i % 10 - 3];
+            break;
+        case 6:
+            r.tMin = NAN;
+            break;
+        case 7:
+            r.tMax = NAN;
+            break;
+        case 8:
+            r.d = (i / 10) % 2 ? Vec3(0, 0, 0) : Vec3(-0.0f, 0, -0.0f);
+            break;
+        default:  // every component denormal, FLT_MIN/2 .. FLT_MIN/256
+            r.d = normalize(r.d) * (FLT_MIN / float(2 << int(i / 10 % 8)));
     }
     return r;
 }
@@ -522,11 +550,43 @@ Ray invalidRay(const Sub& sub, Rng& rng, long i) {
 // The table: groups × shapes × placements.
 
 std::vector<Row> gRows;
+std::vector<std::pair<std::string, std::string>> gGroups;  // label, what its rays are
 
 uint64_t seedOf(const std::string& s) {
     uint64_t h = 1469598103934665603ull;  // FNV-1a: the same seed on every machine and compiler
     for (const unsigned char c : s) h = (h ^ c) * 1099511628211ull;
     return h;
+}
+
+// Speed: the row's primary rays again, in a tight loop, for each intersector; the best of 5 passes
+// (the least disturbed by whatever else the machine runs). Ours is intersect() plus surface() on a
+// hit, which is what a closest hit costs; the textbook's intersect already makes p and n.
+template <class Sub, class Tb>
+void timeRow(const Sub& sub, const Tb& tb, Row& row) {
+    using Clock = std::chrono::steady_clock;
+    auto best = [&](auto&& pass) {
+        double ns = INFINITY;
+        for (int k = 0; k < 5; ++k) {
+            const auto t0 = Clock::now();
+            pass();
+            ns = std::fmin(ns, std::chrono::duration<double, std::nano>(Clock::now() - t0).count());
+        }
+        return ns / double(row.primaries.size());
+    };
+    volatile float sink = 0;  // keeps the inlined textbook code from being optimised away
+    row.oursNs = best([&] {
+        for (const Ray& r : row.primaries) {
+            ShapeHit h;
+            if (sub.shape.intersect(r, h)) sink = sink + sub.shape.surface(r, h).p.x;
+        }
+    });
+    row.textbookNs = best([&] {
+        for (const Ray& r : row.primaries) {
+            const TextbookHit h = textbookIntersect(tb, r);
+            if (h.hit) sink = sink + h.p.x + h.n.x;
+        }
+    });
+    row.primaries = {};
 }
 
 template <class Sub>
@@ -558,6 +618,7 @@ void rows(const std::string& group, const std::string& shape, Make make, Body bo
         } else {
             Rng rng(seedOf(group + "/" + shape + "/" + P.name));
             body(sub, textbookOf(sub), rng, row);
+            timeRow(sub, textbookOf(sub), row);
         }
         gRows.push_back(row);
     }
@@ -581,8 +642,9 @@ enum Shapes : unsigned {
 // r1 = r0(1 + δ), the unit sphere and disk, the needle and the coin. `Which` is a template
 // argument so that a group's generators are instantiated only for the shapes they apply to.
 template <unsigned Which, class Body>
-void forShapes(const std::string& group, Body body) {
+void forShapes(const std::string& group, const std::string& what, Body body) {
     using test::FrustumSpec;
+    gGroups.emplace_back(group, what);
     auto cylinder = [](FrustumSpec s) { return [s](const Placement& P) { return test::makeCylinder(P, s); }; };
     auto cone = [](FrustumSpec s) { return [s](const Placement& P) { return test::makeCone(P, s); }; };
     const auto start = std::chrono::steady_clock::now();
@@ -596,8 +658,10 @@ void forShapes(const std::string& group, Body body) {
     }
     if constexpr (Which & kNeedle) rows(group, "needle r 1e-4, h 1", cylinder({1e-4, 1e-4, 1, true}), body);
     if constexpr (Which & kCoin) rows(group, "coin r 1, h 1e-4", cylinder({1, 1, 1e-4, true}), body);
-    if constexpr (Which & kSphere) rows(group, "sphere r 1", [](const Placement& P) { return test::makeSphere(P); }, body);
-    if constexpr (Which & kDisk) rows(group, "disk r 1", [](const Placement& P) { return test::makeDisk(P); }, body);
+    auto sphere = [](const Placement& P) { return test::makeSphere(P); };
+    auto disk = [](const Placement& P) { return test::makeDisk(P); };
+    if constexpr (Which & kSphere) rows(group, "sphere r 1", sphere, body);
+    if constexpr (Which & kDisk) rows(group, "disk r 1", disk, body);
     std::fprintf(stderr, "%-34s %6.2f s\n", group.c_str(),
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
@@ -613,7 +677,7 @@ auto primaries(long n, Make make) {
 std::string number(double x) {
     char buf[32];
     if (x == 0) return "0";
-    std::snprintf(buf, sizeof buf, x < 1e4 ? "%.3g" : "%.2e", x);
+    std::snprintf(buf, sizeof buf, x < 10 ? "%.2g" : (x < 1e5 ? "%.0f" : "%.1e"), x);
     return buf;
 }
 std::string perMillion(long count, long of) {
@@ -626,39 +690,105 @@ std::string countAndRate(long count, long of) {
 }
 std::string pair(const std::string& ours, const std::string& textbook) { return ours + " / " + textbook; }
 std::string rays(long n) {
-    return n >= 1000000 ? number(double(n) / 1e6) + "M" : (n >= 1000 ? number(double(n) / 1e3) + "k" : std::to_string(n));
+    char buf[32];
+    std::snprintf(buf, sizeof buf, n >= 1000 ? "%.3gk" : "%.0f", n >= 1000 ? double(n) / 1e3 : double(n));
+    return buf;
 }
 
 void printTable() {
     std::printf(
-        "| group (HARD_CASES #) | shape | placement | rays | t err (ulp·cos θ) | residual (ulp) | wrong hit/miss "
-        "(ppm) | bad | self-hits ppm | refraction fails ppm | rim leaks ppm |\n"
-        "|---|---|---|--:|--:|--:|--:|--:|--:|--:|--:|\n");
+        "| group (HARD_CASES #) | shape | placement | rays | ns/ray | t err (ulp·cos θ) | residual (ulp) | wrong "
+        "hit/miss (ppm) | bad | self-hits ppm | refraction fails ppm | rim leaks ppm |\n"
+        "|---|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n");
     for (const Row& r : gRows) {
         if (!r.skipped.empty()) {
-            std::printf("| %s | %s | %s | — | skipped: %s |||||||\n", r.group.c_str(), r.shape.c_str(), r.placement.c_str(),
-                        r.skipped.c_str());
+            std::printf("| %s | %s | %s | — | skipped: %s ||||||||\n", r.group.c_str(), r.shape.c_str(),
+                        r.placement.c_str(), r.skipped.c_str());
             continue;
         }
         const Stats &o = r.ours, &t = r.textbook;
         std::string count = rays(r.rays);
         if (r.secondary) count += " + " + rays(o.outgoing) + " out + " + rays(o.entering) + " in";
         if (r.rim) count += " (" + rays(r.shouldEnter) + " enter)";
+        const bool solid = r.shape.find("disk") == std::string::npos;
+        auto rates = [](long ours, long oursOf, long textbook, long textbookOf) {
+            return pair(perMillion(ours, oursOf), perMillion(textbook, textbookOf));
+        };
         const std::string none = "—";
-        std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", r.group.c_str(), r.shape.c_str(),
-                    r.placement.c_str(), count.c_str(), pair(number(o.maxT), number(t.maxT)).c_str(),
+        const std::string self = r.secondary ? rates(o.selfHits, o.outgoing, t.selfHits, t.outgoing) : none;
+        const std::string refr =
+            r.secondary && solid ? rates(o.refractFails, o.entering, t.refractFails, t.entering) : none;
+        const std::string leaks = r.rim && solid ? rates(o.leaks, r.shouldEnter, t.leaks, r.shouldEnter) : none;
+        char ns[32];
+        std::snprintf(ns, sizeof ns, "%.0f / %.0f", r.oursNs, r.textbookNs);
+        std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", r.group.c_str(), r.shape.c_str(),
+                    r.placement.c_str(), count.c_str(), ns, pair(number(o.maxT), number(t.maxT)).c_str(),
                     pair(number(o.maxResidual), number(t.maxResidual)).c_str(),
                     pair(countAndRate(o.wrong, r.rays), countAndRate(t.wrong, r.rays)).c_str(),
-                    pair(std::to_string(o.bad), std::to_string(t.bad)).c_str(),
-                    r.secondary ? pair(perMillion(o.selfHits, o.outgoing), perMillion(t.selfHits, t.outgoing)).c_str()
-                                : none.c_str(),
-                    r.secondary && (o.entering || t.entering)
-                        ? pair(perMillion(o.refractFails, o.entering), perMillion(t.refractFails, t.entering)).c_str()
-                        : none.c_str(),
-                    r.rim && r.shape.find("disk") == std::string::npos
-                        ? pair(perMillion(o.leaks, r.shouldEnter), perMillion(t.leaks, r.shouldEnter)).c_str()
-                        : none.c_str());
+                    pair(std::to_string(o.bad), std::to_string(t.bad)).c_str(), self.c_str(), refr.c_str(),
+                    leaks.c_str());
     }
+}
+
+void printLegend() {
+    std::printf(
+        "Every cell is **ours / textbook**. *Ours*: renderer/geometry (cylinder.h, cone.h, sphere.h, disk.h: double-"
+        "precision local frame, stable roots, reprojected hit point with pError). *Textbook*: the float formulas in "
+        "tools/hardcases/hardcase_report.cpp: the side (x − m)⊥² = r(s)² expanded into a·t² + b·t + c in world space, "
+        "D = b² − 4ac and t = (−b ± √D)/2a in float, each root kept if 0 ≤ s ≤ H, caps by plane intersection and a "
+        "radius test, the hit point o + t·d, normals from that point. Ground truth: tests/base/support/reference.h "
+        "(binary128, from the same float inputs).\n\n"
+        "- **ns/ray**: single-threaded time per primary ray of the row (secondary rays not included), best of 5 "
+        "passes; ours is `intersect` plus `surface` on a hit (the cost of a closest hit), the textbook's "
+        "intersection makes t, p and n. Without Embree: the shapes are called directly.\n"
+        "- **placement**: *origin* — the shape at the origin on the z axis; *far-oblique* — the same moved 1e5 away "
+        "(70001.3, −58003.7, 41002.9) onto an oblique axis (support/shape_check.cpp).\n"
+        "- **t err**: max |t − t_ref|·|d|·max(|cos θ|, 1e-3) in ulps of the problem scale (the largest coordinate of "
+        "ray origin, shape and true hit point; 1e5 or more far-oblique, so t ≈ 10 is exact to a tiny fraction of such "
+        "an ulp), over rays both hit outside the band. cos θ (θ from the surface normal) is the ray's conditioning, "
+        "the allowance the unit tests make; a textbook figure of 10⁴–10⁷ means it returned a different surface, "
+        "typically the far side after missing the near one at a rim.\n"
+        "- **residual**: max distance of the returned hit point from the true surface, in ulps of max(|p|, shape "
+        "size), over hits that are not false hits.\n"
+        "- **wrong hit/miss**: disagreements with the ground truth outside the tangency band (8 ulps of the scale: "
+        "the reference re-run with the ray moved that far across itself, and with tMin/tMax moved that far; "
+        "support/shape_check.h `inBand`); count (per million rays).\n"
+        "- **bad**: hits with a non-finite t, point or normal, or a normal off unit length by more than 1e-5.\n"
+        "- **self-hits**: outgoing secondary rays (16 per primary hit, the disk 32 to either side; directions as in "
+        "support/properties.h, half within 1e-7…1e-1 rad of the tangent plane) that hit the shape again; the solids "
+        "are convex, so every such hit is wrong. Ours start at `offsetRayOrigin(p, pError, n, w)`; **the textbook's "
+        "start at its plain o + t·d hit point with the common `t > 1e-4` epsilon**. Both use their own normal and "
+        "the same random numbers; a direction counts only if it also leaves by the true normal.\n"
+        "- **refraction fails**: entering secondary rays (16 per primary hit) that do not find exactly one exit "
+        "(ours: from `offsetRayOrigin` inward, the exit must say `inside`, nothing beyond it; textbook: from "
+        "o + t·d with t > 1e-4, one hit and nothing beyond it).\n"
+        "- **rim leaks**: rays aimed at rim points that the ground truth says enter the solid, but that get no hit "
+        "or an odd number of crossings when traced on with tMin = the last hit; per million of the entering rays "
+        "(the count in the rays column), rays within the band excluded.\n"
+        "- Seeds are fixed (FNV-1a of the row's name): a build prints the same figures every run, timings aside.\n\n");
+}
+
+void printGroups() {
+    std::printf("\n### The groups\n\n");
+    for (const auto& [label, what] : gGroups) std::printf("- **%s**: %s\n", label.c_str(), what.c_str());
+}
+
+void printNotMeasured() {
+    std::printf(
+        "\n### Not measured here\n\n"
+        "- **#17 against the cylinder**: the near-cylinder cones are measured against their own ground truth; that "
+        "they match the cylinder up to δ is ctest's `Cone.Case17NearCylinder`.\n"
+        "- **#23** (invalid shapes are rejected at load) and **#27** (bounds) have no textbook counterpart; ctest "
+        "checks them (`*.Case23Validation`, `*.Case27Bounds`).\n"
+        "- **#24** for the textbook: it has no separate occluded test (ours: the last line of this page).\n"
+        "- **#25** (`rtcIntersect1` and the packet/stream entry points) and **#26** (the light quad): they need "
+        "Embree, which this tool does not link; the shapes are called directly, not through their user-geometry "
+        "adapter.\n"
+        "- The coin 1e5 away is not a shape (its base and top round to one float point) and the needle 1e5 away is "
+        "thinner than the band, so both far-oblique rows are skipped; the unit tests' extra near-oblique placement "
+        "(10 from the origin) is not in this report.\n"
+        "- Flush-to-zero / denormals-are-zero: the report runs in the default floating-point mode; the unit tests "
+        "repeat #10, #11, #20, #21 and #24 with FTZ/DAZ on, as in Embree's threads.\n");
 }
 
 }  // namespace
@@ -667,43 +797,75 @@ void printTable() {
 int main() {
     using namespace penumbra;
     const auto start = std::chrono::steady_clock::now();
-    // Rays per row: about 1 µs per ray for the two float intersectors, 5–10 µs for the binary128
-    // reference (hit, residual of both answers), which is what sets these counts.
+    // Rays per row: the two float intersectors take about 1 µs a ray, the binary128 reference
+    // (hit, residuals, and the band where a figure depends on it) 5–20 µs; that sets these counts.
     const long n = 25000;
-#define RAYS(generator) primaries(n, [](const auto& s, Rng& g, long i) { return generator; })
-    forShapes<kAll>("01, 12, 22 random hits", primaries(2 * n, [](const auto& s, Rng& g, long i) {
-        return randomHit(s, g, i);
-    }));
-    forShapes<kFrustums>("02–05 parallel to the axis", RAYS(axisParallel(s, g, i)));
-    forShapes<kFrustums | kSphere>("06 tangent sweep", RAYS(tangentSweep(s, g, i)));
-    forShapes<kFrustums | kSphere>("07 far grazing", RAYS(farGrazing(s, g, i)));
-    forShapes<kAll & ~kNearCylinders>("08, 09 camera 1e5 / 1e6 away", RAYS(distantCamera(s, g, i, 1.0f)));
+#define RAYS(count, generator) primaries(count, [](const auto& s, Rng& g, long i) { return generator; })
+    forShapes<kAll>("01, 12, 22 random hits",
+                    "from 2–20 sizes away (a quarter from inside) at interior points and (a quarter) rim points, "
+                    "direction lengths 1, 1e-3, 1e3",
+                    RAYS(2 * n, randomHit(s, g, i)));
+    forShapes<kFrustums>("02–05 parallel to the axis",
+                         "on the axis, inside the radius, on the line of the widest rim and 1e-6 or ±k ulps off it, "
+                         "from below, above and inside; for cones half along a generator line instead",
+                         RAYS(n, axisParallel(s, g, i)));
+    forShapes<kFrustums | kSphere>("06 tangent sweep",
+                                   "o = (−5, r(z) + k ulp, z), d = (1, 0, 0), turned about the axis; k from the unit "
+                                   "tests' sweep (±1…16, 24…4096) or uniform in ±64",
+                                   RAYS(n, tangentSweep(s, g, i)));
+    forShapes<kFrustums | kSphere>("07 far grazing",
+                                   "o = (−1e4, y, z), d = (1, 0, 0), turned about the axis, y = r(z)·(1 ± 10^u), "
+                                   "u uniform in [−6, 0]",
+                                   RAYS(n, farGrazing(s, g, i)));
+    forShapes<kAll & ~kNearCylinders>("08, 09 camera 1e5 / 1e6 away",
+                                      "a camera 1e5 away (far-oblique: the world origin) or 1e6 away aimed at interior "
+                                      "points and points of the axis",
+                                      RAYS(n, distantCamera(s, g, i, 1.0f)));
     forShapes<kCylinder | kCone | kSphere | kDisk>("09 camera 1e6 away, \\|d\\| = 1e±18",
-                                                   RAYS(distantCamera(s, g, 2 * i + 1, i % 2 ? 1e18f : 1e-18f)));
-    forShapes<kCylinder | kCone | kSphere | kDisk>("13 tMin / tMax", RAYS(tRange(s, g, i)));
-    forShapes<kPointed>("14–16 apex, other nappe", primaries(2 * n, [](const auto& s, Rng& g, long i) {
-        return apex(s, g, i);
-    }));
-    forShapes<kNeedle | kCoin>("18 shallow and edge-on", RAYS(shallow(s, g, i)));
-    forShapes<kCylinder | kCone | kPointed | kSphere | kDisk>("20, 21 NaN, Inf, zero, denormal",
-                                                               RAYS(invalidRay(s, g, i)));
+                                                   "the camera 1e6 away, direction lengths 1e18 and 1e-18 (the "
+                                                   "textbook's b² and 4ac overflow at 1e18)",
+                                                   RAYS(n, distantCamera(s, g, 2 * i + 1, i % 2 ? 1e18f : 1e-18f)));
+    forShapes<kAll & ~kNearCylinders>(
+        "10, 11 secondary rays", "12.5k primary rays as in group 01 (none rescaled), 32 secondary rays per hit",
+        [n](const auto& sub, const auto& tb, Rng& rng, Row& row) {
+            row.secondary = true;
+            for (long i = 0; i < n / 2; ++i)
+                traceSecondary(sub, tb, test::primaryRay(sub, rng, sub.closed() && i % 4 == 3), rng, 32, row);
+        });
+    forShapes<kCylinder | kCone | kSphere | kDisk>("13 tMin / tMax",
+                                                   "tMax 16 ulps below / above the first true hit, tMin 16 ulps past "
+                                                   "it, tMin 16 ulps past the far side",
+                                                   RAYS(n, tRange(s, g, i)));
+    forShapes<kPointed>("14–16 apex, other nappe",
+                        "at points 1e-7…1e-1 above the apex, through the apex point exactly, across the other nappe",
+                        RAYS(2 * n, apex(s, g, i)));
+    forShapes<kNeedle | kCoin>("18 shallow and edge-on",
+                               "the needle at 1e-3…0.1 rad to its axis and across it; the coin at 1e-3…0.1 rad to its "
+                               "faces and edge-on at its side",
+                               RAYS(n, shallow(s, g, i)));
+    forShapes<kFrustums | kCoin | kDisk>(
+        "19 rim",
+        "from 3 sizes away through a rim point toward an interior point, half exactly, half moved up to ±16 ulps "
+        "across the rim or along it; the disk from either side, at least 0.05 rad off its plane",
+        [n](const auto& sub, const auto& tb, Rng& rng, Row& row) {
+            row.rim = true;
+            for (long i = 0; i < 2 * n; ++i) traceRim(sub, tb, rimRay(sub, rng, i), row);
+        });
+    forShapes<kCylinder | kCone | kPointed | kSphere | kDisk>(
+        "20, 21 NaN, Inf, zero, denormal",
+        "a good ray with NaN or ±Inf in one component of o or d, NaN tMin or tMax, a zero or an all-denormal "
+        "direction: nothing may be hit",
+        RAYS(n, invalidRay(s, g, i)));
 #undef RAYS
-    forShapes<kFrustums | kCoin | kDisk>("19 rim", [n](const auto& sub, const auto& tb, Rng& rng, Row& row) {
-        row.rim = true;
-        for (long i = 0; i < 2 * n; ++i) traceRim(sub, tb, rimRay(sub, rng, i), row);
-    });
-    // 32 secondary rays per primary: they cost no reference, so 400k of them cost less than the
-    // 12.5k primaries they start from.
-    forShapes<kAll & ~kNearCylinders>("10, 11 secondary rays", [n](const auto& sub, const auto& tb, Rng& rng, Row& row) {
-        row.secondary = true;
-        for (long i = 0; i < n / 2; ++i)
-            traceSecondary(sub, tb, test::primaryRay(sub, rng, sub.closed() && i % 4 == 3), rng, 32, row);
-    });
 
+    printLegend();
     printTable();
-    std::printf("\nHARD_CASES #24 (ours only; the textbook has no separate occluded): occluded != intersect for %ld of "
-                "%ld rays. Run time %.1f s.\n",
-                gOccludedDisagrees, gRaysTraced,
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    printGroups();
+    printNotMeasured();
+    std::printf(
+        "\nHARD_CASES #24 (ours; the textbook has no separate occluded test): occluded ≠ intersect for %ld of the "
+        "%ld primary rays above.\n\nRun time %.1f s, single-threaded.\n",
+        gOccludedDisagrees, gRaysTraced,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     return 0;
 }
