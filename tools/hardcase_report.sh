@@ -28,7 +28,8 @@ trap 'rm -f "$TMP"' EXIT
   echo "# Hard cases: our analytic intersectors against the textbook float formulas"
   echo
   echo "Made by \`$COMMAND\` (\`hardcase_report\`, ${BUILD_TYPE:-unknown} build, commit $COMMIT)"
-  echo "on $(date -u '+%Y-%m-%d %H:%M UTC'), $CPU, $(nproc) logical CPUs (\`nproc\`), one thread."
+  echo "on $(date -u '+%Y-%m-%d %H:%M UTC'), $CPU, $(nproc) logical CPUs (\`nproc\`), one thread"
+  echo "(load average $(cut -d' ' -f1-3 /proc/loadavg) when it started; timings are higher and noisier on a busy machine)."
   echo "The cases are those of \`shared/HARD_CASES.md\`; the code that makes this page is"
   echo "\`tools/hardcases/hardcase_report.cpp\`, on the unit tests' support code (\`tests/base/support/\`)."
   echo

@@ -174,12 +174,12 @@ struct Row {
     std::string group, shape, placement, skipped;
     long rays = 0, shouldEnter = 0;
     Stats ours, textbook;
-    double oursNs = 0, textbookNs = 0;  // per primary ray
+    double oursNs = 0, oursIntersectNs = 0, textbookNs = 0;  // per primary ray
     bool secondary = false, rim = false;
     std::vector<Ray> primaries;  // kept for the timing pass
 };
 
-long gOccludedDisagrees = 0, gRaysTraced = 0;  // HARD_CASES #24, over every ray of the report
+long gOccludedDisagrees = 0, gRaysTraced = 0;  // HARD_CASES #24, over every primary ray of the report
 
 template <class T> struct IsFrustum : std::false_type {};
 template <class S> struct IsFrustum<test::FrustumSubject<S>> : std::true_type {};
@@ -192,7 +192,7 @@ struct Traced {
     ShapeSurface s{};
     TextbookHit textbook;
     RefHit ref;
-    double unit;  // ulp of the problem scale
+    double unit = 0;  // ulp of the problem scale
 };
 
 template <class Sub, class Tb>
@@ -560,7 +560,8 @@ uint64_t seedOf(const std::string& s) {
 
 // Speed: the row's primary rays again, in a tight loop, for each intersector; the best of 5 passes
 // (the least disturbed by whatever else the machine runs). Ours is intersect() plus surface() on a
-// hit, which is what a closest hit costs; the textbook's intersect already makes p and n.
+// hit, which is what a closest hit costs, and intersect() alone (what Embree calls per candidate);
+// the textbook's intersect already makes p and n.
 template <class Sub, class Tb>
 void timeRow(const Sub& sub, const Tb& tb, Row& row) {
     using Clock = std::chrono::steady_clock;
@@ -578,6 +579,12 @@ void timeRow(const Sub& sub, const Tb& tb, Row& row) {
         for (const Ray& r : row.primaries) {
             ShapeHit h;
             if (sub.shape.intersect(r, h)) sink = sink + sub.shape.surface(r, h).p.x;
+        }
+    });
+    row.oursIntersectNs = best([&] {
+        for (const Ray& r : row.primaries) {
+            ShapeHit h;
+            sink = sink + float(sub.shape.intersect(r, h));
         }
     });
     row.textbookNs = best([&] {
@@ -720,7 +727,7 @@ void printTable() {
             r.secondary && solid ? rates(o.refractFails, o.entering, t.refractFails, t.entering) : none;
         const std::string leaks = r.rim && solid ? rates(o.leaks, r.shouldEnter, t.leaks, r.shouldEnter) : none;
         char ns[32];
-        std::snprintf(ns, sizeof ns, "%.0f / %.0f", r.oursNs, r.textbookNs);
+        std::snprintf(ns, sizeof ns, "%.0f (%.0f) / %.0f", r.oursNs, r.oursIntersectNs, r.textbookNs);
         std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", r.group.c_str(), r.shape.c_str(),
                     r.placement.c_str(), count.c_str(), ns, pair(number(o.maxT), number(t.maxT)).c_str(),
                     pair(number(o.maxResidual), number(t.maxResidual)).c_str(),
@@ -739,8 +746,9 @@ void printLegend() {
         "radius test, the hit point o + t·d, normals from that point. Ground truth: tests/base/support/reference.h "
         "(binary128, from the same float inputs).\n\n"
         "- **ns/ray**: single-threaded time per primary ray of the row (secondary rays not included), best of 5 "
-        "passes; ours is `intersect` plus `surface` on a hit (the cost of a closest hit), the textbook's "
-        "intersection makes t, p and n. Without Embree: the shapes are called directly.\n"
+        "passes; ours is `intersect` plus `surface` on a hit (the cost of a closest hit) and, in brackets, "
+        "`intersect` alone (the cost of a candidate in Embree's traversal); the textbook's intersection makes t, p "
+        "and n. Without Embree: the shapes are called directly.\n"
         "- **placement**: *origin* — the shape at the origin on the z axis; *far-oblique* — the same moved 1e5 away "
         "(70001.3, −58003.7, 41002.9) onto an oblique axis (support/shape_check.cpp).\n"
         "- **t err**: max |t − t_ref|·|d|·max(|cos θ|, 1e-3) in ulps of the problem scale (the largest coordinate of "
@@ -786,7 +794,8 @@ void printNotMeasured() {
         "adapter.\n"
         "- The coin 1e5 away is not a shape (its base and top round to one float point) and the needle 1e5 away is "
         "thinner than the band, so both far-oblique rows are skipped; the unit tests' extra near-oblique placement "
-        "(10 from the origin) is not in this report.\n"
+        "(10 from the origin) is not in this report. For the same reason group 08, 09 leaves out the needle (from "
+        "1e5–1e6 away the band is 600–5000 times its radius).\n"
         "- Flush-to-zero / denormals-are-zero: the report runs in the default floating-point mode; the unit tests "
         "repeat #10, #11, #20, #21 and #24 with FTZ/DAZ on, as in Embree's threads.\n");
 }
@@ -817,10 +826,11 @@ int main() {
                                    "o = (−1e4, y, z), d = (1, 0, 0), turned about the axis, y = r(z)·(1 ± 10^u), "
                                    "u uniform in [−6, 0]",
                                    RAYS(n, farGrazing(s, g, i)));
-    forShapes<kAll & ~kNearCylinders>("08, 09 camera 1e5 / 1e6 away",
-                                      "a camera 1e5 away (far-oblique: the world origin) or 1e6 away aimed at interior "
-                                      "points and points of the axis",
-                                      RAYS(n, distantCamera(s, g, i, 1.0f)));
+    // Not the needle: from 1e5–1e6 away the band (0.06–0.5) is 600–5000 times its radius.
+    forShapes<kAll & ~kNearCylinders & ~kNeedle>("08, 09 camera 1e5 / 1e6 away",
+                                                 "a camera 1e5 away (far-oblique: the world origin) or 1e6 away "
+                                                 "aimed at interior points and points of the axis",
+                                                 RAYS(n, distantCamera(s, g, i, 1.0f)));
     forShapes<kCylinder | kCone | kSphere | kDisk>("09 camera 1e6 away, \\|d\\| = 1e±18",
                                                    "the camera 1e6 away, direction lengths 1e18 and 1e-18 (the "
                                                    "textbook's b² and 4ac overflow at 1e18)",
