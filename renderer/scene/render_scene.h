@@ -53,9 +53,11 @@ struct EmitterQuad {
     uint32_t light = 0;  // index into RenderScene::lights
 };
 
+// Defaults are the measured winners of tools/speed_vs_error.sh (tools/reports/convergence_*.md):
+// a fixed 16 rays reached every error target sooner than the seed's adaptive 4…64.
 struct ShadowSampling {
-    int minSamples = 4;    // per quad light per shading point; even, >= 2
-    int maxSamples = 64;   // even, >= minSamples
+    int minSamples = 16;   // per quad light per shading point; even, >= 2
+    int maxSamples = 16;   // even, >= minSamples
     float tolerance = 0.05f;
     bool ratioEstimator = false;  // Heitz et al. 2018: exact unshadowed diffuse light × sampled visibility
 };

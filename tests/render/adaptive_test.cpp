@@ -120,7 +120,9 @@ TEST(RatioEstimator, ConsistentBiasShrinksWithSamples) {
 TEST(AdaptiveShadows, SpendsRaysOnlyInThePenumbra) {
     LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
     const Accel accel(s.scene);
-    ShadowSampling sampling;  // defaults: 4 .. 64
+    ShadowSampling sampling;
+    sampling.minSamples = 4;
+    sampling.maxSamples = 64;
     auto raysAt = [&](float x) {
         Ray probe;
         probe.o = {x, 0.5f, 0.05f};
