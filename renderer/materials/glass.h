@@ -12,12 +12,13 @@
 
 #include "materials/fresnel.h"
 #include "materials/material.h"
+#include "textures/texture.h"
 
 namespace penumbra {
 
 class GlassMaterial final : public Material {
   public:
-    GlassMaterial(float ior, const Color& absorption, float density) : ior_(ior) {
+    GlassMaterial(TexturedScalar ior, const Color& absorption, float density) : ior_(std::move(ior)) {
         for (int k = 0; k < 3; ++k)
             sigma_[k] = absorption[k] > 0 ? -std::log(absorption[k]) * density : INFINITY;
         absorbs_ = density > 0 && !(absorption == Color(1.0f));
@@ -27,7 +28,8 @@ class GlassMaterial final : public Material {
     Color albedo(const SurfaceHit&) const override { return Color(1.0f); }
 
     int specular(const SurfaceHit& hit, const Vec3& wo, SpecularLobe lobes[2]) const override {
-        const float eta = hit.frontFace ? ior_ : 1.0f / ior_;  // n_transmitted / n_incident
+        const float ior = ior_.at(hit);
+        const float eta = hit.frontFace ? ior : 1.0f / ior;  // n_transmitted / n_incident
         const float R = fresnelDielectric(dot(wo, hit.ns), eta);
         lobes[0] = {reflect(wo, hit.ns), Color(R), false};
         Vec3 wt;
@@ -42,7 +44,7 @@ class GlassMaterial final : public Material {
     }
 
   private:
-    float ior_;
+    TexturedScalar ior_;
     float sigma_[3];
     bool absorbs_;
 };

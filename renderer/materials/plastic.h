@@ -10,14 +10,14 @@ namespace penumbra {
 
 class PlasticMaterial final : public Material {
   public:
-    PlasticMaterial(TexturedColor kd, TexturedColor ks, float exponent)
-        : kd_(std::move(kd)), ks_(std::move(ks)), exponent_(exponent) {}
+    PlasticMaterial(TexturedColor kd, TexturedColor ks, TexturedScalar exponent)
+        : kd_(std::move(kd)), ks_(std::move(ks)), exponent_(std::move(exponent)) {}
 
-    Brdf brdf(const SurfaceHit& hit) const override { return {kd_.at(hit), ks_.at(hit), exponent_}; }
+    Brdf brdf(const SurfaceHit& hit) const override { return {kd_.at(hit), ks_.at(hit), exponent_.at(hit)}; }
 
   private:
     TexturedColor kd_, ks_;
-    float exponent_;
+    TexturedScalar exponent_;
 };
 
 }  // namespace penumbra

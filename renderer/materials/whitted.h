@@ -14,21 +14,22 @@ namespace penumbra {
 struct WhittedCoefficients {
     TexturedColor kd{Color(0.5f)};
     TexturedColor ks{Color(0.0f)}, kr{Color(0.0f)}, kt{Color(0.0f)};
-    float exponent = 32;
-    float ior = 1.5f;
+    TexturedScalar exponent{32.0f};
+    TexturedScalar ior{1.5f};
 };
 
 class WhittedMaterial final : public Material {
   public:
     explicit WhittedMaterial(WhittedCoefficients c) : c_(std::move(c)) {}
 
-    Brdf brdf(const SurfaceHit& hit) const override { return {c_.kd.at(hit), c_.ks.at(hit), c_.exponent}; }
+    Brdf brdf(const SurfaceHit& hit) const override { return {c_.kd.at(hit), c_.ks.at(hit), c_.exponent.at(hit)}; }
 
     int specular(const SurfaceHit& hit, const Vec3& wo, SpecularLobe lobes[2]) const override {
         int n = 0;
         if (!c_.kr.isBlack()) lobes[n++] = {reflect(wo, hit.ns), c_.kr.at(hit), false};
         Vec3 wt;
-        if (!c_.kt.isBlack() && refract(wo, hit.ns, hit.frontFace ? c_.ior : 1.0f / c_.ior, wt))
+        const float ior = c_.ior.at(hit);
+        if (!c_.kt.isBlack() && refract(wo, hit.ns, hit.frontFace ? ior : 1.0f / ior, wt))
             lobes[n++] = {wt, c_.kt.at(hit), true};
         return n;
     }

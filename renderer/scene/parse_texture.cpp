@@ -6,6 +6,8 @@
 //    "octaves" (4), "persistence" (0.5), "frequency" (1), "amplitude" (1),
 //    "turbulence": T (marble 0.25, wood 0.25), "ring_frequency": F (wood, 4)}
 // Noise values are signed; as a colour, noise maps (n + 1)/2 into the ramp.
+// A scalar parameter (an exponent, an index of refraction) takes the same object with
+// "values": [v0, v1, ...] (a ramp of numbers within the parameter's range) instead of "colors".
 // "bump": the same keys (no "colors") plus "amount": the height scale (scene units per unit of
 // texture value, default 0.05).
 #include "scene/registry.h"
@@ -79,17 +81,36 @@ Transform parseTexturePlacement(JsonObject& object) {
     return placement * Transform::scale(Vec3(scale, scale, scale));
 }
 
+// What the pattern's value is mapped to: a colour ramp, a ramp of numbers (held as grey
+// colours), or nothing (a bump height uses the raw value).
+enum class RampKind { Colors, Values, None };
+
+struct ValueRange {
+    double lo, hi;
+};
+
 // Reads the texture keys of `object`; the caller may read more keys and then finish() it.
-std::shared_ptr<const Texture> parseTexture(JsonObject& object, bool withColors, float maxColor) {
+std::shared_ptr<const Texture> parseTexture(JsonObject& object, RampKind kind, float maxColor, ValueRange range = {0, 1}) {
     ParsedPattern parsed = parsePattern(object);
     const Transform textureFromObject = parseTexturePlacement(object);
     std::vector<Color> colors = {Color(0.0f), Color(1.0f)};
-    if (withColors)
+    if (kind == RampKind::Colors) {
         if (const auto list = object.optional("colors")) {
             colors.clear();
             if (list->size() == 0) list->fail("needs at least one colour");
             for (size_t i = 0; i < list->size(); ++i) colors.push_back(list->at(i).color(maxColor));
         }
+    } else if (kind == RampKind::Values) {
+        const JsonValue list = object.required("values");
+        if (list.size() == 0) list.fail("needs at least one value");
+        colors.clear();
+        for (size_t i = 0; i < list.size(); ++i) {
+            const double v = list.at(i).number();
+            if (v < range.lo || v > range.hi)
+                list.at(i).fail("must be in [" + std::to_string(range.lo) + ", " + std::to_string(range.hi) + "]");
+            colors.push_back(Color(float(v)));
+        }
+    }
     const float rampGain = parsed.signedValue ? 0.5f : 1.0f, rampBias = parsed.signedValue ? 0.5f : 0.0f;
     return std::make_shared<Texture>(std::move(parsed.pattern), textureFromObject, ColorRamp(std::move(colors)),
                                      rampGain, rampBias);
@@ -102,18 +123,32 @@ TexturedColor parseTexturedColor(JsonObject& object, const std::string& key, con
     if (!value) return TexturedColor(fallback);
     if (value->isObject()) {
         JsonObject texture(*value);
-        TexturedColor result(parseTexture(texture, true, maxValue));
+        TexturedColor result(parseTexture(texture, RampKind::Colors, maxValue));
         texture.finish();
         return result;
     }
     return TexturedColor(value->color(maxValue));
 }
 
+TexturedScalar parseTexturedScalar(JsonObject& object, const std::string& key, float fallback, double lo, double hi) {
+    const std::optional<JsonValue> value = object.optional(key);
+    if (!value) return TexturedScalar(fallback);
+    if (value->isObject()) {
+        JsonObject texture(*value);
+        TexturedScalar result(parseTexture(texture, RampKind::Values, 1.0f, {lo, hi}));
+        texture.finish();
+        return result;
+    }
+    const double v = value->number();
+    if (v < lo || v > hi) value->fail("must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return TexturedScalar(float(v));
+}
+
 std::unique_ptr<BumpMap> parseBump(JsonObject& material) {
     const std::optional<JsonValue> value = material.optional("bump");
     if (!value) return nullptr;
     JsonObject bump(*value);
-    std::shared_ptr<const Texture> height = parseTexture(bump, false, 1.0f);
+    std::shared_ptr<const Texture> height = parseTexture(bump, RampKind::None, 1.0f);
     const auto amountKey = bump.optional("amount");
     const float amount = amountKey ? float(amountKey->number()) : 0.05f;
     bump.finish();

@@ -63,6 +63,8 @@ void parseDiskObject(JsonObject& object, SceneBuilder& builder);
 // procedural texture object {"texture": type, ...} (scene/parse_texture.cpp); `fallback` when
 // the key is absent.
 TexturedColor parseTexturedColor(JsonObject& object, const std::string& key, const Color& fallback, float maxValue);
+// A scalar parameter, constant or textured ({"texture": ..., "values": [...]}), within [lo, hi].
+TexturedScalar parseTexturedScalar(JsonObject& object, const std::string& key, float fallback, double lo, double hi);
 // The optional "bump" key every material accepts: {"texture": type, "amount": a, ...}.
 std::unique_ptr<BumpMap> parseBump(JsonObject& material);
 // Placement shared by meshes and textures: {"scale", "rotate", "translate"} (scene/parse_transform.cpp).

@@ -51,4 +51,18 @@ class TexturedColor {
     std::shared_ptr<const Texture> texture_;
 };
 
+// A scalar parameter that may be textured: the texture's ramp holds the numbers as grey
+// colours, so one ramp implementation serves both.
+class TexturedScalar {
+  public:
+    TexturedScalar(float constant = 0) : constant_(constant) {}
+    explicit TexturedScalar(std::shared_ptr<const Texture> texture) : texture_(std::move(texture)) {}
+
+    float at(const SurfaceHit& hit) const { return texture_ ? texture_->color(hit.pObject).r : constant_; }
+
+  private:
+    float constant_;
+    std::shared_ptr<const Texture> texture_;
+};
+
 }  // namespace penumbra

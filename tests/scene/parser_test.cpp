@@ -161,6 +161,24 @@ TEST(Parser, TextureErrorsNameTheKey) {
               std::string::npos);
 }
 
+TEST(Parser, ScalarParametersTakeTextures) {
+    const LoadedScene s = loadSceneFromText(
+        R"({"materials": {"p": {"type": "plastic", "color": 0.5, "specular": 0.1,
+            "exponent": {"texture": "checker", "values": [10, 200]}}}})", "t.json", ".");
+    ASSERT_EQ(s.scene.materials.size(), 1u);
+    SurfaceHit inCell0, inCell1;
+    inCell0.pObject = {0.5f, 0.5f, 0.5f};
+    inCell1.pObject = {1.5f, 0.5f, 0.5f};
+    EXPECT_FLOAT_EQ(s.scene.materials[0]->brdf(inCell0).exponent, 10.0f);
+    EXPECT_FLOAT_EQ(s.scene.materials[0]->brdf(inCell1).exponent, 200.0f);
+    EXPECT_NE(loadError(R"({"materials": {"g": {"type": "glass", "ior": {"texture": "noise", "values": [1.5, 1000]}}}})")
+                  .find("/materials/g/ior/values/1: must be in"),
+              std::string::npos);
+    EXPECT_NE(loadError(R"({"materials": {"g": {"type": "glass", "ior": {"texture": "noise"}}}})")
+                  .find("/materials/g/ior: missing required key \"values\""),
+              std::string::npos);
+}
+
 TEST(Parser, ShapeErrorsNameTheKey) {
     EXPECT_EQ(loadError(R"({"objects": [{"type": "cylinder", "base": [0,0,0], "top": [0,0,0], "radius": 1}]})"),
               "test.json: /objects/0/top: top must differ from base (the axis would have no direction)");

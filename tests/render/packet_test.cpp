@@ -1,0 +1,50 @@
+// HARD_CASES.md case 25: the same rays through Embree's single-ray and packet entry points
+// give identical answers, for every geometry kind the renderer uses (triangles, quads and the
+// analytic user geometry of scenes/cones.json), in every packet width Accel picks (1, 4, 8, 16).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "accel/accel.h"
+#include "math/hash.h"
+#include "support/render_text.h"
+
+namespace penumbra {
+namespace {
+
+TEST(Packets, OccludedAgreesWithSingleRays) {
+    for (const char* file : {"/scenes/cones.json", "/scenes/default.json", "/scenes/seed.json"}) {
+        std::ifstream in(std::string(PENUMBRA_SOURCE_DIR) + file);
+        std::stringstream text;
+        text << in.rdbuf();
+        const LoadedScene s = loadSceneFromText(text.str(), file, PENUMBRA_SOURCE_DIR "/scenes");
+        const Accel accel(s.scene);
+        SampleStream rng(hashWords(25, 1));
+        int disagreements = 0, blockedCount = 0, total = 0;
+        for (int batch = 0; batch < 600; ++batch) {
+            const int n = 1 + batch % 32;  // every width and remainder
+            Ray rays[32];
+            for (int i = 0; i < n; ++i) {
+                rays[i].o = {rng.next() * 8 - 4, rng.next() * 3, rng.next() * 8 - 4};
+                rays[i].d = Vec3(rng.next() * 8 - 4, rng.next() * 3, rng.next() * 8 - 4) - rays[i].o;
+                rays[i].tMin = 0;
+                rays[i].tMax = 1;
+            }
+            uint8_t blocked[32];
+            accel.occluded(rays, n, blocked);
+            for (int i = 0; i < n; ++i) {
+                const bool single = accel.occluded(rays[i]);
+                disagreements += single != bool(blocked[i]);
+                blockedCount += single;
+                ++total;
+            }
+        }
+        EXPECT_EQ(disagreements, 0) << file;
+        EXPECT_GT(blockedCount, total / 20) << file;  // the rays do meet geometry
+        EXPECT_LT(blockedCount, total) << file;
+    }
+}
+
+}  // namespace
+}  // namespace penumbra
