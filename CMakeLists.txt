@@ -1,6 +1,6 @@
 # Penumbra: an Embree-based Whitted-style distribution ray tracer.
 # Modules are static libraries so each third-party library is linked into exactly one:
-#   base (core, math, geometry, camera, lights, materials; TBB behind core/parallel)
+#   base (core, math, geometry, camera, lights, textures, materials; TBB behind core/parallel)
 #   ← accel (Embree) ← integrator;  base ← image (OIIO, OpenEXR, OCIO);
 #   base ← scene (nlohmann_json, tinyobjloader);  all ← app (CLI11, fmt).
 cmake_minimum_required(VERSION 3.20)
