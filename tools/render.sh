@@ -4,7 +4,7 @@
 # Extra arguments go to penumbra, e.g. tools/render.sh --spp 64 -t 2.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
-"$ROOT/tools/setup.sh"
+"$ROOT/tools/setup.sh" penumbra
 cd "$ROOT"
 ./build/penumbra scenes/default.json "$@"
 echo "Wrote $ROOT/out/default.exr and $ROOT/out/default.png"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Shared by tools/render.sh and tools/test.sh: installs the Debian 12 packages Penumbra needs
-# (only those missing), configures a Release build in build/ with Ninja and builds it.
+# (only those missing), configures a Release build in build/ with Ninja and builds it — the
+# targets given as arguments (e.g. penumbra), or everything.
 # Idempotent: with everything installed and built it does nothing but check, in seconds.
 set -euo pipefail
 
@@ -31,8 +32,10 @@ configure_and_build() {
   if [ ! -f "$BUILD_DIR/build.ninja" ]; then
     cmake -S "$PENUMBRA_ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >&2
   fi
-  cmake --build "$BUILD_DIR" -- -j"$(nproc)" >&2
+  local targets=()
+  for t in "$@"; do targets+=(--target "$t"); done
+  cmake --build "$BUILD_DIR" "${targets[@]}" -- -j"$(nproc)" >&2
 }
 
 install_missing_packages
-configure_and_build
+configure_and_build "$@"
