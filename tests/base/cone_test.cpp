@@ -11,6 +11,7 @@
 #include "core/fpu.h"
 #include "support/bounds_check.h"
 #include "support/properties.h"
+#include "support/shape_cases.h"
 #include "support/subjects.h"
 
 namespace penumbra::test {
@@ -152,54 +153,25 @@ TEST(Cone, Case07FarGrazing) {
 
 TEST(Cone, Case08And09FarAndHugeT) {
     for (const double distance : {1.0, 10.0}) {
-        Placement P = placements()[1];
-        P.shift = P.shift * distance;
+        const Placement P = farOblique(distance);
         for (const FrustumSpec& spec : {kFrustum, kApexAtBase}) {
             const ConeSubject sub = makeCone(P, spec);
-            CaseLog log(std::string("cone/08-09-camera-origin/") + (distance > 1 ? "1e6" : "1e5") +
-                        (spec.r0 == 0 ? "-apex" : ""));
-            Rng rng(8);
-            int misses = 0;
-            for (int i = 0; i < 500; ++i) {
-                const Vec3 target = sub.P.point(i % 2 ? Vec3d(0, 0, rng.uniform(0.1, 1.9)) : sub.interiorPoint(rng));
-                for (const float scale : {1.0f, 1e-18f, 1e18f}) {
-                    Ray r;
-                    r.o = {0, 0, 0};
-                    r.d = Vec3(normalize(Vec3d(target))) * scale;
-                    const Checked c = checkRay(sub.shape, sub.ref, r, log);
-                    misses += !c.hit && !c.ambiguous;  // 1e6 away, the band is 0.5 wide
-                    if (c.hit) {
-                        EXPECT_LE(std::fabs(double(c.h.t) / double(c.ref.t) - 1), 1e-6);
-                    }
-                }
-            }
-            EXPECT_EQ(misses, 0);
-            log.report();
+            CaseLog log(std::string("cone/08-09-camera-origin/") + farName(distance) + (spec.r0 == 0 ? "-apex" : ""));
+            // Aim at the axis, or anywhere inside.
+            farAndHugeTRays(sub, log, [](const ConeSubject& s, int i, Rng& rng) {
+                return i % 2 ? Vec3d(0, 0, rng.uniform(0.1, 1.9)) : s.interiorPoint(rng);
+            });
         }
     }
 }
 
 TEST(Cone, Case10And11Reintersect) {
-    Rng rng(110);
-    SecondaryCounts counts;
-    for (int i = 0; i < 300; ++i) {
-        std::optional<ScopedFlushDenormals> ftz;  // the last tenth as Embree's threads run
-        if (i >= 270) ftz.emplace();
-        const double distance = i % 2 ? 0.0 : rng.logUniform(1, 1e5);
+    const SecondaryCounts counts = randomSecondaryRays(110, 300, 200, 6, [](Rng& rng, double distance, int i) {
         FrustumSpec spec = randomFrustumSpec(rng, distance, 0, 2);
         if (i % 5 == 0) spec.r1 = 0;  // pointed
-        secondaryRays(makeCone(randomPlacement(rng, distance), spec), rng, 200, 6, counts);
-    }
-    std::printf(
-        "[ metric   ] cone/10-11 outgoing %ld (self-hits %ld), entering %ld (missed %ld, not from inside %ld, twice "
-        "%ld)\n",
-        counts.outgoing, counts.outgoingHits, counts.entering, counts.enteringMissed, counts.enteringNotInside,
-        counts.enteringTwice);
-    EXPECT_GE(counts.outgoing, 150000);
-    EXPECT_EQ(counts.outgoingHits, 0);
-    EXPECT_EQ(counts.enteringMissed, 0);
-    EXPECT_EQ(counts.enteringNotInside, 0);
-    EXPECT_EQ(counts.enteringTwice, 0);
+        return makeCone(randomPlacement(rng, distance), spec);
+    });
+    expectClosedSecondaries("cone/10-11", counts, 150000);
 }
 
 TEST(Cone, Case12FromInsideTowardTheSide) {
@@ -305,33 +277,10 @@ TEST(Cone, Case17NearCylinder) {
 TEST(Cone, Case18NeedleAndCoin) {
     forPlacements(
         "cone/18-needle", cone({1e-4, 0.5e-4, 1, true}),
-        [](const ConeSubject& sub, CaseLog& log) {
-            Rng rng(18);
-            for (int i = 0; i < 300; ++i) {
-                const double z = rng.uniform(0.05, 0.95), y = rng.uniform(-1.2e-4, 1.2e-4);
-                checkRay(sub.shape, sub.ref, sub.P.ray({-1, y, z}, {1, 0, 0}), log);
-                const double a = rng.logUniform(1e-3, 0.1), b = rng.uniform(-1.5e-4, 1.5e-4);
-                checkRay(sub.shape, sub.ref,
-                         sub.P.ray({-0.5 * std::sin(a), b, 0.5 - 0.5 * std::cos(a)}, {std::sin(a), 0, std::cos(a)}),
-                         log);
-            }
-        },
-        placementsWithNear());
+        [](const ConeSubject& sub, CaseLog& log) { needleRays(sub, log); }, placementsWithNear());
     forPlacements(
         "cone/18-coin", cone({1, 0.9, 1e-4, true}),
-        [](const ConeSubject& sub, CaseLog& log) {
-            Rng rng(181);
-            for (int i = 0; i < 300; ++i) {
-                const double a = rng.logUniform(1e-3, 0.1), x = rng.uniform(-0.8, 0.8);
-                checkRay(sub.shape, sub.ref,
-                         sub.P.ray({x - 2 * std::cos(a), 0.1, 5e-5 + 2 * std::sin(a)}, {std::cos(a), 0, -std::sin(a)}),
-                         log);
-                const double z = rng.uniform(1e-6, 1e-4 - 1e-6), phi = rng.uniform(0, 2 * M_PI);
-                const Vec3d radial(std::cos(phi), std::sin(phi), 0);
-                checkRay(sub.shape, sub.ref, sub.P.ray(radial * 3 + Vec3d(0, 0, z), -radial), log);
-            }
-        },
-        placementsWithNear());
+        [](const ConeSubject& sub, CaseLog& log) { coinRays(sub, log, 0.8); }, placementsWithNear());
 }
 
 TEST(Cone, Case19RimWatertight) {
@@ -347,20 +296,16 @@ TEST(Cone, Case09And20ExtremeMagnitudes) {
     Rng rng(920);
     const ExtremeCounts c = extremeInputs(
         [](const Placement& P, double size) { return makeCone(P, {size, size * 0.3, size * 2, true}); }, rng, 200, 100);
-    std::printf("[ metric   ] cone/09-20-extreme-magnitudes: %ld rays, %ld hits, %ld bad\n", c.rays, c.hits, c.bad);
-    EXPECT_GT(c.hits, c.rays / 10);
-    EXPECT_EQ(c.bad, 0);
+    expectExtremeClean("cone/09-20-extreme-magnitudes", c);
 }
 
 TEST(Cone, Case20And21InvalidRays) {
     // Also as Embree's threads run: flush-to-zero and denormals-are-zero.
-    for (const bool flush : {false, true}) {
-        std::optional<ScopedFlushDenormals> ftz;
-        if (flush) ftz.emplace();
+    withAndWithoutFlush([] {
         for (const Placement& P : placements())
             for (const FrustumSpec& spec : {kFrustum, kApexAtBase})
                 invalidRays(makeCone(P, spec).shape, P.ray({-5, 0, 1}, {1, 0, 0}));
-    }
+    });
 }
 
 TEST(Cone, Case22ScaledDirections) {
@@ -411,10 +356,7 @@ TEST(Cone, Case27Bounds) {
         if (!sub.invalid.empty()) continue;
         checkFrustumBox(sub.shape.bounds(), sub.base, sub.top, float(spec.r0), float(spec.r1), rng, 1250, stats);
     }
-    std::printf("[ metric   ] cone/27-bounds samples %ld outside %ld loose %ld, excess <= %.2e of extent, %.2f ulp\n",
-                stats.samples, stats.outside, stats.loose, stats.maxExcessFraction, stats.maxExcessUlps);
-    EXPECT_EQ(stats.outside, 0);
-    EXPECT_EQ(stats.loose, 0);
+    expectBoxesTight("cone/27-bounds", stats);
 }
 
 }  // namespace

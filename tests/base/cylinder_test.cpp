@@ -12,6 +12,7 @@
 #include "core/fpu.h"
 #include "support/bounds_check.h"
 #include "support/properties.h"
+#include "support/shape_cases.h"
 #include "support/subjects.h"
 
 namespace penumbra::test {
@@ -192,27 +193,14 @@ TEST(Cylinder, Case09HugeT) {
 
 TEST(Cylinder, Case10And11Reintersect) {
     // Random cylinders (needles and coins among them), near the origin and far from it.
-    Rng rng(10);
-    SecondaryCounts counts;
     const auto start = std::chrono::steady_clock::now();
-    for (int i = 0; i < 500; ++i) {
-        std::optional<ScopedFlushDenormals> ftz;  // the last tenth as Embree's threads run
-        if (i >= 450) ftz.emplace();
-        const double distance = i % 2 ? 0.0 : rng.logUniform(1, 1e5);
-        const CylinderSubject sub = makeCylinder(randomPlacement(rng, distance), randomFrustumSpec(rng, distance));
-        secondaryRays(sub, rng, 560, 8, counts);
-    }
+    const SecondaryCounts counts = randomSecondaryRays(10, 500, 560, 8, [](Rng& rng, double distance, int) {
+        return makeCylinder(randomPlacement(rng, distance), randomFrustumSpec(rng, distance));
+    });
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf(
-        "[ metric   ] cylinder/10-11 outgoing %ld (self-hits %ld), entering %ld (missed %ld, not from inside %ld, "
-        "twice %ld), %.2f s\n",
-        counts.outgoing, counts.outgoingHits, counts.entering, counts.enteringMissed, counts.enteringNotInside,
-        counts.enteringTwice, seconds);
-    EXPECT_GE(counts.outgoing, 1000000);
-    EXPECT_EQ(counts.outgoingHits, 0);
-    EXPECT_EQ(counts.enteringMissed, 0);
-    EXPECT_EQ(counts.enteringNotInside, 0);
-    EXPECT_EQ(counts.enteringTwice, 0);
+    char took[32];
+    std::snprintf(took, sizeof took, ", %.2f s", seconds);
+    expectClosedSecondaries("cylinder/10-11", counts, 1000000, took);
 }
 
 TEST(Cylinder, Case12FromInsideTowardTheSide) {
@@ -245,35 +233,11 @@ TEST(Cylinder, Case13TRange) {
 TEST(Cylinder, Case18NeedleAndCoin) {
     forPlacements(
         "cylinder/18-needle", cylinder({1e-4, 1e-4, 1, true}),
-        [](const CylinderSubject& sub, CaseLog& log) {
-            Rng rng(18);
-            for (int i = 0; i < 300; ++i) {
-                // Across the needle, and at shallow angles to its axis (1e-3 .. 0.1 rad).
-                const double z = rng.uniform(0.05, 0.95), y = rng.uniform(-1.2e-4, 1.2e-4);
-                checkRay(sub.shape, sub.ref, sub.P.ray({-1, y, z}, {1, 0, 0}), log);
-                const double a = rng.logUniform(1e-3, 0.1), b = rng.uniform(-1.5e-4, 1.5e-4);
-                checkRay(sub.shape, sub.ref,
-                         sub.P.ray({-0.5 * std::sin(a), b, 0.5 - 0.5 * std::cos(a)}, {std::sin(a), 0, std::cos(a)}),
-                         log);
-            }
-        },
-        placementsWithNear());
+        [](const CylinderSubject& sub, CaseLog& log) { needleRays(sub, log); }, placementsWithNear());
     forPlacements(
         "cylinder/18-coin", cylinder({1, 1, 1e-4, true}),
         [](const CylinderSubject& sub, CaseLog& log) {
-            Rng rng(181);
-            int rimHits = 0;
-            for (int i = 0; i < 300; ++i) {
-                // Shallow hits on the faces, and rays at the thin side: the rim band.
-                const double a = rng.logUniform(1e-3, 0.1), x = rng.uniform(-0.9, 0.9);
-                checkRay(sub.shape, sub.ref,
-                         sub.P.ray({x - 2 * std::cos(a), 0.1, 5e-5 + 2 * std::sin(a)}, {std::cos(a), 0, -std::sin(a)}),
-                         log);
-                const double z = rng.uniform(1e-6, 1e-4 - 1e-6), phi = rng.uniform(0, 2 * M_PI);
-                const Vec3d radial(std::cos(phi), std::sin(phi), 0);
-                const Checked side = checkRay(sub.shape, sub.ref, sub.P.ray(radial * 3 + Vec3d(0, 0, z), -radial), log);
-                rimHits += side.hit && side.part == RefPart::Side;
-            }
+            const int rimHits = coinRays(sub, log, 0.9);
             if (atOrigin(sub)) {
                 EXPECT_GT(rimHits, 250);
             }
@@ -292,21 +256,17 @@ TEST(Cylinder, Case09And20ExtremeMagnitudes) {
     Rng rng(920);
     const ExtremeCounts c = extremeInputs(
         [](const Placement& P, double size) { return makeCylinder(P, {size, size, size * 2, true}); }, rng, 200, 100);
-    std::printf("[ metric   ] cylinder/09-20-extreme-magnitudes: %ld rays, %ld hits, %ld bad\n", c.rays, c.hits, c.bad);
-    EXPECT_GT(c.hits, c.rays / 10);
-    EXPECT_EQ(c.bad, 0);
+    expectExtremeClean("cylinder/09-20-extreme-magnitudes", c);
 }
 
 TEST(Cylinder, Case20And21InvalidRays) {
     // Also as Embree's threads run: flush-to-zero and denormals-are-zero.
-    for (const bool flush : {false, true}) {
-        std::optional<ScopedFlushDenormals> ftz;
-        if (flush) ftz.emplace();
+    withAndWithoutFlush([] {
         for (const Placement& P : placements()) {
             const CylinderSubject sub = makeCylinder(P);
             invalidRays(sub.shape, P.ray({-5, 0, 1}, {1, 0, 0}));
         }
-    }
+    });
 }
 
 TEST(Cylinder, Case22ScaledDirections) {
@@ -355,11 +315,7 @@ TEST(Cylinder, Case27Bounds) {
         if (!sub.invalid.empty()) continue;
         checkFrustumBox(sub.shape.bounds(), sub.base, sub.top, float(spec.r0), float(spec.r0), rng, 2500, stats);
     }
-    std::printf(
-        "[ metric   ] cylinder/27-bounds samples %ld outside %ld loose %ld, excess <= %.2e of extent, %.2f ulp\n",
-        stats.samples, stats.outside, stats.loose, stats.maxExcessFraction, stats.maxExcessUlps);
-    EXPECT_EQ(stats.outside, 0);
-    EXPECT_EQ(stats.loose, 0);
+    expectBoxesTight("cylinder/27-bounds", stats);
 }
 
 }  // namespace

@@ -4,11 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <optional>
 
-#include "core/fpu.h"
 #include "support/bounds_check.h"
 #include "support/properties.h"
+#include "support/shape_cases.h"
 #include "support/subjects.h"
 
 namespace penumbra::test {
@@ -71,44 +70,15 @@ TEST(Disk, Case07FarShallow) {
     });
 }
 
-TEST(Disk, Case08And09FarAndHugeT) {
-    for (const double distance : {1.0, 10.0}) {
-        Placement P = placements()[1];
-        P.shift = P.shift * distance;
-        const DiskSubject sub = makeDisk(P);
-        CaseLog log(std::string("disk/08-09-camera-origin/") + (distance > 1 ? "1e6" : "1e5"));
-        Rng rng(8);
-        int misses = 0;
-        for (int i = 0; i < 500; ++i) {
-            const Vec3 target = sub.P.point(sub.interiorPoint(rng));
-            for (const float scale : {1.0f, 1e-18f, 1e18f}) {
-                Ray r;
-                r.o = {0, 0, 0};
-                r.d = Vec3(normalize(Vec3d(target))) * scale;
-                const Checked c = checkRay(sub.shape, sub.ref, r, log);
-                misses += !c.hit && !c.ambiguous;
-                if (c.hit) {
-                    EXPECT_LE(std::fabs(double(c.h.t) / double(c.ref.t) - 1), 1e-6);
-                }
-            }
-        }
-        EXPECT_EQ(misses, 0);
-        log.report();
-    }
-}
+TEST(Disk, Case08And09FarAndHugeT) { checkFarAndHugeT("disk/08-09-camera-origin", disk()); }
 
 // A disk has no inside: rays leaving it to either side, reflected or passing through, never
 // meet it again.
 TEST(Disk, Case10And11NoReintersection) {
-    Rng rng(310);
-    SecondaryCounts counts;
-    for (int i = 0; i < 300; ++i) {
-        std::optional<ScopedFlushDenormals> ftz;  // the last tenth as Embree's threads run
-        if (i >= 270) ftz.emplace();
-        const double distance = i % 2 ? 0.0 : rng.logUniform(1, 1e5);
+    const SecondaryCounts counts = randomSecondaryRays(310, 300, 200, 6, [](Rng& rng, double distance, int) {
         const double radius = std::fmax(rng.logUniform(1e-3, 1e3), 4096 * ulpAt(distance));
-        secondaryRays(makeDisk(randomPlacement(rng, distance), radius), rng, 200, 6, counts);
-    }
+        return makeDisk(randomPlacement(rng, distance), radius);
+    });
     std::printf("[ metric   ] disk/10-11 secondary %ld (hits %ld)\n", counts.outgoing, counts.outgoingHits);
     EXPECT_GE(counts.outgoing, 300000);
     EXPECT_EQ(counts.outgoingHits, 0);
@@ -148,18 +118,14 @@ TEST(Disk, Case09And20ExtremeMagnitudes) {
     Rng rng(920);
     const ExtremeCounts c =
         extremeInputs([](const Placement& P, double size) { return makeDisk(P, size); }, rng, 200, 100);
-    std::printf("[ metric   ] disk/09-20-extreme-magnitudes: %ld rays, %ld hits, %ld bad\n", c.rays, c.hits, c.bad);
-    EXPECT_GT(c.hits, c.rays / 10);
-    EXPECT_EQ(c.bad, 0);
+    expectExtremeClean("disk/09-20-extreme-magnitudes", c);
 }
 
 TEST(Disk, Case20And21InvalidRays) {
     // Also as Embree's threads run: flush-to-zero and denormals-are-zero.
-    for (const bool flush : {false, true}) {
-        std::optional<ScopedFlushDenormals> ftz;
-        if (flush) ftz.emplace();
+    withAndWithoutFlush([] {
         for (const Placement& P : placements()) invalidRays(makeDisk(P).shape, P.ray({0.3, 0.2, -5}, {0, 0, 1}));
-    }
+    });
 }
 
 TEST(Disk, Case22ScaledDirections) {
@@ -198,10 +164,7 @@ TEST(Disk, Case27Bounds) {
                      rng.logUniform(1e-3, 1e3));
         checkDiskBox(sub.shape.bounds(), sub.centre, sub.normal, float(sub.radius), rng, 1250, stats);
     }
-    std::printf("[ metric   ] disk/27-bounds samples %ld outside %ld loose %ld, excess <= %.2e of extent, %.2f ulp\n",
-                stats.samples, stats.outside, stats.loose, stats.maxExcessFraction, stats.maxExcessUlps);
-    EXPECT_EQ(stats.outside, 0);
-    EXPECT_EQ(stats.loose, 0);
+    expectBoxesTight("disk/27-bounds", stats);
 }
 
 }  // namespace

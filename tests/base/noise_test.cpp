@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "math/hash.h"
+#include "support/gradient_check.h"
 #include "textures/fbm.h"
 #include "textures/noise.h"
 
@@ -21,16 +22,8 @@ constexpr Interpolation kBothKinds[] = {Interpolation::Quintic, Interpolation::C
 
 const char* kindName(Interpolation kind) { return kind == Interpolation::Quintic ? "quintic" : "cosine"; }
 
-// Uniform points in the box [lo, lo + size)³, a pure function of `key`.
-std::vector<Vec3> pointsInBox(uint64_t key, int count, const Vec3& lo, float size) {
-    SampleStream stream(key);
-    std::vector<Vec3> points(static_cast<size_t>(count));
-    for (Vec3& p : points) {
-        const float x = stream.next(), y = stream.next(), z = stream.next();
-        p = lo + Vec3(x, y, z) * size;
-    }
-    return points;
-}
+using test::centralDifference;  // the step actually taken in float (support/gradient_check.h)
+using test::pointsInBox;        // uniform in [lo, lo + size)³, a pure function of the key
 
 struct Moments {
     double mean, meanStdError, variance, varianceStdError;
@@ -54,31 +47,12 @@ Moments moments(const std::vector<double>& x) {
     return {mean, std::sqrt(m2 / count), m2, std::sqrt((m4 - m2 * m2) / count)};
 }
 
-// Central difference along each axis with step h; the step actually taken, (p + h) − (p − h)
-// in float, is what we divide by, so rounding of the sample points does not bias the result.
-template <typename F>
-Vec3 centralDifference(const F& f, const Vec3& p, float h) {
-    Vec3 d;
-    for (size_t a = 0; a < 3; ++a) {
-        Vec3 pPlus = p, pMinus = p;
-        pPlus[a] += h;
-        pMinus[a] -= h;
-        d[a] = float((double(f(pPlus)) - double(f(pMinus))) / double(pPlus[a] - pMinus[a]));
-    }
-    return d;
-}
-
 // The gradient criterion of this file: relative error below 1e-3 where |g| ≥ 0.1, absolute
 // error below 1e-4 (1e-3 of 0.1) where the gradient is smaller. The float rounding of the two
 // samples (~3e-8 each) gives every central difference with h = 1e-3 an absolute floor of
 // ~3e-5, so a relative test is meaningless near critical points; typical |∇n| is about 1.
 ::testing::AssertionResult gradientsAgree(const Vec3& analytic, const Vec3& numeric) {
-    const double error = length(Vec3d(analytic) - Vec3d(numeric));
-    const double scale = std::max(double(length(analytic)), 0.1);
-    if (error < 1e-3 * scale) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "analytic (" << analytic.x << ", " << analytic.y << ", " << analytic.z
-                                         << ") vs numeric (" << numeric.x << ", " << numeric.y << ", " << numeric.z
-                                         << "): error " << error << " > 1e-3 · " << scale;
+    return test::gradientsAgreeAbove(analytic, numeric, 0.1);
 }
 
 TEST(PerlinNoise, DeterministicForASeed) {

@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "math/hash.h"
+#include "support/gradient_check.h"
 #include "textures/checker_pattern.h"
 #include "textures/fbm.h"
 #include "textures/marble_pattern.h"
@@ -25,28 +26,8 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
 
-std::vector<Vec3> pointsInBox(uint64_t key, int count, const Vec3& lo, float size) {
-    SampleStream stream(key);
-    std::vector<Vec3> points(static_cast<size_t>(count));
-    for (Vec3& p : points) {
-        const float x = stream.next(), y = stream.next(), z = stream.next();
-        p = lo + Vec3(x, y, z) * size;
-    }
-    return points;
-}
-
-// Central difference with the step actually taken in float (see noise_test.cpp).
-template <typename F>
-Vec3 centralDifference(const F& f, const Vec3& p, float h) {
-    Vec3 d;
-    for (size_t a = 0; a < 3; ++a) {
-        Vec3 pPlus = p, pMinus = p;
-        pPlus[a] += h;
-        pMinus[a] -= h;
-        d[a] = float((double(f(pPlus)) - double(f(pMinus))) / double(pPlus[a] - pMinus[a]));
-    }
-    return d;
-}
+using test::centralDifference;  // the step actually taken in float (support/gradient_check.h)
+using test::pointsInBox;        // uniform in [lo, lo + size)³, a pure function of the key
 
 // Richardson-extrapolated central difference (4·D(h/2) − D(h))/3, error O(h⁴): marble's
 // curvature (|∇value| reaches ~35 with the defaults) gives the plain O(h²) quotient a
@@ -59,12 +40,7 @@ Vec3 richardsonDifference(const F& f, const Vec3& p, float h) {
 
 // The criterion of noise_test.cpp: |g − g_h| < 1e-3·max(|g|, 1).
 ::testing::AssertionResult gradientsAgree(const Vec3& analytic, const Vec3& numeric) {
-    const double error = length(Vec3d(analytic) - Vec3d(numeric));
-    const double scale = std::max(double(length(analytic)), 1.0);
-    if (error < 1e-3 * scale) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "analytic (" << analytic.x << ", " << analytic.y << ", " << analytic.z
-                                         << ") vs numeric (" << numeric.x << ", " << numeric.y << ", " << numeric.z
-                                         << "): error " << error << " > 1e-3 · " << scale;
+    return test::gradientsAgreeAbove(analytic, numeric, 1.0);
 }
 
 // Distance of x from the nearest multiple of `period` (for staying off kinks and jumps).

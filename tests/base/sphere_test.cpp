@@ -4,11 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <optional>
 
-#include "core/fpu.h"
 #include "support/bounds_check.h"
 #include "support/properties.h"
+#include "support/shape_cases.h"
 #include "support/subjects.h"
 
 namespace penumbra::test {
@@ -97,52 +96,14 @@ TEST(Sphere, Case07FarGrazing) {
     });
 }
 
-TEST(Sphere, Case08And09FarAndHugeT) {
-    for (const double distance : {1.0, 10.0}) {
-        Placement P = placements()[1];
-        P.shift = P.shift * distance;
-        const SphereSubject sub = makeSphere(P);
-        CaseLog log(std::string("sphere/08-09-camera-origin/") + (distance > 1 ? "1e6" : "1e5"));
-        Rng rng(8);
-        int misses = 0;
-        for (int i = 0; i < 500; ++i) {
-            const Vec3 target = sub.P.point(sub.interiorPoint(rng));
-            for (const float scale : {1.0f, 1e-18f, 1e18f}) {
-                Ray r;
-                r.o = {0, 0, 0};
-                r.d = Vec3(normalize(Vec3d(target))) * scale;
-                const Checked c = checkRay(sub.shape, sub.ref, r, log);
-                misses += !c.hit && !c.ambiguous;
-                if (c.hit) {
-                    EXPECT_LE(std::fabs(double(c.h.t) / double(c.ref.t) - 1), 1e-6);
-                }
-            }
-        }
-        EXPECT_EQ(misses, 0);
-        log.report();
-    }
-}
+TEST(Sphere, Case08And09FarAndHugeT) { checkFarAndHugeT("sphere/08-09-camera-origin", sphere()); }
 
 TEST(Sphere, Case10And11Reintersect) {
-    Rng rng(210);
-    SecondaryCounts counts;
-    for (int i = 0; i < 300; ++i) {
-        std::optional<ScopedFlushDenormals> ftz;  // the last tenth as Embree's threads run
-        if (i >= 270) ftz.emplace();
-        const double distance = i % 2 ? 0.0 : rng.logUniform(1, 1e5);
+    const SecondaryCounts counts = randomSecondaryRays(210, 300, 200, 6, [](Rng& rng, double distance, int) {
         const double radius = std::fmax(rng.logUniform(1e-3, 1e3), 4096 * ulpAt(distance));
-        secondaryRays(makeSphere(randomPlacement(rng, distance), radius), rng, 200, 6, counts);
-    }
-    std::printf(
-        "[ metric   ] sphere/10-11 outgoing %ld (self-hits %ld), entering %ld (missed %ld, not from inside %ld, twice "
-        "%ld)\n",
-        counts.outgoing, counts.outgoingHits, counts.entering, counts.enteringMissed, counts.enteringNotInside,
-        counts.enteringTwice);
-    EXPECT_GE(counts.outgoing, 150000);
-    EXPECT_EQ(counts.outgoingHits, 0);
-    EXPECT_EQ(counts.enteringMissed, 0);
-    EXPECT_EQ(counts.enteringNotInside, 0);
-    EXPECT_EQ(counts.enteringTwice, 0);
+        return makeSphere(randomPlacement(rng, distance), radius);
+    });
+    expectClosedSecondaries("sphere/10-11", counts, 150000);
 }
 
 TEST(Sphere, Case13TRange) {
@@ -156,18 +117,14 @@ TEST(Sphere, Case09And20ExtremeMagnitudes) {
     Rng rng(920);
     const ExtremeCounts c =
         extremeInputs([](const Placement& P, double size) { return makeSphere(P, size); }, rng, 200, 100);
-    std::printf("[ metric   ] sphere/09-20-extreme-magnitudes: %ld rays, %ld hits, %ld bad\n", c.rays, c.hits, c.bad);
-    EXPECT_GT(c.hits, c.rays / 10);
-    EXPECT_EQ(c.bad, 0);
+    expectExtremeClean("sphere/09-20-extreme-magnitudes", c);
 }
 
 TEST(Sphere, Case20And21InvalidRays) {
     // Also as Embree's threads run: flush-to-zero and denormals-are-zero.
-    for (const bool flush : {false, true}) {
-        std::optional<ScopedFlushDenormals> ftz;
-        if (flush) ftz.emplace();
+    withAndWithoutFlush([] {
         for (const Placement& P : placements()) invalidRays(makeSphere(P).shape, P.ray({-5, 0, 0}, {1, 0, 0}));
-    }
+    });
 }
 
 TEST(Sphere, Case22ScaledDirections) {
@@ -206,10 +163,7 @@ TEST(Sphere, Case27Bounds) {
             makeSphere(randomPlacement(rng, i % 2 ? 0.0 : rng.logUniform(1, 1e5)), rng.logUniform(1e-3, 1e3));
         checkSphereBox(sub.shape.bounds(), sub.centre, float(sub.radius), rng, 1250, stats);
     }
-    std::printf("[ metric   ] sphere/27-bounds samples %ld outside %ld loose %ld, excess <= %.2e of extent, %.2f ulp\n",
-                stats.samples, stats.outside, stats.loose, stats.maxExcessFraction, stats.maxExcessUlps);
-    EXPECT_EQ(stats.outside, 0);
-    EXPECT_EQ(stats.loose, 0);
+    expectBoxesTight("sphere/27-bounds", stats);
 }
 
 }  // namespace
