@@ -47,7 +47,7 @@ Options parseCommandLine(int argc, char** argv) {
     app.add_option("--cropwindow", cropWindow, "Render only the NDC window x0,x1,y0,y1 in [0,1]");
     app.add_option("--resolution", resolution, "Film size WxH (film.width, film.height)");
     app.add_option("--preview", preview, "Write a display-referred PNG/JPEG preview through OpenColorIO");
-    app.add_option("--aovs", aovs, "AOVs to write: depth, normal, albedo, samples")->delimiter(',');
+    app.add_option("--aovs", aovs, "AOVs to write: depth, normal, albedo, samples, spp, error")->delimiter(',');
     app.add_option("--set", sets, "Override a scene key: key.path=value (value is JSON or a string)");
     app.add_option("--ocio", o.ocioConfig, "OpenColorIO config for previews (default: $OCIO, else built-in)");
     app.add_flag("--stats", o.stats, "Write statistics as JSON to stdout, or to FILE with --stats=FILE");
