@@ -16,13 +16,23 @@ What it does, for one scene:
    Lists under "ladder" must have equal lengths. Values are JSON, passed as --set key=value.
    Override order (later wins): --set globals, the strategy's "set", the rung, then the tool's
    own (seed, float RGBA output without AOVs or preview).
+   A Mitsuba 3 strategy renders the scene as tools/export_mitsuba.py converts it (direct
+   integrator, independent sampler), after applying the --set globals as penumbra does:
+       "name": {"renderer": "mitsuba", "variant": "llvm_ad_rgb",   # or e.g. "scalar_rgb"
+                "ladder": {"spp": [1, 2, 4, ...]}}
+   It runs in this process against the same reference: the variant is set (llvm_ad_rgb falls
+   back to scalar_rgb where it does not render, as tools/compare_mitsuba.py decides; the
+   report says which ran), the scene is loaded once, one mi.render at the first rung's spp
+   warms up the JIT (reported, not counted), then every rung is timed --repeats times.
 3. Writes OUT/convergence.csv, OUT/convergence.png (relMSE against seconds, log-log, one curve
    per strategy) and OUT/convergence.md (time to error per strategy, then every render);
    OUT is out/convergence/<scene stem>/ unless --out-dir says otherwise.
 
-Time: `seconds.render` from penumbra's --stats JSON (rendering only: no loading, BVH build or
-writing), the median of the repeats, all runs with the same thread count (-t). Rays: `rays.total`.
-Errors are of the first run (the renderer is deterministic for a seed).
+Time: the median of the repeats, all runs with the same thread count (-t; Dr.Jit's for Mitsuba).
+Penumbra: `seconds.render` from its --stats JSON (rendering only: no loading, BVH build or
+writing). Mitsuba: wall clock of mi.render(scene, spp=N, seed=--seed) and the conversion of its
+result to a numpy array (which waits for the kernel). Rays: penumbra's `rays.total` (n/a for
+Mitsuba). Errors are of the first run (the renderers are deterministic for a seed).
 
 Metrics, over every pixel and the R, G, B channels of x (the render) and r (the reference),
 both scene-linear radiance in W·sr⁻¹·m⁻²:
@@ -45,9 +55,12 @@ import shlex
 import statistics
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
+
+import export_mitsuba
 
 try:
     import flip_evaluator
@@ -104,21 +117,41 @@ def override(key, value):
 
 
 def load_config(path):
-    """(reference overrides, {strategy: [rung overrides, ...]}) from the JSON config."""
+    """(reference overrides, {strategy: spec}) from the JSON config; a spec is
+    {"renderer": "penumbra", "rungs": [rung overrides, ...]} or
+    {"renderer": "mitsuba", "variant": name, "spp": [spp, ...]}."""
     config = json.loads(Path(path).read_text())
     unknown = set(config) - {"reference", "strategies"}
     if unknown or "strategies" not in config:
         sys.exit(f"{path}: needs \"strategies\" and allows \"reference\"; unknown: {sorted(unknown)}")
     reference = [override(k, v) for k, v in config.get("reference", {}).items()]
-    strategies = {name: strategy_rungs(path, name, spec)
-                  for name, spec in config["strategies"].items()}
+    strategies = {name: strategy(path, name, spec) for name, spec in config["strategies"].items()}
     return reference, strategies
 
 
+def strategy(path, name, spec):
+    renderer = spec.get("renderer", "penumbra")
+    if renderer == "penumbra":
+        return {"renderer": "penumbra", "rungs": strategy_rungs(path, name, spec)}
+    if renderer == "mitsuba":
+        return mitsuba_strategy(path, name, spec)
+    sys.exit(f"{path}: strategy {name}: renderer must be \"penumbra\" or \"mitsuba\", not {renderer!r}")
+
+
+def mitsuba_strategy(path, name, spec):
+    ladder = spec.get("ladder")
+    spp = ladder["spp"] if isinstance(ladder, dict) and list(ladder) == ["spp"] else None
+    if (set(spec) != {"renderer", "variant", "ladder"} or not isinstance(spec["variant"], str)
+            or not isinstance(spp, list) or not spp or not all(isinstance(n, int) and n > 0 for n in spp)):
+        sys.exit(f"{path}: strategy {name}: a Mitsuba strategy is {{\"renderer\": \"mitsuba\", "
+                 f"\"variant\": NAME, \"ladder\": {{\"spp\": [positive integers]}}}}")
+    return {"renderer": "mitsuba", "variant": spec["variant"], "spp": spp}
+
+
 def strategy_rungs(path, name, spec):
-    unknown = set(spec) - {"set", "ladder"}
+    unknown = set(spec) - {"renderer", "set", "ladder"}
     if unknown or "ladder" not in spec:
-        sys.exit(f"{path}: strategy {name}: needs \"ladder\" and allows \"set\"; "
+        sys.exit(f"{path}: strategy {name}: needs \"ladder\" and allows \"set\" and \"renderer\"; "
                  f"unknown: {sorted(unknown)}")
     common = [override(k, v) for k, v in spec.get("set", {}).items()]
     ladder = spec["ladder"]
@@ -173,15 +206,83 @@ def reference(args, outdir, overrides):
     return read_rgb(exr), record
 
 
+def errors(image, ref):
+    return {"rmse": rmse(image, ref), "relmse": relmse(image, ref), "smape": smape(image, ref),
+            "flip": flip(image, ref)}
+
+
 def measure(args, exr, overrides, ref):
     """One rung: renders it --repeats times; a CSV row (less strategy and settings)."""
     runs = [render(args.penumbra, args.scene, exr, overrides, args.threads)
             for _ in range(args.repeats)]
-    image = read_rgb(exr)
     return {"seconds": statistics.median(r["seconds"]["render"] for r in runs),
-            "rays": runs[0]["rays"]["total"],
-            "rmse": rmse(image, ref), "relmse": relmse(image, ref), "smape": smape(image, ref),
-            "flip": flip(image, ref)}
+            "rays": runs[0]["rays"]["total"], **errors(read_rgb(exr), ref)}
+
+
+def apply_override(scene, assignment):
+    """key.path=value applied to a parsed scene as penumbra's --set does: the value is JSON or
+    else a plain string; a number indexes an array; a missing or non-container key becomes an
+    object. (Penumbra has already checked the assignment when it rendered the reference.)"""
+    path, _, text = assignment.partition("=")
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError:
+        value = text
+    *parents, last = path.split(".")
+    node = scene
+    for key in parents:
+        if isinstance(node, list):
+            node = node[int(key)]
+        else:
+            if not isinstance(node.get(key), (dict, list)):
+                node[key] = {}
+            node = node[key]
+    node[int(last) if isinstance(node, list) else last] = value
+
+
+def ladder_rows(name, ladder, render, repeats, ref):
+    """CSV rows of a strategy rendered in this process: render(spp) -> (image, seconds) is called
+    `repeats` times per rung; seconds are the median, errors those of the first image."""
+    rows = []
+    for spp in ladder:
+        runs = [render(spp) for _ in range(repeats)]
+        image = np.asarray(runs[0][0], dtype=np.float64)
+        if image.shape != ref.shape:
+            sys.exit(f"convergence: {name}: image {image.shape} unlike the reference's {ref.shape}")
+        rows.append({"strategy": name, "settings": f"spp={spp}", "rays": None,
+                     "seconds": statistics.median(seconds for _, seconds in runs),
+                     **errors(image, ref)})
+    return rows
+
+
+def measure_mitsuba(args, outdir, name, spec, ref):
+    """A Mitsuba strategy: (CSV rows, {"variant", "why", "version", "load", "warmup"})."""
+    try:
+        import compare_mitsuba  # here: it needs OpenEXR, and Mitsuba to choose the variant
+        import drjit as dr
+        import mitsuba as mi
+    except ImportError as e:
+        sys.exit(f"convergence: {name}: {e} (tools/compare_mitsuba.sh installs Mitsuba into .venv-tools)")
+    # "llvm_ad_rgb" means: that variant where it renders, else scalar_rgb ("auto" there).
+    variant, why = compare_mitsuba.choose_variant(
+        "auto" if spec["variant"] == "llvm_ad_rgb" else spec["variant"])
+    mi.set_variant(variant)
+    mi.set_log_level(mi.LogLevel.Warn)
+    dr.set_thread_count(args.threads)
+    scene = export_mitsuba.read_scene(args.scene)
+    for assignment in args.set:
+        apply_override(scene, assignment)
+    start = time.perf_counter()
+    loaded = mi.load_dict(export_mitsuba.mitsuba_dict(args.scene, outdir / "mitsuba", scene=scene))
+    load = time.perf_counter() - start
+
+    def timed(spp):
+        return compare_mitsuba.timed_render(mi, loaded, spp, args.seed)
+
+    _, warmup = timed(spec["spp"][0])
+    rows = ladder_rows(name, spec["spp"], timed, args.repeats, ref)
+    return rows, {"variant": variant, "why": why, "version": mi.__version__, "load": load,
+                  "warmup": warmup}
 
 
 # ---- reports -------------------------------------------------------------------------------
@@ -191,7 +292,7 @@ def write_csv(path, rows):
         writer = csv.DictWriter(f, fieldnames=CSV_COLUMNS, lineterminator="\n")
         writer.writeheader()
         for row in rows:
-            writer.writerow({**row, "flip": "n/a" if row["flip"] is None else row["flip"]})
+            writer.writerow({**row, **{k: "n/a" for k in ("rays", "flip") if row[k] is None}})
 
 
 def write_plot(path, rows, targets, title):
@@ -204,7 +305,7 @@ def write_plot(path, rows, targets, title):
         ax.loglog([r["seconds"] for r in mine], [r["relmse"] for r in mine], "o-", label=name)
     for target in targets:
         ax.axhline(target, color="grey", linestyle="--", linewidth=0.8)
-    ax.set_xlabel("render time (s, seconds.render)")
+    ax.set_xlabel("render time (s)")
     ax.set_ylabel("relMSE")
     ax.set_title(title)
     ax.grid(True, which="both", linewidth=0.3)
@@ -229,7 +330,7 @@ def machine():
     return f"{len(os.sched_getaffinity(0))} cores (nproc), {model}"
 
 
-def markdown(args, command, rows, strategies, ref_record, ref_config):
+def markdown(args, command, rows, strategies, ref_record, ref_config, mitsuba_runs):
     ref_stats = ref_record["stats"]
     width, height = ref_stats["image"]["width"], ref_stats["image"]["height"]
     lines = [
@@ -241,9 +342,19 @@ def markdown(args, command, rows, strategies, ref_record, ref_config):
         f"- reference: `{' '.join(ref_config)}`, seed {args.reference_seed} "
         f"({ref_stats['image']['spp']} spp used, {ref_stats['seconds']['render']:.1f} s); "
         f"ladder seed {args.seed}",
-        f"- seconds: `seconds.render`, median of {args.repeats} runs; errors against the "
+        f"- seconds: Penumbra's `seconds.render`, median of {args.repeats} runs; errors against the "
         f"reference over R, G, B: relMSE = mean((x−r)²/(r²+0.01)), SMAPE = "
         f"mean(|x−r|/(|x|+|r|+0.01)), RMSE in W·sr⁻¹·m⁻², mean HDR-FLIP",
+    ]
+    for name, run in mitsuba_runs.items():
+        lines.append(
+            f"- {name}: Mitsuba {run['version']} `{run['variant']}` ({run['why']}), scene from "
+            f"tools/export_mitsuba.py (`direct` integrator, independent sampler), Dr.Jit "
+            f"{args.threads} threads, seed {args.seed}; scene load {run['load']:.2f} s, JIT warm-up "
+            f"(first mi.render, {strategies[name]['spp'][0]} spp, not counted) {run['warmup']:.2f} s; "
+            f"seconds: wall clock of mi.render and the conversion to numpy, median of "
+            f"{args.repeats} runs")
+    lines += [
         "",
         "## Seconds to reach relMSE",
         "",
@@ -259,8 +370,9 @@ def markdown(args, command, rows, strategies, ref_record, ref_config):
               "|---|---|---|---|---|---|---|---|"]
     for r in rows:
         flip_cell = "n/a" if r["flip"] is None else f"{r['flip']:.4f}"
+        rays_cell = "n/a" if r["rays"] is None else f"{r['rays'] / 1e6:.2f}"
         lines.append(f"| {r['strategy']} | `{r['settings']}` | {r['seconds']:.4g} | "
-                     f"{r['rays'] / 1e6:.2f} | {r['rmse']:.3e} | {r['relmse']:.3e} | "
+                     f"{rays_cell} | {r['rmse']:.3e} | {r['relmse']:.3e} | "
                      f"{r['smape']:.3e} | {flip_cell} |")
     return "\n".join(lines) + "\n"
 
@@ -277,7 +389,8 @@ def parse_args(argv):
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override for every render, the reference included (repeatable)")
     p.add_argument("--repeats", type=int, default=3, help="timing runs per rung (median)")
-    p.add_argument("-t", "--threads", type=int, default=2, help="penumbra -t for every render")
+    p.add_argument("-t", "--threads", type=int, default=2,
+                   help="penumbra -t for every render (and Dr.Jit's thread count for Mitsuba)")
     p.add_argument("--seed", type=int, default=0, help="render.seed of the ladder renders")
     p.add_argument("--reference-seed", type=int, default=1, help="render.seed of the reference")
     p.add_argument("--targets", type=lambda s: [float(v) for v in s.split(",")],
@@ -304,9 +417,14 @@ def main(argv):
     ref_overrides = args.set + ref_config + [f"render.seed={args.reference_seed}"] + TOOL_OVERRIDES
     ref, ref_record = reference(args, outdir, ref_overrides)
 
-    rows = []
-    for name, rungs in strategies.items():
-        for i, settings in enumerate(rungs):
+    rows, mitsuba_runs = [], {}
+    for name, spec in strategies.items():
+        if spec["renderer"] == "mitsuba":
+            print(f"convergence: {name} (Mitsuba) spp {spec['spp']}", file=sys.stderr)
+            mitsuba_rows, mitsuba_runs[name] = measure_mitsuba(args, outdir, name, spec, ref)
+            rows += mitsuba_rows
+            continue
+        for i, settings in enumerate(spec["rungs"]):
             print(f"convergence: {name} {' '.join(settings)}", file=sys.stderr)
             overrides = args.set + settings + [f"render.seed={args.seed}"] + TOOL_OVERRIDES
             exr = outdir / "renders" / f"{name}-{i:02d}.exr"
@@ -317,7 +435,7 @@ def main(argv):
     width, height = ref_record["stats"]["image"]["width"], ref_record["stats"]["image"]["height"]
     write_plot(outdir / "convergence.png", rows, args.targets,
                f"{args.scene.name}, {width}×{height}, {args.threads} threads")
-    table = markdown(args, command, rows, strategies, ref_record, ref_config)
+    table = markdown(args, command, rows, strategies, ref_record, ref_config, mitsuba_runs)
     (outdir / "convergence.md").write_text(table)
     if args.markdown_out:
         args.markdown_out.parent.mkdir(parents=True, exist_ok=True)

@@ -3,6 +3,9 @@
 # .venv-tools/ in the repository root, creating it and installing numpy, matplotlib, OpenEXR,
 # pytest and (optionally: FLIP is reported as n/a without it) flip-evaluator 1.7 when missing
 # (FLIP pinned so that its numbers compare across machines).
+# Where Mitsuba is installed in the venv (tools/compare_mitsuba.sh installs it), sets up LLVM
+# for its llvm_ad_rgb variant as compare_mitsuba.sh does (tools/mitsuba_llvm.sh), for configs
+# with Mitsuba strategies such as tools/convergence_mitsuba.json.
 # Builds build/penumbra with tools/setup.sh when it is missing. Arguments go to the tool, e.g.
 #   tools/convergence.sh scenes/default.json --set film.width=256 --set film.height=192
 # `tools/convergence.sh --test` runs the metric tests (tools/test_convergence.py) instead.
@@ -24,6 +27,10 @@ fi
 if ! "$PY" -c 'import flip_evaluator' 2>/dev/null; then
   "$PY" -m pip install --quiet flip-evaluator==1.7 >&2 \
     || echo "convergence: flip-evaluator not installed; the flip column will say n/a" >&2
+fi
+if "$PY" -c 'import mitsuba' 2>/dev/null; then
+  source "$ROOT/tools/mitsuba_llvm.sh"
+  setup_llvm
 fi
 
 if [ "${1:-}" = "--test" ]; then

@@ -378,12 +378,15 @@ def sensor_plugin(scene, spp, seed):
     }
 
 
-def convert(scene_path, out_dir, spp=None, seed=None, emitter_samples=1, bsdf_samples=1, cone_segments=2048):
+def convert(scene_path, out_dir, spp=None, seed=None, emitter_samples=1, bsdf_samples=1, cone_segments=2048,
+            scene=None):
     """The neutral plugin tree of a Penumbra scene; writes cone meshes into out_dir.
 
-    spp and seed default to the scene's render.spp and render.seed.
+    spp and seed default to the scene's render.spp and render.seed. scene, when given, is used
+    instead of reading scene_path (a caller's changed copy; relative mesh paths still resolve
+    against scene_path's folder).
     """
-    scene = read_scene(scene_path)
+    scene = read_scene(scene_path) if scene is None else scene
     render = scene.get("render", {})
     spp = render.get("spp", 16) if spp is None else spp
     seed = render.get("seed", 0) if seed is None else seed

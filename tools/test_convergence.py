@@ -1,6 +1,10 @@
-"""Tests of tools/convergence.py's metrics and time-to-error interpolation, on synthetic numpy
-images and ladders (no renderer). Run: tools/convergence.sh --test, or inside .venv-tools
-`python3 -m pytest tools/test_convergence.py`."""
+"""Tests of tools/convergence.py's metrics, time-to-error interpolation, config parsing, scene
+overrides and in-process ladders, on synthetic numpy images and ladders (no renderer); the last
+test renders with penumbra and Mitsuba and is skipped without them. Run: tools/convergence.sh
+--test, or inside .venv-tools `python3 -m pytest tools/test_convergence.py`."""
+import csv
+import importlib.util
+import json
 import math
 import sys
 from pathlib import Path
@@ -91,6 +95,93 @@ def test_config_rungs_zip_the_ladder_lists(tmp_path):
                       ' "ladder": {"render.spp": [1, 4], "camera.vfov": [30, 40.5]}}}}')
     reference, strategies = cv.load_config(config)
     assert reference == ["render.spp=64"]
-    assert strategies == {"s": [
+    assert strategies == {"s": {"renderer": "penumbra", "rungs": [
         ["render.shadow_samples.max=8", "render.spp=1", "camera.vfov=30"],
-        ["render.shadow_samples.max=8", "render.spp=4", "camera.vfov=40.5"]]}
+        ["render.shadow_samples.max=8", "render.spp=4", "camera.vfov=40.5"]]}}
+
+
+def write_config(tmp_path, strategies):
+    config = tmp_path / "c.json"
+    config.write_text(json.dumps({"strategies": strategies}))
+    return config
+
+
+def test_config_mitsuba_strategy(tmp_path):
+    config = write_config(tmp_path, {
+        "p": {"renderer": "penumbra", "ladder": {"render.spp": [1]}},
+        "m": {"renderer": "mitsuba", "variant": "llvm_ad_rgb", "ladder": {"spp": [1, 2, 4]}}})
+    assert cv.load_config(config)[1] == {
+        "p": {"renderer": "penumbra", "rungs": [["render.spp=1"]]},
+        "m": {"renderer": "mitsuba", "variant": "llvm_ad_rgb", "spp": [1, 2, 4]}}
+
+
+@pytest.mark.parametrize("spec", [
+    {"renderer": "mitsuba", "ladder": {"spp": [1]}},                                      # no variant
+    {"renderer": "mitsuba", "variant": "scalar_rgb", "ladder": {"render.spp": [1]}},      # not spp
+    {"renderer": "mitsuba", "variant": "scalar_rgb", "ladder": {"spp": []}},
+    {"renderer": "mitsuba", "variant": "scalar_rgb", "ladder": {"spp": [1, 0]}},
+    {"renderer": "mitsuba", "variant": "scalar_rgb", "ladder": {"spp": 4}},
+    {"renderer": "mitsuba", "variant": "scalar_rgb", "ladder": {"spp": [1]},
+     "set": {"render.spp": 2}},                                                           # no "set"
+    {"renderer": "cycles", "ladder": {"render.spp": [1]}},
+])
+def test_config_rejects_a_bad_strategy(tmp_path, spec):
+    with pytest.raises(SystemExit):
+        cv.load_config(write_config(tmp_path, {"s": spec}))
+
+
+def test_apply_override_like_penumbra_set():
+    scene = {"film": {"width": 200}, "lights": [{"radiance": [1, 1, 1]}], "render": 3}
+    for assignment in ["film.width=512", "film.crop_window=null", "lights.0.radiance=[2,2,2]",
+                       "camera.vfov=30.5", "output.path=x.exr", "render.spp=4"]:
+        cv.apply_override(scene, assignment)
+    assert scene == {"film": {"width": 512, "crop_window": None},
+                     "lights": [{"radiance": [2, 2, 2]}],
+                     "camera": {"vfov": 30.5},      # a missing key becomes an object
+                     "output": {"path": "x.exr"},   # not JSON: a plain string
+                     "render": {"spp": 4}}          # a scalar on the path becomes an object
+
+
+def test_ladder_rows_take_the_median_time_and_the_first_image():
+    ref = reference_image()
+    calls = []
+
+    def render(spp):  # the first call of a rung has the rung's error, later ones a larger one
+        calls.append(spp)
+        repeat = calls.count(spp)
+        return ref + 0.1 * repeat / spp, [5.0, 1.0, 2.0][repeat - 1] * spp
+
+    rows = cv.ladder_rows("m", [1, 4], render, 3, ref)
+    assert calls == [1, 1, 1, 4, 4, 4]
+    assert [(r["strategy"], r["settings"], r["seconds"], r["rays"]) for r in rows] == [
+        ("m", "spp=1", 2.0, None), ("m", "spp=4", 8.0, None)]
+    for row, spp in zip(rows, [1, 4]):
+        assert row["relmse"] == pytest.approx(cv.relmse(ref + 0.1 / spp, ref))
+        assert row["rmse"] == pytest.approx(0.1 / spp)
+
+
+def test_ladder_rows_reject_an_image_unlike_the_reference():
+    ref = reference_image()
+    with pytest.raises(SystemExit):
+        cv.ladder_rows("m", [1], lambda spp: (ref[:-1], 1.0), 1, ref)
+
+
+def test_mitsuba_strategy_converges_to_the_penumbra_reference(tmp_path):
+    """End to end at 32×24: a Mitsuba ladder against a Penumbra reference of the same scene (with
+    the film size set by --set) gets closer with more samples and ends close to it."""
+    penumbra = cv.ROOT / "build" / "penumbra"
+    if importlib.util.find_spec("mitsuba") is None or not penumbra.exists():
+        pytest.skip("needs mitsuba in the venv and build/penumbra")
+    config = tmp_path / "c.json"
+    config.write_text(json.dumps({
+        "reference": {"render.spp": 256},
+        "strategies": {"m": {"renderer": "mitsuba", "variant": "llvm_ad_rgb",
+                             "ladder": {"spp": [4, 256]}}}}))
+    cv.main(["convergence.py", str(cv.ROOT / "scenes" / "compare_cylinders.json"),
+             "--config", str(config), "--set", "film.width=32", "--set", "film.height=24",
+             "--repeats", "1", "--out-dir", str(tmp_path / "out"), "--penumbra", str(penumbra)])
+    with open(tmp_path / "out" / "convergence.csv") as f:
+        relmse = [float(row["relmse"]) for row in csv.DictReader(f)]
+    assert relmse[1] < relmse[0] / 10
+    assert relmse[1] < 1e-3
+    assert "JIT warm-up" in (tmp_path / "out" / "convergence.md").read_text()
