@@ -109,6 +109,14 @@ if(benchmark_FOUND)
   endif()
 endif()
 
+# The integrator against bare Embree tracing the same ray workload, and 1 -> 2 thread scaling
+# (tools/integrator_bench.sh). Its own executable with its own main, so no Google Benchmark.
+file(GLOB _integrator_bench_sources CONFIGURE_DEPENDS tools/bench/integrator/*.cpp)
+if(_integrator_bench_sources)
+  add_executable(integrator_bench ${_integrator_bench_sources})
+  target_link_libraries(integrator_bench PRIVATE penumbra_integrator penumbra_scene embree TBB::tbb)
+endif()
+
 # The hard-case report (tools/hardcase_report.sh): our analytic shapes against the textbook float
 # formulas, with the unit tests' binary128 reference and placements (tests/base/support, which
 # needs GoogleTest's headers and library but not its main).

@@ -6,13 +6,19 @@
 
 namespace penumbra {
 
+// The control must be constructed in place: a global_control registers its limit in its
+// constructor and releases it in its destructor, so a moved-from temporary would lift the
+// limit at once (tests/render/determinism_test.cpp checks the limit is in force).
 struct ThreadLimit::Impl {
+    explicit Impl(size_t threads) : control(tbb::global_control::max_allowed_parallelism, threads) {}
     tbb::global_control control;
 };
 
-ThreadLimit::ThreadLimit(int threads) : threads_(threads > 0 ? threads : hardwareThreads()) {
-    impl_ = std::make_unique<Impl>(Impl{tbb::global_control(tbb::global_control::max_allowed_parallelism, size_t(threads_))});
-}
+ThreadLimit::ThreadLimit(int threads)
+    : impl_(std::make_unique<Impl>(size_t(threads > 0 ? threads : hardwareThreads()))),
+      threads_(threads > 0 ? threads : hardwareThreads()) {}
+
+int activeThreadLimit() { return int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)); }
 
 ThreadLimit::~ThreadLimit() = default;
 

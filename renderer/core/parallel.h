@@ -23,6 +23,8 @@ class ThreadLimit {
 };
 
 int hardwareThreads();
+// The worker limit now in force (for tests and the summary).
+int activeThreadLimit();
 void parallelFor(size_t count, const std::function<void(size_t)>& body);
 
 }  // namespace penumbra

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/parallel.h"
 #include "support/render_text.h"
 
 namespace penumbra {
@@ -42,6 +43,18 @@ void expectSamePixels(const Film& a, const Film& b, const PixelBounds& window) {
 template <typename T>
 bool sameBytes(const std::vector<T>& a, const std::vector<T>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(Determinism, ThreadLimitIsInForce) {
+    {
+        const ThreadLimit one(1);
+        EXPECT_EQ(activeThreadLimit(), 1);
+        {
+            const ThreadLimit two(2);
+            EXPECT_EQ(activeThreadLimit(), 1);  // TBB keeps the most restrictive limit alive
+        }
+    }
+    EXPECT_EQ(activeThreadLimit(), hardwareThreads());
 }
 
 TEST(Determinism, OneAndTwoThreadsAreBitIdentical) {

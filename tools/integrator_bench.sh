@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Builds integrator_bench (tools/bench/integrator/integrator_bench.cpp; its header says what is
+# measured and how) and runs it on scenes/default.json and scenes/cones.json: the full render
+# (loadScene -> Accel -> renderImage) against bare Embree tracing the same ray workload, at 1 and
+# 2 threads, and the 1 -> 2 thread speed-up. Defaults 320x240, 16 spp, 5 runs; extra arguments go
+# to the benchmark (--resolution WxH, --spp N, --runs N). Prints the markdown tables on stdout and
+# writes them with the command, machine, date and every run's times to tools/reports/integrator.md.
+# The timed run holds /tmp/penumbra-measure.lock (flock), so it never overlaps another measurement
+# on this machine; the build does not hold it. PENUMBRA_BUILD_DIR picks the build folder (build/).
+set -euo pipefail
+ROOT="$(cd "$(dirname "$0")/.." && pwd)"
+BUILD_DIR="${PENUMBRA_BUILD_DIR:-$ROOT/build}"
+REPORT="$ROOT/tools/reports/integrator.md"
+LOCK=/tmp/penumbra-measure.lock
+if [ ! -f "$BUILD_DIR/build.ninja" ]; then
+  cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >&2
+fi
+cmake --build "$BUILD_DIR" --target integrator_bench >&2
+
+cd "$ROOT"
+LOG="$(mktemp)" TABLES_FILE="$(mktemp)"
+trap 'rm -f "$LOG" "$TABLES_FILE"' EXIT
+LOAD_BEFORE="$(cut -d' ' -f1-3 /proc/loadavg)"
+echo "waiting for $LOCK, then measuring (a minute or two)..." >&2
+# stdout (the tables) to a file, stderr (every run) to the terminal and the log.
+flock "$LOCK" "$BUILD_DIR/integrator_bench" "$@" scenes/default.json scenes/cones.json 2>&1 >"$TABLES_FILE" |
+  tee "$LOG" >&2
+TABLES="$(cat "$TABLES_FILE")"
+echo "$TABLES"
+
+CPU="$(lscpu | sed -n 's/^Model name: *//p' | head -1)"
+PER_CORE="$(lscpu | sed -n 's/^Thread(s) per core: *//p' | head -1)"
+HYPERVISOR="$(lscpu | sed -n 's/^Hypervisor vendor: *//p' | head -1)"
+VERSIONS="$(dpkg-query -W -f='${Package} ${Version}, ' libembree3-3 libtbb12 2>/dev/null | sed 's/, $//' || true)"
+COMMIT="$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+git -C "$ROOT" diff --quiet HEAD 2>/dev/null || COMMIT="$COMMIT + local changes"
+{
+  echo "# Integrator against bare Embree, and thread scaling"
+  echo
+  echo "Command: \`tools/integrator_bench.sh${*:+ $*}\` (build folder \`${BUILD_DIR#"$ROOT"/}\`), $(date -u '+%Y-%m-%d %H:%M UTC'), commit $COMMIT."
+  echo "Machine: $(nproc) CPUs (nproc), $CPU, ${PER_CORE:-?} thread(s) per core${HYPERVISOR:+, under $HYPERVISOR}; ${VERSIONS:-versions unknown}."
+  echo "Load average before the run: $LOAD_BEFORE. Timed under \`flock $LOCK\`."
+  echo
+  echo "Targets: the integrator within 1.5× of bare Embree tracing the same rays; 1 → 2 threads ≥ 1.9×."
+  echo "The bare pass is bare Embree calls (rtcIntersect1 camera rays, rtcOccluded1/4/8/16 shadow rays as"
+  echo "Accel::occluded packs them) on an Embree scene built from the same RenderScene, over the same tiles"
+  echo "and threads. It replicates the integrator's ray *workload* — the same camera samples, the same"
+  echo "number of shadow rays per light at the same hits (the ray counts below must agree within a few %) —"
+  echo "not its exact rays (its own light points are Sobol', ours 4×4 jittered). The bare pass also pays"
+  echo "for making its rays (camera ray, jitter hashes), so the ratio errs in the integrator's favour."
+  echo "\"ratio\" and \"speed-up\" are medians of per-run ratios of back-to-back measurements; \"of fastest"
+  echo "runs\" divides each series' fastest run (the least disturbed on a shared machine). \"own cores\" is"
+  echo "this process's CPU time / wall time; \"other + stolen\" what other processes and the hypervisor"
+  echo "took meanwhile (/proc/stat). Noise that neither shows (the host's other tenants) remains: single"
+  echo "runs vary by up to ~20 %. Whether the 2 vCPUs are 2 physical cores cannot be seen from inside the VM."
+  echo "Thread counts are set with tbb::global_control: penumbra's ThreadLimit (core/parallel.cpp) does"
+  echo "not limit anything (it keeps a copy of a global_control whose original, a temporary, is destroyed),"
+  echo "so \`penumbra -t 1\` uses every core."
+  echo
+  echo "$TABLES"
+  echo
+  echo "<details><summary>Every run</summary>"
+  echo
+  echo '```'
+  cat "$LOG"
+  echo '```'
+  echo "</details>"
+} > "$REPORT"
+echo "wrote ${REPORT#"$ROOT"/}" >&2
