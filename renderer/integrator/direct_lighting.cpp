@@ -51,6 +51,9 @@ float channelSum(const Color& c) { return c.r + c.g + c.b; }
 void extend(std::initializer_list<SampleRange> ranges, const Light& light, const Accel& accel, const SurfaceHit& hit,
             const Brdf& brdf, ShadowScratch& scratch, int& shadowRays) {
     int pending = 0;
+    // offsetRayOrigin depends on w only through the side of ng it points to: two origins
+    // serve every shadow ray of this point.
+    const Vec3 originAbove = hit.spawnOrigin(hit.ng), originBelow = hit.spawnOrigin(-hit.ng);
     auto flush = [&] {
         light.sample(hit.p, pending, scratch.u, scratch.v, scratch.samples);
         int traced = 0;
@@ -62,7 +65,7 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
             scratch.slot[i] = -1;
             if (scratch.diffuse[i].isBlack() && scratch.glossy[i].isBlack()) continue;  // behind the surface or the light
             Ray& ray = scratch.rays[traced];
-            ray.o = hit.spawnOrigin(ls.wi);
+            ray.o = dot(ls.wi, hit.ng) < 0 ? originBelow : originAbove;
             ray.d = ls.pLight - ray.o;  // t = 1 at the light; emitters never block shadow rays
             ray.tMin = 0;
             ray.tMax = 1;
