@@ -21,29 +21,31 @@ inline uint32_t reverseBits32(uint32_t x) {
 
 // Laine–Karras style hash that only lets higher bits depend on lower ones; applied to the
 // bit-reversed value it is a nested uniform (Owen) scramble.
-inline uint32_t owenScramble(uint32_t x, uint32_t seed) {
-    x = reverseBits32(x);
+inline uint32_t laineKarras(uint32_t x, uint32_t seed) {
     x += seed;
     x ^= x * 0x6c50b47cu;
     x ^= x * 0xb82f1e52u;
     x ^= x * 0xc7afe638u;
     x ^= x * 0x8d22f6e6u;
-    return reverseBits32(x);
+    return x;
 }
+
+inline uint32_t owenScramble(uint32_t x, uint32_t seed) { return reverseBits32(laineKarras(reverseBits32(x), seed)); }
 
 // Point `index` of the scrambled sequence identified by `seed`, in [0,1)².
 // The index is not shuffled (Burley's extra step): each stream uses a single 2D pair with a
-// scramble of its own, so there are no other dimensions to decorrelate from, and small
-// indices keep the loop below short.
+// scramble of its own, so there are no other dimensions to decorrelate from.
+// Both dimensions are built bit-reversed, which is the domain the scramble works in: the first
+// is the radical inverse reverse(index), so its scramble is reverse(LK(index)); the second is
+// the Sobol' matrix with direction numbers v_k = v_{k-1} ^ (v_{k-1} >> 1), whose reversals
+// r_k = r_{k-1} ^ (r_{k-1} << 1) give reverse(y) directly. Equal to owenScramble of each.
 inline void sobol2D(uint32_t index, uint64_t seed, float& u, float& v) {
-    const uint32_t i = index;
-    uint32_t x = reverseBits32(i), y = 0;
-    // Second Sobol' dimension: direction numbers v_k = v_{k-1} ^ (v_{k-1} >> 1).
-    for (uint32_t bits = i, dir = 0x80000000u; bits != 0; bits >>= 1, dir ^= dir >> 1)
-        if (bits & 1u) y ^= dir;
+    uint32_t yReversed = 0;
+    for (uint32_t bits = index, dir = 1u; bits != 0; bits >>= 1, dir ^= dir << 1)
+        if (bits & 1u) yReversed ^= dir;
     const uint64_t scramble = mix64(seed);
-    x = owenScramble(x, uint32_t(scramble));
-    y = owenScramble(y, uint32_t(scramble >> 32));
+    const uint32_t x = reverseBits32(laineKarras(index, uint32_t(scramble)));
+    const uint32_t y = reverseBits32(laineKarras(yReversed, uint32_t(scramble >> 32)));
     u = float(x >> 8) * 0x1p-24f;
     v = float(y >> 8) * 0x1p-24f;
 }
