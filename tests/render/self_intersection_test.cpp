@@ -22,6 +22,24 @@ Vec3 randomDirection(SampleStream& rng) {
     }
 }
 
+// A ray arrives at point (u, v) of primitive `prim` (of the scene's only geometry) from the side
+// of w; the ray spawned from that hit toward w must not meet the same primitive again.
+bool spawnedRayHitsItself(const Accel& accel, uint32_t prim, float u, float v, const Vec3& w) {
+    HitRecord record;
+    record.geomID = 0;
+    record.primID = prim;
+    record.u = u;
+    record.v = v;
+    Ray incoming;
+    incoming.d = -w;
+    const SurfaceHit hit = accel.surfaceHit(incoming, record);
+    Ray ray;
+    ray.o = hit.spawnOrigin(w);
+    ray.d = w;
+    HitRecord again;
+    return accel.intersect(ray, again) && again.primID == prim;
+}
+
 // Random triangles of sizes 1e-3 … 10 scattered within `spread` of the origin; from random
 // points on each, rays to random directions on either side; counts hits on the same triangle.
 TEST(SelfIntersection, TrianglesNeverHitThemselves) {
@@ -48,20 +66,8 @@ TEST(SelfIntersection, TrianglesNeverHitThemselves) {
                     u = 1 - u;
                     v = 1 - v;
                 }
-                Ray camera;  // a ray that "hit" point (u, v) of triangle t, from the side of w
                 const Vec3 w = randomDirection(rng);
-                HitRecord record;
-                record.geomID = 0;
-                record.primID = uint32_t(t);
-                record.u = u;
-                record.v = v;
-                camera.d = -w;
-                const SurfaceHit hit = accel.surfaceHit(camera, record);
-                Ray ray;
-                ray.o = hit.spawnOrigin(w);
-                ray.d = w;
-                HitRecord again;
-                if (accel.intersect(ray, again) && again.primID == uint32_t(t)) ++selfHits;
+                selfHits += spawnedRayHitsItself(accel, uint32_t(t), u, v, w);
                 ++rays;
             }
         EXPECT_EQ(selfHits, 0) << "spread " << spread << ": " << selfHits << " of " << rays;
@@ -79,19 +85,8 @@ TEST(SelfIntersection, QuadsNeverHitThemselves) {
         for (int q = 0; q < 500; ++q)
             for (int i = 0; i < 400; ++i) {
                 const Vec3 w = randomDirection(rng);
-                HitRecord record;
-                record.geomID = 0;
-                record.primID = uint32_t(q);
-                record.u = rng.next();
-                record.v = rng.next();
-                Ray incoming;
-                incoming.d = -w;
-                const SurfaceHit hit = accel.surfaceHit(incoming, record);
-                Ray ray;
-                ray.o = hit.spawnOrigin(w);
-                ray.d = w;
-                HitRecord again;
-                if (accel.intersect(ray, again) && again.primID == uint32_t(q)) ++selfHits;
+                const float u = rng.next(), v = rng.next();
+                selfHits += spawnedRayHitsItself(accel, uint32_t(q), u, v, w);
             }
         EXPECT_EQ(selfHits, 0) << "spread " << spread;
     }
