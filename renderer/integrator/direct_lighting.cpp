@@ -11,7 +11,7 @@ namespace penumbra {
 
 // One stream of light samples: points of its own Owen-scrambled Sobol' sequence over the
 // light's (u, v) square. It keeps the visible contributions split into the diffuse and glossy
-// lobes, the diffuse integrand's weight with and without visibility (for the ratio estimator),
+// lobes, each lobe's integrand weight with and without visibility (for the ratio estimator),
 // and the per-channel range of the light reaching the point (Le·V) that the seed's stopping
 // criterion looks at.
 struct LightStream {
@@ -21,6 +21,7 @@ struct LightStream {
     int count = 0;
     Color diffuseVisible, glossyVisible;
     double diffuseWeightVisible = 0, diffuseWeightAll = 0;
+    double glossyWeightVisible = 0, glossyWeightAll = 0;
     Color seenMin{INFINITY, INFINITY, INFINITY};
     Color seenMax{0, 0, 0};
 
@@ -79,12 +80,14 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
             const Color seen = visible ? scratch.samples[i].Le : Color();
             stream.seenMin = min(stream.seenMin, seen);
             stream.seenMax = max(stream.seenMax, seen);
-            const float diffuseWeight = channelSum(scratch.diffuse[i]);
+            const float diffuseWeight = channelSum(scratch.diffuse[i]), glossyWeight = channelSum(scratch.glossy[i]);
             stream.diffuseWeightAll += diffuseWeight;
+            stream.glossyWeightAll += glossyWeight;
             if (visible) {
                 stream.diffuseVisible += scratch.diffuse[i];
                 stream.glossyVisible += scratch.glossy[i];
                 stream.diffuseWeightVisible += diffuseWeight;
+                stream.glossyWeightVisible += glossyWeight;
             }
             ++stream.count;
         }
@@ -99,23 +102,44 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
     if (pending > 0) flush();
 }
 
+// The fraction of a lobe's unshadowed light the two streams found visible,
+// Σ f·Le·V/pdf / Σ f·Le/pdf over both; negative when no sample saw the lobe at all.
+double visibleFraction(double visibleA, double allA, double visibleB, double allB, const LightStream& a,
+                       const LightStream& b) {
+    const double all = allA * a.inverseCount() + allB * b.inverseCount();
+    const double visible = visibleA * a.inverseCount() + visibleB * b.inverseCount();
+    return all > 0 ? visible / all : -1.0;
+}
+
 // The estimate from the two streams. Plain Monte Carlo: the average of the streams' means of
-// visible contributions. Ratio (Heitz, Hill, McGuire 2018): the diffuse lobe's unshadowed
-// light in closed form (Lambert's polygon formula, Light::unoccludedIrradiance) times the
-// fraction of it the samples found visible, Σ f·Le·V/pdf / Σ f·Le/pdf — the same samples in
-// numerator and denominator, so lit and umbra points get no noise at all. It is a ratio of
-// estimates: consistent, with a bias that vanishes as the sample count grows (measured in
-// tests/render/adaptive_test.cpp). The glossy lobe keeps the plain estimate.
+// visible contributions. Ratio (Heitz, Hill, McGuire 2018): per lobe, the unshadowed light in
+// closed form (Lambert's polygon formula for the diffuse lobe, Arvo's Phong moment for the
+// glossy one; lights/polygon_moments.h) times the fraction of it the samples found visible —
+// the same samples in numerator and denominator, so lit and umbra points get no noise at
+// all. It is a ratio of estimates: consistent, with a bias that vanishes as the sample count
+// grows (measured in tests/render/adaptive_test.cpp). A narrow glossy lobe may catch none of
+// the light samples; its visibility is then the diffuse lobe's, the best estimate of the
+// shadowing there is (and as consistent: the case's probability vanishes with more samples).
+// A lobe without a closed form (a fractional exponent, say) keeps the plain estimate.
 Color combine(const LightStream& a, const LightStream& b, const Light& light, const SurfaceHit& hit, const Brdf& brdf,
               bool ratio) {
-    const Color glossy = (a.glossyVisible * a.inverseCount() + b.glossyVisible * b.inverseCount()) * 0.5f;
-    const Color diffuse = (a.diffuseVisible * a.inverseCount() + b.diffuseVisible * b.inverseCount()) * 0.5f;
+    Color glossy = (a.glossyVisible * a.inverseCount() + b.glossyVisible * b.inverseCount()) * 0.5f;
+    Color diffuse = (a.diffuseVisible * a.inverseCount() + b.diffuseVisible * b.inverseCount()) * 0.5f;
     if (!ratio) return diffuse + glossy;
-    const double all = a.diffuseWeightAll * a.inverseCount() + b.diffuseWeightAll * b.inverseCount();
-    const double visible = a.diffuseWeightVisible * a.inverseCount() + b.diffuseWeightVisible * b.inverseCount();
+    const double diffuseFraction = visibleFraction(a.diffuseWeightVisible, a.diffuseWeightAll, b.diffuseWeightVisible,
+                                                   b.diffuseWeightAll, a, b);
+    const double glossyFraction =
+        visibleFraction(a.glossyWeightVisible, a.glossyWeightAll, b.glossyWeightVisible, b.glossyWeightAll, a, b);
     Color irradiance;
-    if (!(all > 0) || !light.unoccludedIrradiance(hit.p, hit.ns, irradiance)) return diffuse + glossy;
-    return brdf.kd * float(1.0 / M_PI) * irradiance * float(visible / all) + glossy;
+    if (diffuseFraction >= 0 && light.unoccludedIrradiance(hit.p, hit.ns, irradiance))
+        diffuse = brdf.kd * float(1.0 / M_PI) * irradiance * float(diffuseFraction);
+    const double fraction = glossyFraction >= 0 ? glossyFraction : diffuseFraction;
+    const int exponent = brdf.closedFormExponent();
+    Color moment;
+    if (!brdf.ks.isBlack() && exponent >= 0 && fraction >= 0 &&
+        light.unoccludedPhongMoment(hit.p, hit.ns, reflect(hit.wo, hit.ns), exponent, moment))
+        glossy = brdf.ks * brdf.glossyNormalization() * moment * float(fraction);
+    return diffuse + glossy;
 }
 
 // The seed's adaptive shadow sampling, made unbiased by a cross-decision:

@@ -5,8 +5,10 @@
 // direct-light estimate of a sample is f(wo, wi) · |cos θi| · weight · visibility. Samples
 // come in batches so per-point set-up (a spherical rectangle) is done once per batch.
 // Delta lights (points) ignore (u, v) and need exactly one sample.
-// unoccludedIrradiance() gives, where a light knows it in closed form, the exact irradiance
-// at p on a surface with normal n ignoring visibility (for the ratio estimator).
+// unoccludedIrradiance() and unoccludedPhongMoment() give, where a light knows them in closed
+// form, the exact light at p on a surface with normal n ignoring visibility (for the ratio
+// estimator): the irradiance ∫ Le·max(0, n·wi) dwi, and the same integral weighted by the
+// Phong lobe max(0, r·wi)^e about the unit direction r (materials/brdf.h).
 // New lights derive from this class in their own file in lights/ and get a parser entry
 // in scene/registry.cpp.
 #pragma once
@@ -29,6 +31,9 @@ class Light {
     virtual bool isDelta() const = 0;
     virtual void sample(const Vec3& pRef, int count, const float* u, const float* v, LightSample* out) const = 0;
     virtual bool unoccludedIrradiance(const Vec3& p, const Vec3& n, Color& irradiance) const { return false; }
+    virtual bool unoccludedPhongMoment(const Vec3& p, const Vec3& n, const Vec3& r, int exponent, Color& moment) const {
+        return false;
+    }
     // Radiance leaving the light's surface toward a viewer in direction wo (unit, pointing
     // away from the light); only lights with a surface (not points) can be seen.
     virtual Color emitted(const Vec3& wo) const = 0;

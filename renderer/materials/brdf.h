@@ -1,14 +1,19 @@
 // Brdf: the non-delta part of every material, resolved for one hit (textures evaluated once,
-// not once per light sample): a Lambertian lobe kd/π plus an energy-normalised Blinn–Phong
-// lobe ks·(e + 8)/(8π)·cos^e θh, θh the angle between the shading normal and the half vector of
-// wo and wi. The (e + 8)/(8π) factor keeps the lobe's directional albedo at most ks for every
-// exponent e (Akenine-Möller et al., "Real-Time Rendering", §9.8): a shinier surface gets a
-// smaller, brighter highlight, not more energy. Both lobes reflect only: wo and wi must lie on
-// the side of the shading normal ns (which faces wo). Values in sr⁻¹.
+// not once per light sample): a Lambertian lobe kd/π plus an energy-normalised Phong lobe
+// ks·(e + 2)/(2π)·max(0, r·wi)^e around the mirror direction r of wo (Lafortune and Willems'
+// "modified Phong"). The (e + 2)/(2π) factor makes the lobe's directional albedo exactly ks at
+// normal incidence and less elsewhere, for every exponent e: a shinier surface gets a smaller,
+// brighter highlight, not more energy. Phong's lobe rather than Blinn's half-vector one for two
+// reasons: it is the seed's highlight (the light mirrored about the normal, sharpened by how
+// closely it meets the viewer), and a cosine power about a fixed axis integrates in closed
+// form over a polygonal light (lights/polygon_moments.h), which the ratio estimator needs.
+// Both lobes reflect only: wo and wi must lie on the side of the shading normal ns (which
+// faces wo). Values in sr⁻¹.
 #pragma once
 
 #include <cmath>
 
+#include "materials/fresnel.h"
 #include "math/color.h"
 #include "math/vec3.h"
 
@@ -28,8 +33,16 @@ struct Brdf {
     }
     Color glossy(const Vec3& ns, const Vec3& wo, const Vec3& wi) const {
         if (ks.isBlack() || !reflects(ns, wo, wi)) return {};
-        const float cosH = std::max(0.0f, dot(ns, normalize(wo + wi)));
-        return ks * float((exponent + 8) / (8 * M_PI) * std::pow(cosH, exponent));
+        const float cosAlpha = dot(reflect(wo, ns), wi);
+        if (!(cosAlpha > 0)) return {};
+        return ks * (glossyNormalization() * std::pow(cosAlpha, exponent));
+    }
+    float glossyNormalization() const { return float((exponent + 2) / (2 * M_PI)); }
+    // The exponent where the glossy lobe has a closed-form integral over a polygon (an integer
+    // up to kMaxClosedFormExponent: the recurrence costs O(e)), else -1.
+    static constexpr int kMaxClosedFormExponent = 1024;
+    int closedFormExponent() const {
+        return exponent == std::floor(exponent) && exponent <= kMaxClosedFormExponent ? int(exponent) : -1;
     }
     Color eval(const Vec3& ns, const Vec3& wo, const Vec3& wi) const { return diffuse(ns, wo, wi) + glossy(ns, wo, wi); }
 };

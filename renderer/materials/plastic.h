@@ -1,4 +1,4 @@
-// Plastic: a matte base of albedo kd plus an energy-normalised Blinn–Phong highlight of
+// Plastic: a matte base of albedo kd plus an energy-normalised Phong highlight of
 // reflectance ks and exponent e (materials/brdf.h), both lit by point and quad lights.
 // kd + ks should stay ≤ 1 per channel for energy conservation (the parser checks).
 #pragma once

@@ -1,5 +1,5 @@
-// Whitted: the seed's classic coefficient material, L = kd·(diffuse direct) + ks·(Blinn–Phong
-// direct, exponent e) + kr·L(mirror direction) + kt·L(refracted direction, index ior). The
+// Whitted: the seed's classic coefficient material, L = kd·(diffuse direct) + ks·(Phong direct,
+// exponent e; materials/brdf.h) + kr·L(mirror direction) + kt·L(refracted direction, index ior). The
 // coefficients are constant weights, not Fresnel terms (use glass for physical dielectrics);
 // Every coefficient may be textured. Inside/outside for the refraction comes from the hit
 // record; under total internal reflection the kt part is lost (the seed's behaviour).
@@ -14,7 +14,7 @@ namespace penumbra {
 struct WhittedCoefficients {
     TexturedColor kd{Color(0.5f)};
     TexturedColor ks{Color(0.0f)}, kr{Color(0.0f)}, kt{Color(0.0f)};
-    TexturedScalar exponent{32.0f};
+    TexturedScalar exponent{8.0f};
     TexturedScalar ior{1.5f};
 };
 

@@ -10,7 +10,7 @@
 #include "accel/accel.h"
 #include "integrator/direct_lighting.h"
 #include "math/hash.h"
-#include "lights/polygon_irradiance.h"
+#include "lights/polygon_moments.h"
 #include "support/render_text.h"
 
 namespace penumbra {
@@ -93,6 +93,27 @@ TEST(RatioEstimator, NoiseFreeWhereLitOrInUmbra) {
     const Moments lit = estimateAt(s, accel, shadow, 0.9, 200);
     EXPECT_NEAR(lit.mean, lit.exact, 1e-6 * lit.exact);
     EXPECT_LT(lit.standardError, 1e-6 * lit.exact);
+    const Moments umbra = estimateAt(s, accel, shadow, 0.0, 200);
+    EXPECT_EQ(umbra.mean, 0.0);
+    EXPECT_EQ(umbra.standardError, 0.0);
+}
+
+TEST(RatioEstimator, GlossyLobeNoiseFreeWhereLitOrInUmbra) {
+    // A plastic floor: the Phong lobe's share comes from Arvo's moment, so a lit point is
+    // exact too, not just its diffuse part. The probe looks straight down: r = +y.
+    LoadedScene s = loadSceneFromText(
+        kScene, "adaptive.json", ".",
+        {R"(materials.m={"type": "plastic", "color": 0.5, "specular": 0.5, "exponent": 3})"});
+    const Accel accel(s.scene);
+    ShadowSampling shadow;
+    shadow.ratioEstimator = true;
+    const Moments lit = estimateAt(s, accel, shadow, 0.9, 200);
+    const Vec3d p(0.9, 0, 0.05), up(0, 1, 0);
+    const std::vector<Vec3d> light = {{-3.3, 4, -0.3}, {-2.7, 4, -0.3}, {-2.7, 4, 0.3}, {-3.3, 4, 0.3}};
+    const double exact = 0.5 / M_PI * polygonProjectedSolidAngle(p, up, light) +
+                         0.5 * 5 / (2 * M_PI) * polygonPhongMoment(p, up, up, 3, light);
+    EXPECT_NEAR(lit.mean, exact, 1e-5 * exact);
+    EXPECT_LT(lit.standardError, 1e-6 * exact);
     const Moments umbra = estimateAt(s, accel, shadow, 0.0, 200);
     EXPECT_EQ(umbra.mean, 0.0);
     EXPECT_EQ(umbra.standardError, 0.0);

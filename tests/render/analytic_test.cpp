@@ -1,6 +1,8 @@
 // Rendered pixels against closed-form radiometry, with a tolerance derived from the noise:
 // a matte floor (albedo ρ) under a quad light must show ρ/π·E with E from Lambert's polygon
-// formula, and under a point light ρ/π·I·cosθ/r². The scene is rendered with K independent
+// formula, and under a point light ρ/π·I·cosθ/r²; a plastic floor adds the Phong lobe's
+// ks·(e + 2)/(2π)·L times Arvo's moment of the light polygon about the mirror direction —
+// sampled lobe against closed form, two independent computations. The scene is rendered with K independent
 // seeds; per pixel, the mean over seeds is compared with the reference pixel average
 // (16×16 quadrature over the pixel, its own error estimated by the 8×8 rule) using Student's
 // t with K−1 degrees of freedom. |t| < 6.5 per pixel has a false-alarm rate of about 3e-7,
@@ -11,7 +13,7 @@
 #include <cmath>
 #include <functional>
 
-#include "lights/polygon_irradiance.h"
+#include "lights/polygon_moments.h"
 #include "support/render_text.h"
 
 namespace penumbra {
@@ -54,6 +56,7 @@ void expectMatchesReference(const std::string& lights, const Reference& referenc
     const Rendered r0 = renderText(json);
     const PerspectiveCamera camera(r0.scene.camera, kSize, kSize);
     double worstT = 0, sumRelative = 0;
+    double sumDifference[3] = {}, sumVariance[3] = {}, sumSlack[3] = {};
     for (int y = 0; y < kSize; ++y)
         for (int x = 0; x < kSize; ++x) {
             const Color ref = pixelAverage(camera, reference, x, y, 16);
@@ -74,11 +77,21 @@ void expectMatchesReference(const std::string& lights, const Reference& referenc
                 EXPECT_LT(t, kMaxT) << "pixel " << x << "," << y << " channel " << c << ": mean " << mean
                                     << " reference " << ref[c] << " standard error " << standardError;
                 sumRelative += (mean - ref[c]) / ref[c];
+                sumDifference[c] += mean - ref[c];
+                sumVariance[c] += standardError * standardError;
+                sumSlack[c] += slack;
             }
         }
+    // The image as a whole, per channel: the summed deviation against its standard error
+    // (pixels' estimates are independent), which sees a bias far below one pixel's noise.
+    for (int c = 0; c < 3; ++c) {
+        const double excess = std::max(0.0, std::abs(sumDifference[c]) - sumSlack[c]);
+        EXPECT_LT(excess, kMaxT * std::sqrt(sumVariance[c]))
+            << "channel " << c << ": image sum off by " << sumDifference[c] << ", standard error "
+            << std::sqrt(sumVariance[c]);
+    }
     testing::Test::RecordProperty("worst_t", std::to_string(worstT));
-    // The image as a whole: the average relative deviation over all pixels and channels is
-    // within 1% — a bias of that size would be invisible per pixel but is a defect.
+    // And the average relative deviation over all pixels and channels is within 1%.
     EXPECT_LT(std::abs(sumRelative / (kSize * kSize * 3)), 0.01);
 }
 
@@ -103,6 +116,36 @@ TEST(Analytic, QuadLightOverMatteFloorMatchesLambertPolygon) { expectQuadLightMa
 TEST(Analytic, QuadLightWithSolidAngleSampling) { expectQuadLightMatches({"render.light_sampling=\"solid_angle\""}); }
 
 TEST(Analytic, QuadLightWithRatioEstimator) { expectQuadLightMatches({"render.estimator=\"ratio\""}); }
+
+// The same rectangle over a plastic floor: kd/π·L·PSA + ks·(e + 2)/(2π)·L·D(r), D Arvo's
+// moment of order e about the mirror direction r of the direction to the camera.
+void expectPlasticUnderQuadLightMatches(std::vector<std::string> overrides) {
+    const Color radiance(1.0f, 2.0f, 3.0f), kd(0.5f, 0.3f, 0.1f), ks(0.4f, 0.4f, 0.4f);
+    const int exponent = 20;
+    overrides.push_back(R"(materials.floor={"type": "plastic", "color": [0.5, 0.3, 0.1], "specular": 0.4, "exponent": 20})");
+    const std::string lights =
+        R"("lights": [{"type": "quad", "corner": [0, 1.5, 0], "edge_u": [2, 0, 0], "edge_v": [0, 0, 3], "radiance": [1, 2, 3]}])";
+    const std::vector<Vec3d> quad = {{0, 1.5, 0}, {2, 1.5, 0}, {2, 1.5, 3}, {0, 1.5, 3}};
+    const Vec3d eye(0.3, 1, 0.4), n(0, 1, 0);
+    expectMatchesReference(
+        lights,
+        [&](const Vec3d& p) {
+            const Vec3d wo = normalize(eye - p);
+            const Vec3d r = n * (2 * dot(wo, n)) - wo;
+            const double psa = polygonProjectedSolidAngle(p, n, quad);
+            const double moment = polygonPhongMoment(p, n, r, exponent, quad);
+            return radiance * (kd * float(psa / M_PI) + ks * float((exponent + 2) / (2 * M_PI) * moment));
+        },
+        overrides);
+}
+
+TEST(Analytic, QuadLightOverPlasticFloorMatchesArvoMoment) {
+    expectPlasticUnderQuadLightMatches({"render.light_sampling=\"area\""});
+}
+
+TEST(Analytic, PlasticWithSolidAngleSampling) { expectPlasticUnderQuadLightMatches({"render.light_sampling=\"solid_angle\""}); }
+
+TEST(Analytic, PlasticWithRatioEstimator) { expectPlasticUnderQuadLightMatches({"render.estimator=\"ratio\""}); }
 
 TEST(Analytic, PointLightOverMatteFloorIsCosineOverDistanceSquared) {
     const Color intensity(2.0f, 1.0f, 0.5f), albedo(0.8f, 0.5f, 0.2f);
