@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
-# Regenerates the README's speed-against-error tables: for each scene below, a reference and
-# the strategy ladders of tools/convergence_strategies.json at 192×144, 2 threads, timings as
-# medians of 3 runs, via tools/convergence.sh. Tables go to tools/reports/convergence_<scene>.md,
-# plots and CSVs to out/convergence/<scene>/.
+# Regenerates the README's speed-against-error tables.
+#  1. For each scene below, a reference and the strategy ladders of
+#     tools/convergence_strategies.json at 192×144, 2 threads, timings as medians of 3 runs, via
+#     tools/convergence.sh. Tables go to tools/reports/convergence_<scene>.md, plots and CSVs to
+#     out/convergence/<scene>/ (the plot is copied beside the table).
+#  2. Penumbra against Mitsuba 3 on the two diffuse soft-shadow scenes at 512×384, 2 threads
+#     (tools/convergence_mitsuba.json; needs Mitsuba in .venv-tools/, which tools/compare_mitsuba.sh
+#     installs) →
+#     tools/reports/convergence_mitsuba_<scene>.{md,png}.
+# Extra arguments go to every convergence.py call (e.g. --repeats 5). About 30 minutes on 2 cores.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 mkdir -p "$ROOT/tools/reports"
@@ -11,4 +17,10 @@ for scene in default cones seed; do
     --set film.width=192 --set film.height=144 --targets 1e-3,1e-4 --threads 2 --repeats 3 \
     --markdown-out "$ROOT/tools/reports/convergence_$scene.md" "$@"
   cp "$ROOT/out/convergence/$scene/convergence.png" "$ROOT/tools/reports/convergence_$scene.png"
+done
+for scene in cylinders cones; do
+  "$ROOT/tools/convergence.sh" "$ROOT/scenes/compare_$scene.json" --config "$ROOT/tools/convergence_mitsuba.json" \
+    --set film.width=512 --set film.height=384 --targets 1e-2,1e-3 --threads 2 --repeats 3 \
+    --markdown-out "$ROOT/tools/reports/convergence_mitsuba_$scene.md" "$@"
+  cp "$ROOT/out/convergence/compare_$scene/convergence.png" "$ROOT/tools/reports/convergence_mitsuba_$scene.png"
 done
