@@ -1,8 +1,9 @@
 // The adaptive shadow estimator is unbiased: at floor points in a penumbra, its mean over many
-// independent sample keys matches the exact direct light, computed by Lambert's polygon
-// formula for the visible part of the light (light rectangle minus the occluder's projection
-// onto the light plane — both axis-aligned here, so the difference is exact). Checked for the
-// adaptive sampler and for fixed counts, at 5 standard errors (false alarm ~6e-7 per point).
+// independent sample keys matches the exact direct light, computed in closed form for the
+// visible part of the light (light rectangle minus the occluder's projection onto the light
+// plane — both axis-aligned here, so the difference is exact): Lambert's polygon formula for a
+// matte floor, plus Arvo's Phong moment for a plastic one. Checked for the adaptive sampler
+// and for fixed counts, at 5 standard errors (false alarm ~6e-7 per point).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,8 +24,22 @@ const char* kScene = R"({
     {"type": "quad", "corner": [-10, 0, -10], "edge_u": [0, 0, 20], "edge_v": [20, 0, 0], "material": "m"},
     {"type": "quad", "corner": [-0.9, 1, -0.3], "edge_u": [0.3, 0, 0], "edge_v": [0, 0, 0.6], "material": "m"}]})";
 
-// Exact reflected radiance at floor point p (albedo 1, L = 1): (1/π)·PSA(visible light).
-double exactRadiance(const Vec3d& p) {
+// The floor's material for the plastic variants: the probes look straight down, so the
+// mirror direction is +y.
+const char* kPlastic = R"(materials.m={"type": "plastic", "color": 0.5, "specular": 0.5, "exponent": 3})";
+
+// The reflected radiance (L = 1) from a polygon on the light plane, for the floor material:
+// albedo 1, or the plastic above.
+using LobeIntegral = double (*)(const Vec3d& p, const std::vector<Vec3d>& polygon);
+double matteLobe(const Vec3d& p, const std::vector<Vec3d>& polygon) {
+    return polygonProjectedSolidAngle(p, {0, 1, 0}, polygon) / M_PI;
+}
+double plasticLobe(const Vec3d& p, const std::vector<Vec3d>& polygon) {
+    return 0.5 * matteLobe(p, polygon) + 0.5 * (3 + 2) / (2 * M_PI) * polygonPhongMoment(p, {0, 1, 0}, {0, 1, 0}, 3, polygon);
+}
+
+// Exact reflected radiance at floor point p from the visible part of the light.
+double exactRadiance(const Vec3d& p, LobeIntegral lobe) {
     const double lx0 = -3.3, lx1 = -2.7, lz0 = -0.3, lz1 = 0.3, h = 4, ho = 1;
     // Project the occluder's rectangle from p onto the light plane y = h.
     const double k = h / ho;  // p + k·(o − p) lies on y = h for o on y = ho (p.y = 0)
@@ -32,12 +47,12 @@ double exactRadiance(const Vec3d& p) {
     const double oz0 = p.z + k * (-0.3 - p.z), oz1 = p.z + k * (0.3 - p.z);
     const double ix0 = std::max(lx0, std::min(ox0, ox1)), ix1 = std::min(lx1, std::max(ox0, ox1));
     const double iz0 = std::max(lz0, std::min(oz0, oz1)), iz1 = std::min(lz1, std::max(oz0, oz1));
-    auto psa = [&](double x0, double x1, double z0, double z1) {
-        return polygonProjectedSolidAngle(p, {0, 1, 0}, {{x0, h, z0}, {x1, h, z0}, {x1, h, z1}, {x0, h, z1}});
+    auto rectangle = [&](double x0, double x1, double z0, double z1) {
+        return lobe(p, {{x0, h, z0}, {x1, h, z0}, {x1, h, z1}, {x0, h, z1}});
     };
-    double visible = psa(lx0, lx1, lz0, lz1);
-    if (ix0 < ix1 && iz0 < iz1) visible -= psa(ix0, ix1, iz0, iz1);
-    return visible / M_PI;
+    double visible = rectangle(lx0, lx1, lz0, lz1);
+    if (ix0 < ix1 && iz0 < iz1) visible -= rectangle(ix0, ix1, iz0, iz1);
+    return visible;
 }
 
 struct Moments {
@@ -45,7 +60,8 @@ struct Moments {
 };
 
 // Mean and standard error of n independent estimates at floor point (x, 0, 0.05).
-Moments estimateAt(const LoadedScene& s, const Accel& accel, const ShadowSampling& sampling, double x, int n) {
+Moments estimateAt(const LoadedScene& s, const Accel& accel, const ShadowSampling& sampling, double x, int n,
+                   LobeIntegral lobe = matteLobe) {
     Ray probe;
     probe.o = {float(x), 0.5f, 0.05f};
     probe.d = {0, -1, 0};
@@ -61,21 +77,22 @@ Moments estimateAt(const LoadedScene& s, const Accel& accel, const ShadowSamplin
         sum2 += v * v;
     }
     const double mean = sum / n, var = std::max(0.0, sum2 / n - mean * mean);
-    return {mean, std::sqrt(var / n), exactRadiance(Vec3d(hit.p))};
+    return {mean, std::sqrt(var / n), exactRadiance(Vec3d(hit.p), lobe)};
 }
 
 // Points across the penumbra (x from near the umbra to near the lit edge) and one lit.
 const double kProbes[] = {-0.28, -0.2, -0.12, 0.15, 0.25, 0.5};
 
-void expectUnbiased(int minSamples, int maxSamples, const std::string& sampling = "area") {
-    std::string scene = kScene;
-    LoadedScene s = loadSceneFromText(scene, "adaptive.json", ".", {"render.light_sampling=\"" + sampling + "\""});
+void expectUnbiased(int minSamples, int maxSamples, const std::string& sampling = "area", bool plastic = false) {
+    std::vector<std::string> overrides = {"render.light_sampling=\"" + sampling + "\""};
+    if (plastic) overrides.push_back(kPlastic);
+    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".", overrides);
     const Accel accel(s.scene);
     ShadowSampling shadow;
     shadow.minSamples = minSamples;
     shadow.maxSamples = maxSamples;
     for (double x : kProbes) {
-        const Moments m = estimateAt(s, accel, shadow, x, 20000);
+        const Moments m = estimateAt(s, accel, shadow, x, 20000, plastic ? plasticLobe : matteLobe);
         EXPECT_LE(std::abs(m.mean - m.exact), 5 * m.standardError + 1e-4 * m.exact)
             << "x = " << x << ": mean " << m.mean << " exact " << m.exact << " standard error " << m.standardError;
     }
@@ -84,6 +101,7 @@ void expectUnbiased(int minSamples, int maxSamples, const std::string& sampling 
 TEST(AdaptiveShadows, AdaptiveEstimatorIsUnbiased) { expectUnbiased(4, 64); }
 TEST(AdaptiveShadows, FixedEstimatorIsUnbiased) { expectUnbiased(16, 16); }
 TEST(AdaptiveShadows, SolidAngleSamplingIsUnbiased) { expectUnbiased(4, 64, "solid_angle"); }
+TEST(AdaptiveShadows, PlasticIsUnbiased) { expectUnbiased(4, 64, "area", true); }
 
 TEST(RatioEstimator, NoiseFreeWhereLitOrInUmbra) {
     LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
@@ -101,20 +119,14 @@ TEST(RatioEstimator, NoiseFreeWhereLitOrInUmbra) {
 TEST(RatioEstimator, GlossyLobeNoiseFreeWhereLitOrInUmbra) {
     // A plastic floor: the Phong lobe's share comes from Arvo's moment, so a lit point is
     // exact too, not just its diffuse part. The probe looks straight down: r = +y.
-    LoadedScene s = loadSceneFromText(
-        kScene, "adaptive.json", ".",
-        {R"(materials.m={"type": "plastic", "color": 0.5, "specular": 0.5, "exponent": 3})"});
+    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".", {kPlastic});
     const Accel accel(s.scene);
     ShadowSampling shadow;
     shadow.ratioEstimator = true;
-    const Moments lit = estimateAt(s, accel, shadow, 0.9, 200);
-    const Vec3d p(0.9, 0, 0.05), up(0, 1, 0);
-    const std::vector<Vec3d> light = {{-3.3, 4, -0.3}, {-2.7, 4, -0.3}, {-2.7, 4, 0.3}, {-3.3, 4, 0.3}};
-    const double exact = 0.5 / M_PI * polygonProjectedSolidAngle(p, up, light) +
-                         0.5 * 5 / (2 * M_PI) * polygonPhongMoment(p, up, up, 3, light);
-    EXPECT_NEAR(lit.mean, exact, 1e-5 * exact);
-    EXPECT_LT(lit.standardError, 1e-6 * exact);
-    const Moments umbra = estimateAt(s, accel, shadow, 0.0, 200);
+    const Moments lit = estimateAt(s, accel, shadow, 0.9, 200, plasticLobe);
+    EXPECT_NEAR(lit.mean, lit.exact, 1e-5 * lit.exact);
+    EXPECT_LT(lit.standardError, 1e-6 * lit.exact);
+    const Moments umbra = estimateAt(s, accel, shadow, 0.0, 200, plasticLobe);
     EXPECT_EQ(umbra.mean, 0.0);
     EXPECT_EQ(umbra.standardError, 0.0);
 }
@@ -122,19 +134,24 @@ TEST(RatioEstimator, GlossyLobeNoiseFreeWhereLitOrInUmbra) {
 TEST(RatioEstimator, ConsistentBiasShrinksWithSamples) {
     // A ratio of two estimates from the same samples is biased at finite counts but converges:
     // with 64 samples per point its mean is within 1% of the exact value at every probe (the
-    // measured bias), and never farther than with 4.
-    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
-    const Accel accel(s.scene);
-    for (double x : kProbes) {
-        ShadowSampling few, many;
-        few.ratioEstimator = many.ratioEstimator = true;
-        few.minSamples = few.maxSamples = 4;
-        many.minSamples = many.maxSamples = 64;
-        const Moments a = estimateAt(s, accel, few, x, 20000), b = estimateAt(s, accel, many, x, 20000);
-        const double biasFew = std::abs(a.mean - a.exact), biasMany = std::abs(b.mean - b.exact);
-        EXPECT_LT(biasMany, 0.01 * b.exact + 5 * b.standardError) << "x = " << x;
-        EXPECT_LE(biasMany, biasFew + 5 * (a.standardError + b.standardError)) << "x = " << x;
-        testing::Test::RecordProperty("bias_at_" + std::to_string(x), std::to_string(biasMany / b.exact));
+    // measured bias), and never farther than with 4 — for the diffuse lobe and the glossy one.
+    for (bool plastic : {false, true}) {
+        LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".", plastic ? std::vector<std::string>{kPlastic}
+                                                                                 : std::vector<std::string>{});
+        const Accel accel(s.scene);
+        const LobeIntegral lobe = plastic ? plasticLobe : matteLobe;
+        for (double x : kProbes) {
+            ShadowSampling few, many;
+            few.ratioEstimator = many.ratioEstimator = true;
+            few.minSamples = few.maxSamples = 4;
+            many.minSamples = many.maxSamples = 64;
+            const Moments a = estimateAt(s, accel, few, x, 20000, lobe), b = estimateAt(s, accel, many, x, 20000, lobe);
+            const double biasFew = std::abs(a.mean - a.exact), biasMany = std::abs(b.mean - b.exact);
+            EXPECT_LT(biasMany, 0.01 * b.exact + 5 * b.standardError) << "x = " << x;
+            EXPECT_LE(biasMany, biasFew + 5 * (a.standardError + b.standardError)) << "x = " << x;
+            testing::Test::RecordProperty(std::string(plastic ? "plastic" : "matte") + "_bias_at_" + std::to_string(x),
+                                          std::to_string(biasMany / b.exact));
+        }
     }
 }
 
