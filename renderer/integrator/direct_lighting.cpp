@@ -15,9 +15,9 @@ namespace penumbra {
 // and the per-channel range of the light reaching the point (Le·V) that the seed's stopping
 // criterion looks at.
 struct LightStream {
-    explicit LightStream(uint64_t streamSeed) : seed(streamSeed) {}
+    explicit LightStream(uint64_t seed) : points(seed) {}
 
-    uint64_t seed;
+    ScrambledSobol2D points;
     int count = 0;
     Color diffuseVisible, glossyVisible;
     double diffuseWeightVisible = 0, diffuseWeightAll = 0;
@@ -95,7 +95,7 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
     };
     for (const SampleRange& range : ranges)
         for (int index = range.stream->count; index < range.end; ++index) {
-            sobol2D(uint32_t(index), range.stream->seed, scratch.u[pending], scratch.v[pending]);
+            range.stream->points.point(uint32_t(index), scratch.u[pending], scratch.v[pending]);
             scratch.stream[pending] = range.stream;
             if (++pending == ShadowScratch::kBatch) flush();
         }

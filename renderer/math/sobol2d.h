@@ -32,22 +32,44 @@ inline uint32_t laineKarras(uint32_t x, uint32_t seed) {
 
 inline uint32_t owenScramble(uint32_t x, uint32_t seed) { return reverseBits32(laineKarras(reverseBits32(x), seed)); }
 
-// Point `index` of the scrambled sequence identified by `seed`, in [0,1)².
+// The second Sobol' dimension in the bit-reversed domain: its direction numbers reversed are
+// the rows of Pascal's triangle mod 2 (r_k = r_{k-1} ^ (r_{k-1} << 1), i.e. (1 + z)^k), so
+// reverse(y) = Σ_k bit_k(index)·(1 + z)^k = B(1 + z) with B the index's bit polynomial. That
+// Taylor shift splits B = B0 + w^s·B1 and uses (1 + z)^s = 1 + z^s for s a power of two:
+// B(1 + z) = B0(1 + z) + B1(1 + z) + z^s·B1(1 + z), i.e. each block's upper half is XORed onto
+// its lower half, for s = 1, 2, 4, 8, 16 — five steps instead of a loop over the index's bits.
+inline uint32_t sobolSecondReversed(uint32_t index) {
+    index ^= (index & 0xaaaaaaaau) >> 1;
+    index ^= (index & 0xccccccccu) >> 2;
+    index ^= (index & 0xf0f0f0f0u) >> 4;
+    index ^= (index & 0xff00ff00u) >> 8;
+    index ^= (index & 0xffff0000u) >> 16;
+    return index;
+}
+
+// The scrambled sequence identified by `seed`; its points lie in [0,1)².
 // The index is not shuffled (Burley's extra step): each stream uses a single 2D pair with a
 // scramble of its own, so there are no other dimensions to decorrelate from.
 // Both dimensions are built bit-reversed, which is the domain the scramble works in: the first
 // is the radical inverse reverse(index), so its scramble is reverse(LK(index)); the second is
-// the Sobol' matrix with direction numbers v_k = v_{k-1} ^ (v_{k-1} >> 1), whose reversals
-// r_k = r_{k-1} ^ (r_{k-1} << 1) give reverse(y) directly. Equal to owenScramble of each.
-inline void sobol2D(uint32_t index, uint64_t seed, float& u, float& v) {
-    uint32_t yReversed = 0;
-    for (uint32_t bits = index, dir = 1u; bits != 0; bits >>= 1, dir ^= dir << 1)
-        if (bits & 1u) yReversed ^= dir;
-    const uint64_t scramble = mix64(seed);
-    const uint32_t x = reverseBits32(laineKarras(index, uint32_t(scramble)));
-    const uint32_t y = reverseBits32(laineKarras(yReversed, uint32_t(scramble >> 32)));
-    u = float(x >> 8) * 0x1p-24f;
-    v = float(y >> 8) * 0x1p-24f;
-}
+// reverse(sobolSecondReversed(index)). Equal to owenScramble of each.
+class ScrambledSobol2D {
+  public:
+    // The seed is mixed once here, not once per point.
+    explicit constexpr ScrambledSobol2D(uint64_t seed) : scramble_(mix64(seed)) {}
+
+    void point(uint32_t index, float& u, float& v) const {
+        const uint32_t x = reverseBits32(laineKarras(index, uint32_t(scramble_)));
+        const uint32_t y = reverseBits32(laineKarras(sobolSecondReversed(index), uint32_t(scramble_ >> 32)));
+        u = float(x >> 8) * 0x1p-24f;
+        v = float(y >> 8) * 0x1p-24f;
+    }
+
+  private:
+    uint64_t scramble_;
+};
+
+// Point `index` of the sequence identified by `seed`.
+inline void sobol2D(uint32_t index, uint64_t seed, float& u, float& v) { ScrambledSobol2D(seed).point(index, u, v); }
 
 }  // namespace penumbra

@@ -34,6 +34,22 @@ TEST(Sobol2D, PowerOfTwoPrefixesAreElementaryIntervalStratified) {
     }
 }
 
+TEST(Sobol2D, SecondDimensionEqualsItsDirectionNumbers) {
+    // The definition: XOR of the reversed direction numbers r_k = r_{k-1} ^ (r_{k-1} << 1) of
+    // the index's set bits; every 16-bit index and a spread of larger ones.
+    auto definition = [](uint32_t index) {
+        uint32_t y = 0;
+        for (uint32_t bits = index, dir = 1u; bits != 0; bits >>= 1, dir ^= dir << 1)
+            if (bits & 1u) y ^= dir;
+        return y;
+    };
+    for (uint32_t i = 0; i < (1u << 16); ++i) ASSERT_EQ(sobolSecondReversed(i), definition(i)) << i;
+    for (uint64_t k = 0; k < 100000; ++k) {
+        const uint32_t i = uint32_t(mix64(k));
+        ASSERT_EQ(sobolSecondReversed(i), definition(i)) << i;
+    }
+}
+
 TEST(Sobol2D, EachPointIsUniformOverSeeds) {
     // Point 5 of many independently scrambled sequences: chi² over 16×16 cells.
     // 255 degrees of freedom; the 1e-6 upper quantile is about 390.
