@@ -53,9 +53,8 @@ git -C "$ROOT" diff --quiet HEAD 2>/dev/null || COMMIT="$COMMIT + local changes"
   echo "this process's CPU time / wall time; \"other + stolen\" what other processes and the hypervisor"
   echo "took meanwhile (/proc/stat). Noise that neither shows (the host's other tenants) remains: single"
   echo "runs vary by up to ~20 %. Whether the 2 vCPUs are 2 physical cores cannot be seen from inside the VM."
-  echo "Thread counts are set with tbb::global_control: penumbra's ThreadLimit (core/parallel.cpp) does"
-  echo "not limit anything (it keeps a copy of a global_control whose original, a temporary, is destroyed),"
-  echo "so \`penumbra -t 1\` uses every core."
+  echo "Thread counts are set with tbb::global_control, the same mechanism \`penumbra -t N\` uses (its"
+  echo "ThreadLimit in core/parallel.cpp constructs the global_control in place, so the limit holds)."
   echo
   echo "$TABLES"
   echo
