@@ -31,8 +31,8 @@ means; since both are unbiased (what this script checks), that is the expected r
 run against the true image. The time to 1e-3 extrapolates with relMSE ∝ 1/spp: exact for
 Mitsuba's independent sampler; for Penumbra's stratified sampler (which converges faster) it
 overestimates the spp needed above the spp measured and underestimates it below. One Penumbra
-sample per pixel carries 4–64 shadow rays per quad light (adaptive), one Mitsuba sample one
-emitter and one BSDF sample, so ms/spp compares cost per sample, not per ray; the time to a
+sample per pixel carries render.shadow_samples rays per quad light (8 by default), one Mitsuba
+sample one emitter and one BSDF sample, so ms/spp compares cost per sample, not per ray; the time to a
 relMSE is the fair comparison.
 
 Exit status: 0 agreement, 1 disagreement, 2 usage or setup error.

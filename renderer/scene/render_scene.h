@@ -54,12 +54,13 @@ struct EmitterQuad {
 };
 
 // Defaults are the measured winners of tools/speed_vs_error.sh (tools/reports/convergence_*.md):
-// a fixed 16 rays reached every error target sooner than the seed's adaptive 4…64.
+// a fixed 8 rays reached every error target sooner than 4, 16, the seed's adaptive 4…64 and
+// the ratio estimator.
 struct ShadowSampling {
-    int minSamples = 16;   // per quad light per shading point; even, >= 2
-    int maxSamples = 16;   // even, >= minSamples
+    int minSamples = 8;   // per quad light per shading point; even, >= 2
+    int maxSamples = 8;   // even, >= minSamples
     float tolerance = 0.05f;
-    bool ratioEstimator = false;  // Heitz et al. 2018: exact unshadowed diffuse light × sampled visibility
+    bool ratioEstimator = false;  // Heitz et al. 2018: exact unshadowed light per lobe × sampled visibility
 };
 
 enum class CameraSampling { Stratified, Sobol };

@@ -30,8 +30,8 @@ TEST(Parser, MinimalSceneHasDocumentedDefaults) {
     EXPECT_EQ(s.render.spp, 16);
     EXPECT_EQ(s.render.maxDepth, 8);
     EXPECT_EQ(s.render.seed, 0u);
-    EXPECT_EQ(s.render.shadow.minSamples, 16);
-    EXPECT_EQ(s.render.shadow.maxSamples, 16);
+    EXPECT_EQ(s.render.shadow.minSamples, 8);
+    EXPECT_EQ(s.render.shadow.maxSamples, 8);
     EXPECT_FLOAT_EQ(s.render.shadow.tolerance, 0.05f);
     EXPECT_EQ(s.output.path, "empty.exr");
     EXPECT_EQ(s.output.aovs, 0u);
