@@ -3,7 +3,8 @@
 //
 // Each scene is loaded with loadScene (the overrides film.width/height and render.spp from
 // --resolution WxH, default 320x240, and --spp N, default 16; everything else is the scene's own,
-// so 16 shadow rays per quad light by area sampling) and timed two ways, at 1 and 2 threads
+// so the default fixed count of shadow rays per quad light by area sampling; adaptive counts are
+// refused) and timed two ways, at 1 and 2 threads
 // (tbb::global_control; the column "own cores", CPU time / wall time, confirms the limit):
 //  - integrator: renderImage(scene, Accel, camera, settings, film), the full render with the
 //    scene's AOVs; RenderStats::seconds and RenderStats::rays.
@@ -12,9 +13,10 @@
 //    same tiles with the same parallelFor. Per pixel, the integrator's camera samples (StratumGrid
 //    strata, jitter from the same SampleStream keys): one rtcIntersect1 each; at a hit that is not
 //    an emitter, for each light in scene order, the shadow rays the integrator would trace: point
-//    light 1 (rtcOccluded1); quad light 16 toward 4x4 jittered points of the quad, kept where the
-//    point faces the hit and the hit sees the light's front, traced as one rtcOccluded4/8/16
-//    packet chosen by the count as Accel::occluded does. This replicates the WORKLOAD (ray kinds,
+//    light 1 (rtcOccluded1); quad light n (render.shadow_samples) toward jittered points of the
+//    quad in StratumGrid::forSpp(n) strata, kept where the point faces the hit and the hit sees
+//    the light's front, traced as rtcOccluded1/4/8/16 packets chosen by the count as
+//    Accel::occluded does. This replicates the WORKLOAD (ray kinds,
 //    counts, packet widths, origins and targets on the same surfaces), not the exact rays: the
 //    integrator's light points are Sobol', its origins are offset by error bounds and its culling
 //    uses the shading normal. Both ray counts are printed and should agree within a few %.
@@ -138,7 +140,7 @@ struct Counts {
     uint64_t camera = 0, shadow = 0;
 };
 
-// `count` (1..16) shadow rays from o to targets[i] (t in (0, 1)) as one packet, as Accel::occluded.
+// `count` (1..16) shadow rays from o to targets[i] (t in (0, 1)) as one packet.
 template <int N, typename Packet, typename Trace>
 void occludedPacket(RTCScene scene, const Vec3& o, const Vec3* targets, int count, Trace trace) {
     RTCIntersectContext context;
@@ -156,7 +158,9 @@ void occludedPacket(RTCScene scene, const Vec3& o, const Vec3* targets, int coun
     trace(valid, scene, &context, &p);
 }
 
+// `count` shadow rays in packets of at most 16, as Accel::occluded splits them.
 void occludedRays(RTCScene scene, const Vec3& o, const Vec3* targets, int count) {
+    for (; count > 16; targets += 16, count -= 16) occludedPacket<16, RTCRay16>(scene, o, targets, 16, rtcOccluded16);
     if (count == 1) {
         RTCIntersectContext context;
         rtcInitIntersectContext(&context);
@@ -180,7 +184,8 @@ Counts bareTile(const BareScene& bare, const std::vector<BareLight>& lights, con
     const int tile = std::max(1, settings.tileSize);
     const int x0 = w.x0 + int(t % size_t(tilesX)) * tile, y0 = w.y0 + int(t / size_t(tilesX)) * tile;
     Counts n;
-    Vec3 targets[16];
+    const StratumGrid lightGrid = StratumGrid::forSpp(settings.shadow.maxSamples);
+    std::vector<Vec3> targets(size_t(std::max(1, settings.shadow.maxSamples)));
     for (int y = y0; y < std::min(y0 + tile, w.y1); ++y)
         for (int x = x0; x < std::min(x0 + tile, w.x1); ++x) {
             const uint64_t pixelKey = hashWords(settings.seed, uint64_t(uint32_t(x)) << 32 | uint32_t(y));
@@ -208,13 +213,15 @@ Counts bareTile(const BareScene& bare, const std::vector<BareLight>& lights, con
                     if (l.point) {
                         if (dot(ng, l.position - p) > 0) targets[count++] = l.position;
                     } else {
-                        for (int i = 0; i < 16; ++i) {
-                            const float u = (float(i % 4) + stream.next()) / 4, v = (float(i / 4) + stream.next()) / 4;
+                        for (int i = 0; i < settings.shadow.maxSamples; ++i) {
+                            float u, v;
+                            const float ju = stream.next(), jv = stream.next();
+                            lightGrid.position(i, ju, jv, u, v);
                             const Vec3 q = l.quad.point(u, v);
                             if (dot(ng, q - p) > 0 && dot(p - q, l.normal) > 0) targets[count++] = q;
                         }
                     }
-                    occludedRays(bare.scene, o, targets, count);
+                    occludedRays(bare.scene, o, targets.data(), count);
                     n.shadow += uint64_t(count);
                 }
             }
@@ -319,6 +326,11 @@ int main(int argc, char** argv) {
             loaded = loadScene(path, overrides);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "integrator_bench: %s\n", e.what());
+            return 1;
+        }
+        if (loaded.render.shadow.minSamples != loaded.render.shadow.maxSamples) {
+            std::fprintf(stderr, "integrator_bench: %s: adaptive shadow_samples (min != max) have no fixed workload to replay\n",
+                         path.c_str());
             return 1;
         }
         const RenderScene& scene = loaded.scene;
