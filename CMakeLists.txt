@@ -44,6 +44,9 @@ find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# No caller reads errno after maths calls; without this GCC keeps a branch (and a libm call) on
+# every sqrt, which also stops loops over samples from vectorising. Values are unchanged.
+add_compile_options(-fno-math-errno)
 
 function(penumbra_module name)
   file(GLOB_RECURSE _sources CONFIGURE_DEPENDS ${ARGN})

@@ -48,9 +48,13 @@ struct SampleRange {
 float channelSum(const Color& c) { return c.r + c.g + c.b; }
 
 // Adds the samples of every range: light points for a whole batch at once, then their shadow
-// rays together, so one Embree packet call serves both streams of a light.
+// rays together, so one Embree packet call serves both streams of a light. The contrast is kept
+// only for the adaptive rule and the lobe weights only for the ratio estimator: per shadow ray,
+// a setting that is off costs nothing.
 void extend(std::initializer_list<SampleRange> ranges, const Light& light, const Accel& accel, const SurfaceHit& hit,
-            const Brdf& brdf, ShadowScratch& scratch, int& shadowRays) {
+            const Brdf& brdf, const ShadowSampling& sampling, ShadowScratch& scratch, int& shadowRays) {
+    const bool keepContrast = sampling.minSamples < sampling.maxSamples;
+    const bool keepWeights = sampling.ratioEstimator;
     int pending = 0;
     // offsetRayOrigin depends on w only through the side of ng it points to: two origins
     // serve every shadow ray of this point.
@@ -77,19 +81,25 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
         for (int i = 0; i < pending; ++i) {
             LightStream& stream = *scratch.stream[i];
             const bool visible = scratch.slot[i] >= 0 && !scratch.blocked[scratch.slot[i]];
-            const Color seen = visible ? scratch.samples[i].Le : Color();
-            stream.seenMin = min(stream.seenMin, seen);
-            stream.seenMax = max(stream.seenMax, seen);
-            const float diffuseWeight = channelSum(scratch.diffuse[i]), glossyWeight = channelSum(scratch.glossy[i]);
-            stream.diffuseWeightAll += diffuseWeight;
-            stream.glossyWeightAll += glossyWeight;
+            ++stream.count;
+            if (keepContrast) {
+                const Color seen = visible ? scratch.samples[i].Le : Color();
+                stream.seenMin = min(stream.seenMin, seen);
+                stream.seenMax = max(stream.seenMax, seen);
+            }
             if (visible) {
                 stream.diffuseVisible += scratch.diffuse[i];
                 stream.glossyVisible += scratch.glossy[i];
-                stream.diffuseWeightVisible += diffuseWeight;
-                stream.glossyWeightVisible += glossyWeight;
             }
-            ++stream.count;
+            if (keepWeights) {
+                const float diffuseWeight = channelSum(scratch.diffuse[i]), glossyWeight = channelSum(scratch.glossy[i]);
+                stream.diffuseWeightAll += diffuseWeight;
+                stream.glossyWeightAll += glossyWeight;
+                if (visible) {
+                    stream.diffuseWeightVisible += diffuseWeight;
+                    stream.glossyWeightVisible += glossyWeight;
+                }
+            }
         }
         pending = 0;
     };
@@ -155,10 +165,13 @@ Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit
     const int pilot = sampling.minSamples / 2;
     const int full = sampling.maxSamples / 2;
     LightStream a(hashWords(lightKey, 0xA)), b(hashWords(lightKey, 0xB));
-    extend({{&a, pilot}, {&b, pilot}}, light, accel, hit, brdf, scratch, shadowRays);
-    const bool extendA = b.contrast() > sampling.tolerance;
-    const bool extendB = a.contrast() > sampling.tolerance;
-    extend({{&a, extendA ? full : pilot}, {&b, extendB ? full : pilot}}, light, accel, hit, brdf, scratch, shadowRays);
+    extend({{&a, pilot}, {&b, pilot}}, light, accel, hit, brdf, sampling, scratch, shadowRays);
+    if (full > pilot) {
+        const bool extendA = b.contrast() > sampling.tolerance;
+        const bool extendB = a.contrast() > sampling.tolerance;
+        extend({{&a, extendA ? full : pilot}, {&b, extendB ? full : pilot}}, light, accel, hit, brdf, sampling, scratch,
+               shadowRays);
+    }
     return combine(a, b, light, hit, brdf, sampling.ratioEstimator);
 }
 

@@ -17,11 +17,13 @@ QuadLight::QuadLight(const Parallelogram& shape, const Color& radiance, LightSam
 // area sampling, whose 1/pdf is A·cosθl / r².
 LightSample QuadLight::toSample(const Vec3& pRef, const Vec3& pLight, float solidAnglePerSample) const {
     const Vec3 d = pLight - pRef;
-    const float r2 = lengthSquared(d);
-    const Vec3 wi = d / std::sqrt(r2);
+    // One division per sample, not four: this runs for every shadow ray.
+    const float inverseDistance = 1 / std::sqrt(lengthSquared(d));
+    const Vec3 wi = d * inverseDistance;
     const float cosLight = -dot(wi, n_);
     if (!(cosLight > 0)) return {pLight, wi, Color(), Color()};  // the back of the light
-    const float inversePdf = solidAnglePerSample > 0 ? solidAnglePerSample : area_ * cosLight / r2;
+    const float inversePdf =
+        solidAnglePerSample > 0 ? solidAnglePerSample : area_ * cosLight * (inverseDistance * inverseDistance);
     return {pLight, wi, radiance_, radiance_ * inversePdf};
 }
 
