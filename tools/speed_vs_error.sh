@@ -4,7 +4,7 @@
 #     tools/convergence_strategies.json at 192×144, 2 threads, timings as medians of 3 runs, via
 #     tools/convergence.sh. Tables go to tools/reports/convergence_<scene>.md, plots and CSVs to
 #     out/convergence/<scene>/ (the plot is copied beside the table).
-#  2. Penumbra against Mitsuba 3 on the two diffuse soft-shadow scenes at 512×384, 2 threads
+#  2. Penumbra against Mitsuba 3 on the four diffuse soft-shadow scenes at 512×384, 2 threads
 #     (tools/convergence_mitsuba.json; needs Mitsuba in .venv-tools/, which tools/compare_mitsuba.sh
 #     installs) →
 #     tools/reports/convergence_mitsuba_<scene>.{md,png}.
@@ -18,9 +18,19 @@ for scene in default cones seed; do
     --markdown-out "$ROOT/tools/reports/convergence_$scene.md" "$@"
   cp "$ROOT/out/convergence/$scene/convergence.png" "$ROOT/tools/reports/convergence_$scene.png"
 done
-for scene in cylinders cones; do
-  "$ROOT/tools/convergence.sh" "$ROOT/scenes/compare_$scene.json" --config "$ROOT/tools/convergence_mitsuba.json" \
+# name, scene, extra overrides. The default scene goes without its point light: in Mitsuba the
+# quad light's rectangle would shadow it (in Penumbra lights cast no shadows), so the two
+# renderers would converge to images that differ in about 1 % of the pixels.
+mitsuba_compare() {
+  local name="$1" scene="$2"
+  shift 2
+  "$ROOT/tools/convergence.sh" "$ROOT/scenes/$scene" --config "$ROOT/tools/convergence_mitsuba.json" \
     --set film.width=512 --set film.height=384 --targets 1e-2,1e-3 --threads 2 --repeats 3 \
-    --markdown-out "$ROOT/tools/reports/convergence_mitsuba_$scene.md" "$@"
-  cp "$ROOT/out/convergence/compare_$scene/convergence.png" "$ROOT/tools/reports/convergence_mitsuba_$scene.png"
-done
+    --out-dir "$ROOT/out/convergence/mitsuba_$name" --markdown-out "$ROOT/tools/reports/convergence_mitsuba_$name.md" "$@"
+  cp "$ROOT/out/convergence/mitsuba_$name/convergence.png" "$ROOT/tools/reports/convergence_mitsuba_$name.png"
+}
+mitsuba_compare cylinders compare_cylinders.json "$@"
+mitsuba_compare cones compare_cones.json "$@"
+mitsuba_compare cones_scene cones.json "$@"
+mitsuba_compare default_quad_light default.json \
+  --set 'lights=[{"type": "quad", "corner": [-0.9, 3.6, -1.2], "edge_u": [1.8, 0, 0], "edge_v": [0, 0, 1.2], "radiance": [14, 13, 12]}]' "$@"
