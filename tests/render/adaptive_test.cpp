@@ -131,6 +131,40 @@ TEST(RatioEstimator, GlossyLobeNoiseFreeWhereLitOrInUmbra) {
     EXPECT_EQ(umbra.standardError, 0.0);
 }
 
+TEST(RatioEstimator, NarrowLobeMissedBySamplesTakesTheDiffuseVisibility) {
+    // A 20 × 20 light 1 above a floor of Phong exponent 1000: the lobe (about 0.03 rad wide)
+    // covers a ten-thousandth of the light, so 8 area samples practically never weigh it and
+    // its own visibility ratio is undefined; the estimator then takes the diffuse lobe's
+    // (1 here, fully lit) and returns the closed form exactly, where plain Monte Carlo is
+    // almost always 0 and rarely enormous.
+    const char* scene = R"({
+      "materials": {"m": {"type": "plastic", "color": 0.5, "specular": 0.5, "exponent": 1000}},
+      "lights": [{"type": "quad", "corner": [-10, 1, -10], "edge_u": [20, 0, 0], "edge_v": [0, 0, 20], "radiance": 1}],
+      "objects": [{"type": "quad", "corner": [-10, 0, -10], "edge_u": [0, 0, 20], "edge_v": [20, 0, 0], "material": "m"}]})";
+    LoadedScene s = loadSceneFromText(scene, "narrow.json", ".");
+    const Accel accel(s.scene);
+    ShadowSampling shadow;
+    shadow.ratioEstimator = true;
+    shadow.minSamples = shadow.maxSamples = 8;
+    Ray probe;
+    probe.o = {0.3f, 0.5f, 0.2f};
+    probe.d = {0, -1, 0};
+    HitRecord record;
+    ASSERT_TRUE(accel.intersect(probe, record));
+    const SurfaceHit hit = accel.surfaceHit(probe, record);
+    const Vec3d p(hit.p), up(0, 1, 0);
+    const std::vector<Vec3d> light = {{-10, 1, -10}, {10, 1, -10}, {10, 1, 10}, {-10, 1, 10}};
+    const double exact = 0.5 / M_PI * polygonProjectedSolidAngle(p, up, light) +
+                         0.5 * (1000 + 2) / (2 * M_PI) * polygonPhongMoment(p, up, up, 1000, light);
+    ASSERT_GT(0.5 * (1000 + 2) / (2 * M_PI) * polygonPhongMoment(p, up, up, 1000, light), 0.4);  // the lobe is most of it
+    ShadowScratch scratch;
+    for (int k = 0; k < 50; ++k) {
+        const double v = estimateDirectLighting(s.scene, accel, hit, s.scene.materials[0]->brdf(hit), shadow,
+                                                hashWords(uint64_t(k), 3), scratch).radiance.g;
+        EXPECT_NEAR(v, exact, 1e-5 * exact) << "key " << k;
+    }
+}
+
 TEST(RatioEstimator, ConsistentBiasShrinksWithSamples) {
     // A ratio of two estimates from the same samples is biased at finite counts but converges:
     // with 64 samples per point its mean is within 1% of the exact value at every probe (the
