@@ -68,7 +68,11 @@ double polygonPhongMoment(const Vec3d& p, const Vec3d& n, const Vec3d& r, int ex
     Vec3d above[kMaxPolygonVertices + 1], both[kMaxPolygonVertices + 2];
     int m = clipToHalfSpace(p, n, vertices, count, above);
     if (m < 3) return 0.0;
-    m = clipToHalfSpace(p, r, above, m, both);
+    // Lambert's case (r = n) is clipped already.
+    if (r == n)
+        std::copy(above, above + m, both);
+    else
+        m = clipToHalfSpace(p, r, above, m, both);
     if (m < 3) return 0.0;
 
     Vec3d u[kMaxPolygonVertices + 2];
@@ -92,16 +96,17 @@ double polygonPhongMoment(const Vec3d& p, const Vec3d& n, const Vec3d& r, int ex
         const Vec3d c = cross(ui, uj);
         const double sinTheta = length(c);
         if (sinTheta == 0) continue;  // an edge seen end-on contributes nothing
+        const double cosTheta = std::clamp(dot(ui, uj), -1.0, 1.0);
         const Vec3d gamma = c / sinTheta;
         const Vec3d t = cross(gamma, ui);  // unit, in the edge's plane, from uᵢ toward uᵢ₊₁
         // atan2 keeps Θ accurate for tiny angles where acos loses all digits.
-        const double theta = std::atan2(sinTheta, std::clamp(dot(ui, uj), -1.0, 1.0));
+        const double theta = std::atan2(sinTheta, cosTheta);
         EdgeTerms& e = edges[edgeCount++];
         e.a = dot(r, ui);
         e.b = dot(r, t);
         e.c2 = e.a * e.a + e.b * e.b;
         e.gEnd = dot(r, uj);
-        e.dgEnd = -e.a * std::sin(theta) + e.b * std::cos(theta);
+        e.dgEnd = -e.a * sinTheta + e.b * cosTheta;
         e.I = odd ? e.b - e.dgEnd : theta;
         e.aPower = odd ? e.a * e.a : e.a;
         e.endPower = odd ? e.gEnd * e.gEnd : e.gEnd;
