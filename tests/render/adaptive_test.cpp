@@ -103,32 +103,28 @@ TEST(AdaptiveShadows, FixedEstimatorIsUnbiased) { expectUnbiased(16, 16); }
 TEST(AdaptiveShadows, SolidAngleSamplingIsUnbiased) { expectUnbiased(4, 64, "solid_angle"); }
 TEST(AdaptiveShadows, PlasticIsUnbiased) { expectUnbiased(4, 64, "area", true); }
 
-TEST(RatioEstimator, NoiseFreeWhereLitOrInUmbra) {
-    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
+// The ratio estimator at a lit probe equals the closed form (to meanTolerance, relative) with
+// no spread over sample keys, and in the umbra is exactly 0.
+void expectNoiseFreeWhereLitOrInUmbra(const std::vector<std::string>& overrides, LobeIntegral lobe,
+                                      double meanTolerance) {
+    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".", overrides);
     const Accel accel(s.scene);
     ShadowSampling shadow;
     shadow.ratioEstimator = true;
-    const Moments lit = estimateAt(s, accel, shadow, 0.9, 200);
-    EXPECT_NEAR(lit.mean, lit.exact, 1e-6 * lit.exact);
+    const Moments lit = estimateAt(s, accel, shadow, 0.9, 200, lobe);
+    EXPECT_NEAR(lit.mean, lit.exact, meanTolerance * lit.exact);
     EXPECT_LT(lit.standardError, 1e-6 * lit.exact);
-    const Moments umbra = estimateAt(s, accel, shadow, 0.0, 200);
+    const Moments umbra = estimateAt(s, accel, shadow, 0.0, 200, lobe);
     EXPECT_EQ(umbra.mean, 0.0);
     EXPECT_EQ(umbra.standardError, 0.0);
 }
 
+TEST(RatioEstimator, NoiseFreeWhereLitOrInUmbra) { expectNoiseFreeWhereLitOrInUmbra({}, matteLobe, 1e-6); }
+
 TEST(RatioEstimator, GlossyLobeNoiseFreeWhereLitOrInUmbra) {
     // A plastic floor: the Phong lobe's share comes from Arvo's moment, so a lit point is
     // exact too, not just its diffuse part. The probe looks straight down: r = +y.
-    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".", {kPlastic});
-    const Accel accel(s.scene);
-    ShadowSampling shadow;
-    shadow.ratioEstimator = true;
-    const Moments lit = estimateAt(s, accel, shadow, 0.9, 200, plasticLobe);
-    EXPECT_NEAR(lit.mean, lit.exact, 1e-5 * lit.exact);
-    EXPECT_LT(lit.standardError, 1e-6 * lit.exact);
-    const Moments umbra = estimateAt(s, accel, shadow, 0.0, 200, plasticLobe);
-    EXPECT_EQ(umbra.mean, 0.0);
-    EXPECT_EQ(umbra.standardError, 0.0);
+    expectNoiseFreeWhereLitOrInUmbra({kPlastic}, plasticLobe, 1e-5);
 }
 
 TEST(RatioEstimator, NarrowLobeMissedBySamplesTakesTheDiffuseVisibility) {

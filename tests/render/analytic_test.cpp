@@ -95,17 +95,18 @@ void expectMatchesReference(const std::string& lights, const Reference& referenc
     EXPECT_LT(std::abs(sumRelative / (kSize * kSize * 3)), 0.01);
 }
 
-// HARD_CASES.md's rectangle: 2 × 3 at height 1.5 with a corner above the origin, under each
-// light-sampling strategy and estimator.
+// HARD_CASES.md's rectangle: 2 × 3 at height 1.5 with a corner above the origin, radiance
+// (1, 2, 3); the floors below are checked under each light-sampling strategy and estimator.
+const char* kQuadLight =
+    R"("lights": [{"type": "quad", "corner": [0, 1.5, 0], "edge_u": [2, 0, 0], "edge_v": [0, 0, 3], "radiance": [1, 2, 3]}])";
+const std::vector<Vec3d> kQuadVertices = {{0, 1.5, 0}, {2, 1.5, 0}, {2, 1.5, 3}, {0, 1.5, 3}};
+
 void expectQuadLightMatches(const std::vector<std::string>& overrides) {
     const Color radiance(1.0f, 2.0f, 3.0f), albedo(0.8f, 0.5f, 0.2f);
-    const std::string lights =
-        R"("lights": [{"type": "quad", "corner": [0, 1.5, 0], "edge_u": [2, 0, 0], "edge_v": [0, 0, 3], "radiance": [1, 2, 3]}])";
-    const std::vector<Vec3d> quad = {{0, 1.5, 0}, {2, 1.5, 0}, {2, 1.5, 3}, {0, 1.5, 3}};
     expectMatchesReference(
-        lights,
+        kQuadLight,
         [&](const Vec3d& p) {
-            const double psa = polygonProjectedSolidAngle(p, {0, 1, 0}, quad);
+            const double psa = polygonProjectedSolidAngle(p, {0, 1, 0}, kQuadVertices);
             return albedo * radiance * float(psa / M_PI);
         },
         overrides);
@@ -117,23 +118,20 @@ TEST(Analytic, QuadLightWithSolidAngleSampling) { expectQuadLightMatches({"rende
 
 TEST(Analytic, QuadLightWithRatioEstimator) { expectQuadLightMatches({"render.estimator=\"ratio\""}); }
 
-// The same rectangle over a plastic floor: kd/π·L·PSA + ks·(e + 2)/(2π)·L·D(r), D Arvo's
+// The rectangle over a plastic floor: kd/π·L·PSA + ks·(e + 2)/(2π)·L·D(r), D Arvo's
 // moment of order e about the mirror direction r of the direction to the camera.
 void expectPlasticUnderQuadLightMatches(std::vector<std::string> overrides) {
     const Color radiance(1.0f, 2.0f, 3.0f), kd(0.5f, 0.3f, 0.1f), ks(0.4f, 0.4f, 0.4f);
     const int exponent = 20;
     overrides.push_back(R"(materials.floor={"type": "plastic", "color": [0.5, 0.3, 0.1], "specular": 0.4, "exponent": 20})");
-    const std::string lights =
-        R"("lights": [{"type": "quad", "corner": [0, 1.5, 0], "edge_u": [2, 0, 0], "edge_v": [0, 0, 3], "radiance": [1, 2, 3]}])";
-    const std::vector<Vec3d> quad = {{0, 1.5, 0}, {2, 1.5, 0}, {2, 1.5, 3}, {0, 1.5, 3}};
     const Vec3d eye(0.3, 1, 0.4), n(0, 1, 0);
     expectMatchesReference(
-        lights,
+        kQuadLight,
         [&](const Vec3d& p) {
             const Vec3d wo = normalize(eye - p);
             const Vec3d r = n * (2 * dot(wo, n)) - wo;
-            const double psa = polygonProjectedSolidAngle(p, n, quad);
-            const double moment = polygonPhongMoment(p, n, r, exponent, quad);
+            const double psa = polygonProjectedSolidAngle(p, n, kQuadVertices);
+            const double moment = polygonPhongMoment(p, n, r, exponent, kQuadVertices);
             return radiance * (kd * float(psa / M_PI) + ks * float((exponent + 2) / (2 * M_PI) * moment));
         },
         overrides);
