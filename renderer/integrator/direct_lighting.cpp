@@ -9,6 +9,17 @@
 
 namespace penumbra {
 
+// One lobe's integrand weight Σ f·Le/pdf over a stream's samples, over all of them and over
+// those not blocked (the ratio estimator's denominator and numerator).
+struct LobeWeight {
+    double visible = 0, all = 0;
+
+    void add(float weight, bool isVisible) {
+        all += weight;
+        if (isVisible) visible += weight;
+    }
+};
+
 // One stream of light samples: points of its own Owen-scrambled Sobol' sequence over the
 // light's (u, v) square. It keeps the visible contributions split into the diffuse and glossy
 // lobes, each lobe's integrand weight with and without visibility (for the ratio estimator),
@@ -20,8 +31,7 @@ struct LightStream {
     ScrambledSobol2D points;
     int count = 0;
     Color diffuseVisible, glossyVisible;
-    double diffuseWeightVisible = 0, diffuseWeightAll = 0;
-    double glossyWeightVisible = 0, glossyWeightAll = 0;
+    LobeWeight diffuseWeight, glossyWeight;
     Color seenMin{INFINITY, INFINITY, INFINITY};
     Color seenMax{0, 0, 0};
 
@@ -92,13 +102,8 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
                 stream.glossyVisible += scratch.glossy[i];
             }
             if (keepWeights) {
-                const float diffuseWeight = channelSum(scratch.diffuse[i]), glossyWeight = channelSum(scratch.glossy[i]);
-                stream.diffuseWeightAll += diffuseWeight;
-                stream.glossyWeightAll += glossyWeight;
-                if (visible) {
-                    stream.diffuseWeightVisible += diffuseWeight;
-                    stream.glossyWeightVisible += glossyWeight;
-                }
+                stream.diffuseWeight.add(channelSum(scratch.diffuse[i]), visible);
+                stream.glossyWeight.add(channelSum(scratch.glossy[i]), visible);
             }
         }
         pending = 0;
@@ -114,10 +119,9 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
 
 // The fraction of a lobe's unshadowed light the two streams found visible,
 // Σ f·Le·V/pdf / Σ f·Le/pdf over both; negative when no sample saw the lobe at all.
-double visibleFraction(double visibleA, double allA, double visibleB, double allB, const LightStream& a,
-                       const LightStream& b) {
-    const double all = allA * a.inverseCount() + allB * b.inverseCount();
-    const double visible = visibleA * a.inverseCount() + visibleB * b.inverseCount();
+double visibleFraction(const LobeWeight LightStream::*lobe, const LightStream& a, const LightStream& b) {
+    const double all = (a.*lobe).all * a.inverseCount() + (b.*lobe).all * b.inverseCount();
+    const double visible = (a.*lobe).visible * a.inverseCount() + (b.*lobe).visible * b.inverseCount();
     return all > 0 ? visible / all : -1.0;
 }
 
@@ -136,10 +140,8 @@ Color combine(const LightStream& a, const LightStream& b, const Light& light, co
     Color glossy = (a.glossyVisible * a.inverseCount() + b.glossyVisible * b.inverseCount()) * 0.5f;
     Color diffuse = (a.diffuseVisible * a.inverseCount() + b.diffuseVisible * b.inverseCount()) * 0.5f;
     if (!ratio) return diffuse + glossy;
-    const double diffuseFraction = visibleFraction(a.diffuseWeightVisible, a.diffuseWeightAll, b.diffuseWeightVisible,
-                                                   b.diffuseWeightAll, a, b);
-    const double glossyFraction =
-        visibleFraction(a.glossyWeightVisible, a.glossyWeightAll, b.glossyWeightVisible, b.glossyWeightAll, a, b);
+    const double diffuseFraction = visibleFraction(&LightStream::diffuseWeight, a, b);
+    const double glossyFraction = visibleFraction(&LightStream::glossyWeight, a, b);
     Color irradiance;
     if (diffuseFraction >= 0 && light.unoccludedIrradiance(hit.p, hit.ns, irradiance))
         diffuse = brdf.kd * float(1.0 / M_PI) * irradiance * float(diffuseFraction);
