@@ -48,14 +48,38 @@ Fbm Fbm::shifted(const Vec3& offset) const {
     return result;
 }
 
-float Fbm::value(const Vec3& p) const {
+float Fbm::octaveSum(const Vec3& p, bool absolute) const {
     float sum = 0.0f, amplitude = params_.amplitude, frequency = params_.frequency;
     for (int i = 0; i < params_.octaves; ++i) {
-        sum += amplitude * octaveNoise(i, p * frequency + remainder_[size_t(i)]);
+        const float n = octaveNoise(i, p * frequency + remainder_[size_t(i)]);
+        sum += amplitude * (absolute ? std::abs(n) : n);
         amplitude *= params_.persistence;
         frequency *= 2.0f;
     }
     return sum;
+}
+
+float Fbm::octaveSumAndGradient(const Vec3& p, bool absolute, Vec3& gradient) const {
+    float sum = 0.0f, amplitude = params_.amplitude, frequency = params_.frequency;
+    gradient = Vec3();
+    for (int i = 0; i < params_.octaves; ++i) {
+        Vec3 gi;
+        const float n = octaveNoiseAndGradient(i, p * frequency + remainder_[size_t(i)], gi);
+        sum += amplitude * (absolute ? std::abs(n) : n);
+        // d/dp n(f·p) = f·∇n(f·p), and d|n| = sign(n)·dn
+        const float sign = !absolute ? 1.0f : n > 0.0f ? 1.0f : (n < 0.0f ? -1.0f : 0.0f);
+        gradient += gi * (sign * amplitude * frequency);
+        amplitude *= params_.persistence;
+        frequency *= 2.0f;
+    }
+    return sum;
+}
+
+float Fbm::value(const Vec3& p) const { return octaveSum(p, false); }
+float Fbm::turbulence(const Vec3& p) const { return octaveSum(p, true); }
+float Fbm::valueAndGradient(const Vec3& p, Vec3& gradient) const { return octaveSumAndGradient(p, false, gradient); }
+float Fbm::turbulenceAndGradient(const Vec3& p, Vec3& gradient) const {
+    return octaveSumAndGradient(p, true, gradient);
 }
 
 Vec3 Fbm::gradient(const Vec3& p) const {
@@ -64,49 +88,10 @@ Vec3 Fbm::gradient(const Vec3& p) const {
     return g;
 }
 
-float Fbm::turbulence(const Vec3& p) const {
-    float sum = 0.0f, amplitude = params_.amplitude, frequency = params_.frequency;
-    for (int i = 0; i < params_.octaves; ++i) {
-        sum += amplitude * std::abs(octaveNoise(i, p * frequency + remainder_[size_t(i)]));
-        amplitude *= params_.persistence;
-        frequency *= 2.0f;
-    }
-    return sum;
-}
-
 Vec3 Fbm::turbulenceGradient(const Vec3& p) const {
     Vec3 g;
     turbulenceAndGradient(p, g);
     return g;
-}
-
-float Fbm::valueAndGradient(const Vec3& p, Vec3& gradient) const {
-    float sum = 0.0f, amplitude = params_.amplitude, frequency = params_.frequency;
-    gradient = Vec3();
-    for (int i = 0; i < params_.octaves; ++i) {
-        Vec3 gi;
-        sum += amplitude * octaveNoiseAndGradient(i, p * frequency + remainder_[size_t(i)], gi);
-        // d/dp n(f·p) = f·∇n(f·p)
-        gradient += gi * (amplitude * frequency);
-        amplitude *= params_.persistence;
-        frequency *= 2.0f;
-    }
-    return sum;
-}
-
-float Fbm::turbulenceAndGradient(const Vec3& p, Vec3& gradient) const {
-    float sum = 0.0f, amplitude = params_.amplitude, frequency = params_.frequency;
-    gradient = Vec3();
-    for (int i = 0; i < params_.octaves; ++i) {
-        Vec3 gi;
-        const float n = octaveNoiseAndGradient(i, p * frequency + remainder_[size_t(i)], gi);
-        sum += amplitude * std::abs(n);
-        const float sign = n > 0.0f ? 1.0f : (n < 0.0f ? -1.0f : 0.0f);
-        gradient += gi * (sign * amplitude * frequency);
-        amplitude *= params_.persistence;
-        frequency *= 2.0f;
-    }
-    return sum;
 }
 
 float Fbm::bound() const {

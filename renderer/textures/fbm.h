@@ -70,6 +70,10 @@ class Fbm {
     const Vec3& offset() const { return offset_; }
 
   private:
+    // The octave sum of n (fbm) or of |n| (turbulence, `absolute`), alone or with its gradient:
+    // the one loop behind the four public sums.
+    float octaveSum(const Vec3& p, bool absolute) const;
+    float octaveSumAndGradient(const Vec3& p, bool absolute, Vec3& gradient) const;
     // The point of octave i (f·2ⁱ·p + rᵢ) and its noise value / gradient there.
     float octaveNoise(int i, const Vec3& pOctave) const { return noise_.noise(pOctave, cellShift_[size_t(i)]); }
     float octaveNoiseAndGradient(int i, const Vec3& pOctave, Vec3& gradient) const {
