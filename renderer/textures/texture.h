@@ -61,7 +61,7 @@ class TexturedScalar {
     float at(const SurfaceHit& hit) const { return texture_ ? texture_->color(hit.pObject).r : constant_; }
 
   private:
-    float constant_;
+    float constant_ = 0;  // unused when textured, but copied with the object
     std::shared_ptr<const Texture> texture_;
 };
 
