@@ -1,7 +1,9 @@
 // Accel: the Embree 3 device and scene for one RenderScene — the only code that sees Embree.
+// It registers each of the scene's geometry sets (geometry/geometry.h) by its representation —
+// native triangles, native quads or analytic user geometry — and knows no kind of geometry.
 // Intersection is two-phase: intersect() returns the cheap HitRecord Embree fills (t, ids,
-// u, v); surfaceHit() builds the full shading record once, for the closest hit, from the
-// RenderScene's own data. Emitter geometry (the quad lights' quads) is visible to camera and
+// u, v); surfaceHit() has the hit's geometry build the full shading record once, for the
+// closest hit. Emitter geometry (the quad lights' quads) is visible to camera and
 // reflection rays but not to shadow rays: a light does not shadow itself or other lights, as
 // in Cycles. Rays are in world space; t is in units of |ray.d|.
 #pragma once
@@ -10,24 +12,25 @@
 #include <cstdint>
 #include <memory>
 
+#include "geometry/geometry.h"
 #include "geometry/ray.h"
 #include "geometry/surface_hit.h"
-#include "scene/render_scene.h"
+
+// The Embree scene handle, for code that traces it directly (tools/bench: bare Embree against
+// the integrator on the very same scene). Declared as Embree's rtcore.h does, without it.
+struct RTCSceneTy;
 
 namespace penumbra {
 
-struct HitRecord {
-    float t = 0;
-    float u = 0, v = 0;
-    Vec3 ng;  // Embree's geometric normal (not normalised); analytic shapes need it back
-    uint32_t geomID = ~0u;
-    uint32_t primID = ~0u;
-};
-
 class Accel {
   public:
+    // Ray masks: shadow rays carry only kSurfaceMask, so emitters are invisible to them.
+    static constexpr unsigned kSurfaceMask = 1u;
+    static constexpr unsigned kEmitterMask = 2u;
+    static constexpr unsigned kAllMask = kSurfaceMask | kEmitterMask;
+
     // Builds the BVH; throws Error with Embree's message if the device or build fails.
-    explicit Accel(const RenderScene& scene);
+    explicit Accel(const GeometryList& geometries);
     ~Accel();
     Accel(const Accel&) = delete;
     Accel& operator=(const Accel&) = delete;
@@ -40,7 +43,15 @@ class Accel {
     // is set to 1 when rays[i] is occluded, else 0. Traced as Embree packets.
     void occluded(const Ray* rays, int count, uint8_t* blocked) const;
 
+    // The full shading record of a hit intersect() returned, built by its geometry's kind.
     SurfaceHit surfaceHit(const Ray& ray, const HitRecord& hit) const;
+    // Throws Error if Embree reported an error on any thread since the build (e.g. while
+    // tracing); `step` names what was being done.
+    void checkErrors(const char* step) const;
+
+    // The Embree scene (RTCScene) as Accel built it, and the geometry behind an Embree geometry id.
+    ::RTCSceneTy* embreeScene() const;
+    const Geometry& geometry(uint32_t geomID) const;
 
     double buildSeconds() const { return buildSeconds_; }
     // Bytes Embree holds for this scene (geometry buffers and BVH), from its memory monitor.

@@ -22,6 +22,15 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
+void JobStats::addPrimitives(const std::string& kind, size_t count) {
+    for (auto& [k, n] : primitives)
+        if (k == kind) {
+            n += count;
+            return;
+        }
+    primitives.emplace_back(kind, count);
+}
+
 JobStats renderSceneFile(const std::string& scenePath, const Options& options) {
     JobStats stats;
     stats.scene = scenePath;
@@ -31,11 +40,10 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options) {
     const LoadedScene loaded = loadScene(scenePath, options.overrides);
     stats.loadSeconds = secondsSince(start);
     const RenderScene& scene = loaded.scene;
-    for (const TriangleMesh& m : scene.meshes) stats.triangles += m.triangleCount();
-    stats.quads = scene.quads.size();
+    for (const std::unique_ptr<Geometry>& g : scene.geometries) stats.addPrimitives(g->kind(), g->primitiveCount());
     stats.lights = scene.lights.size();
 
-    const Accel accel(scene);
+    const Accel accel(scene.geometries);
     stats.buildSeconds = accel.buildSeconds();
     stats.embreeBytes = accel.embreeBytes();
 

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "app/options.h"
 #include "core/stats.h"
@@ -19,11 +21,14 @@ struct JobStats {
     int spp = 0;
     double meanSpp = 0;
     int threads = 0;
-    size_t triangles = 0, quads = 0, lights = 0;
+    std::vector<std::pair<std::string, size_t>> primitives;  // per kind of geometry, in first-seen order
+    size_t lights = 0;
     double loadSeconds = 0, buildSeconds = 0, renderSeconds = 0, writeSeconds = 0;
     size_t embreeBytes = 0;
     size_t peakBytes = 0;
     RayCounts rays;
+
+    void addPrimitives(const std::string& kind, size_t count);
 };
 
 JobStats renderSceneFile(const std::string& scenePath, const Options& options);

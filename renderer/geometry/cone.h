@@ -32,6 +32,7 @@
 namespace penumbra {
 
 struct Cone {
+    static constexpr const char* kKind = "cones";
     ShapeFrame local;
     double halfHeight = 0;
     double baseRadius = 0, topRadius = 0;

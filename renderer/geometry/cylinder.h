@@ -29,6 +29,7 @@
 namespace penumbra {
 
 struct Cylinder {
+    static constexpr const char* kKind = "cylinders";
     ShapeFrame local;
     double halfHeight = 0, radius = 0;
     bool caps = true;

@@ -18,6 +18,7 @@
 namespace penumbra {
 
 struct Disk {
+    static constexpr const char* kKind = "disks";
     ShapeFrame local;  // frame.n is the unit normal
     double radius = 0;
 

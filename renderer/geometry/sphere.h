@@ -21,6 +21,7 @@
 namespace penumbra {
 
 struct Sphere {
+    static constexpr const char* kKind = "spheres";
     ShapeFrame local;  // world axes at the centre
     double radius = 0;
 

@@ -35,4 +35,12 @@ struct SurfaceHit {
     Vec3 spawnOrigin(const Vec3& w) const { return offsetRayOrigin(p, pError, ng, w); }
 };
 
+// Turns ng toward the viewer and ns into ng's hemisphere; frontFace remembers whether the side
+// the primitive's winding calls outside faced the viewer.
+inline void orientTowardViewer(SurfaceHit& hit) {
+    hit.frontFace = dot(hit.ng, hit.wo) >= 0;
+    if (!hit.frontFace) hit.ng = -hit.ng;
+    hit.ns = faceForward(hit.ns, hit.ng);
+}
+
 }  // namespace penumbra

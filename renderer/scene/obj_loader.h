@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "scene/render_scene.h"
+#include "geometry/triangle_mesh.h"
 
 namespace penumbra {
 

@@ -1,6 +1,7 @@
 // "cone": {"base", "top", "base_radius", "top_radius", "caps" (default true), "material"}; a
 // frustum (top_radius 0: a pointed cone; equal radii: a cylinder), analytic Embree user
 // geometry (geometry/cone.h).
+#include "geometry/cone.h"
 #include "scene/registry.h"
 
 namespace penumbra {
@@ -13,7 +14,7 @@ void parseConeObject(JsonObject& object, SceneBuilder& builder) {
     if (baseRadius == 0 && topRadius == 0) topRadiusKey.fail("base_radius and top_radius cannot both be 0");
     const auto caps = object.optional("caps");
     checkShape(object, validateCone(axis.base, axis.top, baseRadius, topRadius));
-    builder.scene().cones.add(Cone::make(axis.base, axis.top, baseRadius, topRadius, caps ? caps->boolean() : true),
+    builder.shapes<Cone>().add(Cone::make(axis.base, axis.top, baseRadius, topRadius, caps ? caps->boolean() : true),
                               builder.material(object));
 }
 

@@ -1,5 +1,6 @@
 // "cylinder": {"base", "top", "radius", "caps" (default true), "material"}; analytic
 // Embree user geometry (geometry/cylinder.h).
+#include "geometry/cylinder.h"
 #include "scene/registry.h"
 
 namespace penumbra {
@@ -9,7 +10,7 @@ void parseCylinderObject(JsonObject& object, SceneBuilder& builder) {
     const float radius = float(object.required("radius").positiveNumber());
     const auto caps = object.optional("caps");
     checkShape(object, validateCylinder(axis.base, axis.top, radius));
-    builder.scene().cylinders.add(Cylinder::make(axis.base, axis.top, radius, caps ? caps->boolean() : true),
+    builder.shapes<Cylinder>().add(Cylinder::make(axis.base, axis.top, radius, caps ? caps->boolean() : true),
                                   builder.material(object));
 }
 

@@ -1,5 +1,6 @@
 // "disk": {"center", "normal", "radius", "material"}; a two-sided flat disk, analytic Embree
 // user geometry (geometry/disk.h).
+#include "geometry/disk.h"
 #include "scene/registry.h"
 
 namespace penumbra {
@@ -11,7 +12,7 @@ void parseDiskObject(JsonObject& object, SceneBuilder& builder) {
     if (!(length(normal) > 0)) normalKey.fail("the normal must not be zero");
     const float radius = float(object.required("radius").positiveNumber());
     checkShape(object, validateDisk(centre, normal, radius));
-    builder.scene().disks.add(Disk::make(centre, normal, radius), builder.material(object));
+    builder.shapes<Disk>().add(Disk::make(centre, normal, radius), builder.material(object));
 }
 
 }  // namespace penumbra

@@ -2,6 +2,7 @@
 // native Embree quad geometry. Also the shared parallelogram reader for quad lights.
 #include <cmath>
 
+#include "geometry/quad_set.h"
 #include "scene/registry.h"
 
 namespace penumbra {
@@ -16,7 +17,7 @@ Parallelogram parseParallelogram(JsonObject& object) {
 
 void parseQuadObject(JsonObject& object, SceneBuilder& builder) {
     const Parallelogram shape = parseParallelogram(object);
-    builder.scene().quads.push_back({shape, builder.material(object)});
+    builder.sharedGeometry<QuadSet>("quads", false).add(shape, builder.material(object));
 }
 
 }  // namespace penumbra

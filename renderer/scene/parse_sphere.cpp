@@ -1,4 +1,5 @@
 // "sphere": {"center", "radius", "material"}; analytic Embree user geometry (geometry/sphere.h).
+#include "geometry/sphere.h"
 #include "scene/registry.h"
 
 namespace penumbra {
@@ -7,7 +8,7 @@ void parseSphereObject(JsonObject& object, SceneBuilder& builder) {
     const Vec3 centre = object.required("center").vec3();
     const float radius = float(object.required("radius").positiveNumber());
     checkShape(object, validateSphere(centre, radius));
-    builder.scene().spheres.add(Sphere::make(centre, radius), builder.material(object));
+    builder.shapes<Sphere>().add(Sphere::make(centre, radius), builder.material(object));
 }
 
 }  // namespace penumbra

@@ -7,6 +7,8 @@
 #include <map>
 #include <string>
 
+#include "geometry/analytic_shapes.h"
+#include "geometry/parallelogram.h"
 #include "scene/json_reader.h"
 #include "scene/render_scene.h"
 #include "textures/bump.h"
@@ -29,11 +31,31 @@ class SceneBuilder {
     uint32_t material(JsonObject& object);
     void addMaterial(const std::string& name, std::unique_ptr<Material> material);
 
+    // A geometry set of its own (a mesh), registered in the order parsers add them.
+    void addGeometry(std::unique_ptr<Geometry> geometry) { scene_.geometries.push_back(std::move(geometry)); }
+    // The scene's one set named `key` (e.g. every cone), made from `args` on first use.
+    template <typename G, typename... Args>
+    G& sharedGeometry(const std::string& key, Args&&... args) {
+        Geometry*& set = sharedGeometries_[key];
+        if (!set) {
+            auto made = std::make_unique<G>(std::forward<Args>(args)...);
+            set = made.get();
+            addGeometry(std::move(made));
+        }
+        return static_cast<G&>(*set);
+    }
+    // The set of every analytic shape of type Shape.
+    template <typename Shape>
+    AnalyticShapes<Shape>& shapes() {
+        return sharedGeometry<AnalyticShapes<Shape>>(Shape::kKind);
+    }
+
   private:
     RenderScene& scene_;
     const RenderSettings& settings_;
     std::filesystem::path baseDir_;
     int defaultMaterial_ = -1;
+    std::map<std::string, Geometry*> sharedGeometries_;
 };
 
 using MaterialParser = std::unique_ptr<Material> (*)(JsonObject& object);

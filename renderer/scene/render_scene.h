@@ -1,7 +1,8 @@
 // RenderScene: the flattened, read-only scene the integrator renders, built once by the
 // loader from a scene file. World space, scene units. Geometry is grouped by primitive kind
-// (one array per kind) so that the acceleration module builds one Embree geometry per kind
-// or mesh, never one per primitive. Materials and lights are referenced by index.
+// (geometry/geometry.h: one set per analytic shape type, one per mesh, one for the quads and
+// one for the quad lights' faces), so the tracer builds one Embree geometry per set, never one
+// per primitive. Materials and lights are referenced by index.
 #pragma once
 
 #include <cstdint>
@@ -9,49 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "camera/camera.h"
-#include "geometry/cone.h"
-#include "geometry/cylinder.h"
-#include "geometry/disk.h"
-#include "geometry/parallelogram.h"
-#include "geometry/sphere.h"
+#include "geometry/geometry.h"
 #include "lights/light.h"
 #include "lights/quad_light.h"
 #include "materials/material.h"
 
 namespace penumbra {
-
-struct TriangleMesh {
-    Transform objectFromWorld;       // the inverse of the file's placement; textures live in object space
-    std::vector<Vec3> positions;     // world space
-    std::vector<Vec3> normals;       // per vertex, empty when the file has none
-    std::vector<uint32_t> indices;   // three per triangle
-    uint32_t material = 0;
-    size_t triangleCount() const { return indices.size() / 3; }
-};
-
-struct QuadObject {
-    Parallelogram shape;
-    uint32_t material = 0;
-};
-
-// All primitives of one analytic shape type, in compact arrays (one Embree geometry each).
-template <typename Shape>
-struct ShapeSet {
-    std::vector<Shape> shapes;
-    std::vector<uint32_t> materials;  // per shape
-    size_t size() const { return shapes.size(); }
-    void add(const Shape& shape, uint32_t material) {
-        shapes.push_back(shape);
-        materials.push_back(material);
-    }
-};
-
-// A light with a surface that camera and reflection rays can hit (the quad light's quad).
-struct EmitterQuad {
-    Parallelogram shape;
-    uint32_t light = 0;  // index into RenderScene::lights
-};
 
 // Defaults are the measured winners of tools/speed_vs_error.sh (tools/reports/convergence_*.md):
 // a fixed 8 rays reached every error target sooner than 4, 16, the seed's adaptive 4…64 and
@@ -90,13 +54,7 @@ struct RenderScene {
     std::vector<std::unique_ptr<Material>> materials;
     std::vector<std::string> materialNames;
     std::vector<std::unique_ptr<Light>> lights;
-    std::vector<TriangleMesh> meshes;
-    std::vector<QuadObject> quads;
-    ShapeSet<Cylinder> cylinders;
-    ShapeSet<Cone> cones;
-    ShapeSet<Sphere> spheres;
-    ShapeSet<Disk> disks;
-    std::vector<EmitterQuad> emitters;
+    GeometryList geometries;  // registered with the tracer in this order
 };
 
 }  // namespace penumbra

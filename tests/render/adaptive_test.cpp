@@ -87,7 +87,7 @@ void expectUnbiased(int minSamples, int maxSamples, const std::string& sampling 
     std::vector<std::string> overrides = {"render.light_sampling=\"" + sampling + "\""};
     if (plastic) overrides.push_back(kPlastic);
     LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".", overrides);
-    const Accel accel(s.scene);
+    const Accel accel(s.scene.geometries);
     ShadowSampling shadow;
     shadow.minSamples = minSamples;
     shadow.maxSamples = maxSamples;
@@ -108,7 +108,7 @@ TEST(AdaptiveShadows, PlasticIsUnbiased) { expectUnbiased(4, 64, "area", true); 
 void expectNoiseFreeWhereLitOrInUmbra(const std::vector<std::string>& overrides, LobeIntegral lobe,
                                       double meanTolerance) {
     LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".", overrides);
-    const Accel accel(s.scene);
+    const Accel accel(s.scene.geometries);
     ShadowSampling shadow;
     shadow.ratioEstimator = true;
     const Moments lit = estimateAt(s, accel, shadow, 0.9, 200, lobe);
@@ -138,7 +138,7 @@ TEST(RatioEstimator, NarrowLobeMissedBySamplesTakesTheDiffuseVisibility) {
       "lights": [{"type": "quad", "corner": [-10, 1, -10], "edge_u": [20, 0, 0], "edge_v": [0, 0, 20], "radiance": 1}],
       "objects": [{"type": "quad", "corner": [-10, 0, -10], "edge_u": [0, 0, 20], "edge_v": [20, 0, 0], "material": "m"}]})";
     LoadedScene s = loadSceneFromText(scene, "narrow.json", ".");
-    const Accel accel(s.scene);
+    const Accel accel(s.scene.geometries);
     ShadowSampling shadow;
     shadow.ratioEstimator = true;
     shadow.minSamples = shadow.maxSamples = 8;
@@ -168,7 +168,7 @@ TEST(RatioEstimator, ConsistentBiasShrinksWithSamples) {
     for (bool plastic : {false, true}) {
         LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".", plastic ? std::vector<std::string>{kPlastic}
                                                                                  : std::vector<std::string>{});
-        const Accel accel(s.scene);
+        const Accel accel(s.scene.geometries);
         const LobeIntegral lobe = plastic ? plasticLobe : matteLobe;
         for (double x : kProbes) {
             ShadowSampling few, many;
@@ -187,7 +187,7 @@ TEST(RatioEstimator, ConsistentBiasShrinksWithSamples) {
 
 TEST(AdaptiveShadows, SpendsRaysOnlyInThePenumbra) {
     LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
-    const Accel accel(s.scene);
+    const Accel accel(s.scene.geometries);
     ShadowSampling sampling;
     sampling.minSamples = 4;
     sampling.maxSamples = 64;

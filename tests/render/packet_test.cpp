@@ -19,7 +19,7 @@ TEST(Packets, OccludedAgreesWithSingleRays) {
         std::stringstream text;
         text << in.rdbuf();
         const LoadedScene s = loadSceneFromText(text.str(), file, PENUMBRA_SOURCE_DIR "/scenes");
-        const Accel accel(s.scene);
+        const Accel accel(s.scene.geometries);
         SampleStream rng(hashWords(25, 1));
         int disagreements = 0, blockedCount = 0, total = 0;
         for (int batch = 0; batch < 600; ++batch) {

@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "accel/accel.h"
+#include "geometry/quad_set.h"
+#include "geometry/triangle_mesh.h"
 #include "math/hash.h"
 #include "support/render_text.h"
 
@@ -46,18 +48,18 @@ TEST(SelfIntersection, TrianglesNeverHitThemselves) {
     for (float spread : {0.0f, 1.0f, 1e3f, 1e5f}) {
         SampleStream rng(hashWords(17, uint64_t(spread)));
         RenderScene scene;
-        TriangleMesh mesh;
+        auto mesh = std::make_unique<TriangleMesh>();
         const int triangles = 1000;
         for (int t = 0; t < triangles; ++t) {
             const Vec3 centre = randomVec(rng) * spread;
             const float size = 1e-3f + rng.next() * 10;
             for (int v = 0; v < 3; ++v) {
-                mesh.positions.push_back(centre + randomVec(rng) * size);
-                mesh.indices.push_back(uint32_t(3 * t + v));
+                mesh->positions.push_back(centre + randomVec(rng) * size);
+                mesh->indices.push_back(uint32_t(3 * t + v));
             }
         }
-        scene.meshes.push_back(mesh);
-        const Accel accel(scene);
+        scene.geometries.push_back(std::move(mesh));
+        const Accel accel(scene.geometries);
         int selfHits = 0, rays = 0;
         for (int t = 0; t < triangles; ++t)
             for (int i = 0; i < 200; ++i) {
@@ -78,9 +80,10 @@ TEST(SelfIntersection, QuadsNeverHitThemselves) {
     for (float spread : {0.0f, 1e5f}) {
         SampleStream rng(hashWords(23, uint64_t(spread)));
         RenderScene scene;
-        for (int q = 0; q < 500; ++q)
-            scene.quads.push_back({{randomVec(rng) * spread, randomVec(rng) * 5.0f, randomVec(rng) * 5.0f}, 0});
-        const Accel accel(scene);
+        auto quads = std::make_unique<QuadSet>(false);
+        for (int q = 0; q < 500; ++q) quads->add({randomVec(rng) * spread, randomVec(rng) * 5.0f, randomVec(rng) * 5.0f}, 0);
+        scene.geometries.push_back(std::move(quads));
+        const Accel accel(scene.geometries);
         int selfHits = 0;
         for (int q = 0; q < 500; ++q)
             for (int i = 0; i < 400; ++i) {
@@ -98,7 +101,7 @@ const char* kLightScene = R"({
 
 TEST(LightQuad, NoHolesOnDiagonalOrEdges) {
     const LoadedScene s = loadSceneFromText(kLightScene, "light.json", ".");
-    const Accel accel(s.scene);
+    const Accel accel(s.scene.geometries);
     int misses = 0;
     // Rays from below straight up through the diagonal x = z (where Embree splits the quad)
     // and the anti-diagonal, 1-ulp sweeps included, must all hit the light.
@@ -109,7 +112,7 @@ TEST(LightQuad, NoHolesOnDiagonalOrEdges) {
             ray.o = {a, 1, b};
             ray.d = {0, 1, 0};
             HitRecord hit;
-            if (!accel.intersect(ray, hit) || s.scene.emitters.empty()) ++misses;
+            if (!accel.intersect(ray, hit) || accel.surfaceHit(ray, hit).light != 0) ++misses;
         }
     }
     EXPECT_EQ(misses, 0);
@@ -132,7 +135,7 @@ TEST(LightQuad, NoHolesOnDiagonalOrEdges) {
 
 TEST(LightQuad, NeverShadowsItsOwnSamplePoints) {
     const LoadedScene s = loadSceneFromText(kLightScene, "light.json", ".");
-    const Accel accel(s.scene);
+    const Accel accel(s.scene.geometries);
     SampleStream rng(9);
     int blocked = 0;
     for (int i = 0; i < 100000; ++i) {
@@ -152,7 +155,7 @@ TEST(LightQuad, NeverShadowsItsOwnSamplePoints) {
 TEST(LightQuad, RaysInItsPlaneGiveNoNaN) {
     // Either answer is acceptable for a ray in the light's plane; a hit must be a real one.
     const LoadedScene s = loadSceneFromText(kLightScene, "light.json", ".");
-    const Accel accel(s.scene);
+    const Accel accel(s.scene.geometries);
     for (float z : {-1.0f, -0.3f, 0.0f, 0.7f, 1.0f}) {
         Ray ray;
         ray.o = {-3, 2, z};

@@ -20,6 +20,7 @@
 
 #include "accel/accel.h"
 #include "geometry/tessellate.h"
+#include "geometry/triangle_mesh.h"
 #include "integrator/renderer.h"
 #include "scene/loader.h"
 
@@ -83,11 +84,11 @@ uint32_t materialIndex(const RenderScene& scene, const std::string& name) {
 }
 
 void addMesh(RenderScene& scene, const Tessellation& t, const std::string& material) {
-    TriangleMesh mesh;
-    mesh.positions = t.positions;
-    mesh.indices = t.indices;
-    mesh.material = materialIndex(scene, material);
-    scene.meshes.push_back(std::move(mesh));
+    auto mesh = std::make_unique<TriangleMesh>();
+    mesh->positions = t.positions;
+    mesh->indices = t.indices;
+    mesh->material = materialIndex(scene, material);
+    scene.geometries.push_back(std::move(mesh));
 }
 
 struct Tessellated {
@@ -108,7 +109,7 @@ Tessellated tessellatedScene(int triangles) {
 }
 
 std::unique_ptr<Film> render(const LoadedScene& s) {
-    const Accel accel(s.scene);
+    const Accel accel(s.scene.geometries);
     const PerspectiveCamera camera(s.camera, s.film.width, s.film.height);
     auto film = std::make_unique<Film>(s.film.width, s.film.height, s.film.window, s.output.aovs);
     renderImage(s.scene, accel, camera, s.render, *film);

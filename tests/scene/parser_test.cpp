@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "geometry/triangle_mesh.h"
 #include "scene/loader.h"
 
 namespace penumbra {
@@ -203,8 +204,8 @@ TEST(Parser, MeshLoadsAndTransforms) {
     const LoadedScene s = loadSceneFromText(
         R"({"objects": [{"type": "mesh", "file": "tri.obj", "transform": {"scale": 2, "rotate": {"axis": [0,0,1], "degrees": 90}, "translate": [10,0,0]}}]})",
         "m.json", dir.string());
-    ASSERT_EQ(s.scene.meshes.size(), 1u);
-    const TriangleMesh& m = s.scene.meshes[0];
+    ASSERT_EQ(s.scene.geometries.size(), 1u);
+    const auto& m = dynamic_cast<const TriangleMesh&>(*s.scene.geometries[0]);
     ASSERT_EQ(m.positions.size(), 3u);
     // (1,0,0) → scale 2 → (2,0,0) → rotate 90° about z → (0,2,0) → translate → (10,2,0).
     EXPECT_NEAR(m.positions[1].x, 10, 1e-5);

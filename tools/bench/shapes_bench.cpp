@@ -25,7 +25,12 @@
 #include <vector>
 
 #include "accel/accel.h"
+#include "geometry/analytic_shapes.h"
+#include "geometry/cone.h"
+#include "geometry/cylinder.h"
+#include "geometry/sphere.h"
 #include "geometry/tessellate.h"
+#include "geometry/triangle_mesh.h"
 #include "math/hash.h"
 #include "scene/render_scene.h"
 
@@ -76,13 +81,19 @@ std::vector<ShapeSpec> randomShapes(Kind kind) {
 
 RenderScene analyticScene(Kind kind, const std::vector<ShapeSpec>& specs) {
     RenderScene scene;
+    auto cones = std::make_unique<AnalyticShapes<Cone>>();
+    auto cylinders = std::make_unique<AnalyticShapes<Cylinder>>();
+    auto spheres = std::make_unique<AnalyticShapes<Sphere>>();
     for (const ShapeSpec& s : specs) {
         switch (kind) {
-            case Kind::Cone: scene.cones.add(Cone::make(s.base, s.top, s.baseRadius, s.topRadius, true), 0); break;
-            case Kind::Cylinder: scene.cylinders.add(Cylinder::make(s.base, s.top, s.baseRadius, true), 0); break;
-            case Kind::Sphere: scene.spheres.add(Sphere::make(s.base, s.baseRadius), 0); break;
+            case Kind::Cone: cones->add(Cone::make(s.base, s.top, s.baseRadius, s.topRadius, true), 0); break;
+            case Kind::Cylinder: cylinders->add(Cylinder::make(s.base, s.top, s.baseRadius, true), 0); break;
+            case Kind::Sphere: spheres->add(Sphere::make(s.base, s.baseRadius), 0); break;
         }
     }
+    scene.geometries.push_back(std::move(cones));
+    scene.geometries.push_back(std::move(cylinders));
+    scene.geometries.push_back(std::move(spheres));
     return scene;
 }
 
@@ -98,16 +109,16 @@ Tessellation tessellate(Kind kind, const ShapeSpec& s, int triangles) {
 // All shapes in one mesh; `relativeError` gets the largest maxError / radius among them.
 RenderScene tessellatedScene(Kind kind, const std::vector<ShapeSpec>& specs, int triangles, double& relativeError) {
     RenderScene scene;
-    TriangleMesh mesh;
+    auto mesh = std::make_unique<TriangleMesh>();
     relativeError = 0;
     for (const ShapeSpec& s : specs) {
         const Tessellation t = tessellate(kind, s, triangles);
-        const uint32_t first = uint32_t(mesh.positions.size());
-        mesh.positions.insert(mesh.positions.end(), t.positions.begin(), t.positions.end());
-        for (uint32_t i : t.indices) mesh.indices.push_back(first + i);
+        const uint32_t first = uint32_t(mesh->positions.size());
+        mesh->positions.insert(mesh->positions.end(), t.positions.begin(), t.positions.end());
+        for (uint32_t i : t.indices) mesh->indices.push_back(first + i);
         relativeError = std::max(relativeError, t.maxError / s.maxRadius());
     }
-    scene.meshes.push_back(std::move(mesh));
+    scene.geometries.push_back(std::move(mesh));
     return scene;
 }
 
@@ -156,7 +167,7 @@ const Field& field(Kind kind) {
     if (!current || current->kind != kind) {
         current.reset(new Field{kind, randomShapes(kind), {}});
         const RenderScene scene = analyticScene(kind, current->specs);
-        current->rays = makeRays(kind, current->specs, Accel(scene));
+        current->rays = makeRays(kind, current->specs, Accel(scene.geometries));
     }
     return *current;
 }
@@ -178,7 +189,7 @@ const Bench& bench(Kind kind, int triangles) {
         current->triangles = triangles;
         current->scene = triangles == 0 ? analyticScene(kind, f.specs)
                                         : tessellatedScene(kind, f.specs, triangles, current->relativeError);
-        current->accel = std::make_unique<Accel>(current->scene);
+        current->accel = std::make_unique<Accel>(current->scene.geometries);
     }
     return *current;
 }

@@ -9,7 +9,7 @@ Rendered renderText(const std::string& json, const std::vector<std::string>& ove
     Rendered r;
     r.scene = loadSceneFromText(json, "test.json", PENUMBRA_SOURCE_DIR "/scenes", overrides);
     const ThreadLimit limit(threads);
-    const Accel accel(r.scene.scene);
+    const Accel accel(r.scene.scene.geometries);
     const PerspectiveCamera camera(r.scene.camera, r.scene.film.width, r.scene.film.height);
     r.film = std::make_unique<Film>(r.scene.film.width, r.scene.film.height, r.scene.film.window, r.scene.output.aovs);
     r.stats = renderImage(r.scene.scene, accel, camera, r.scene.render, *r.film);

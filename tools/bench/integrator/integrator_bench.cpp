@@ -5,12 +5,12 @@
 // --resolution WxH, default 320x240, and --spp N, default 16; everything else is the scene's own,
 // so the default fixed count of shadow rays per quad light by area sampling; adaptive counts are
 // refused) and timed two ways, at 1 and 2 threads
-// (tbb::global_control; the column "own cores", CPU time / wall time, confirms the limit):
+// (ThreadLimit, a tbb::global_control; the column "own cores", CPU time / wall time, confirms the limit):
 //  - integrator: renderImage(scene, Accel, camera, settings, film), the full render with the
 //    scene's AOVs; RenderStats::seconds and RenderStats::rays.
-//  - bare Embree: an Embree scene built here from the same RenderScene (the same geometry, masks
-//    and ROBUST flag as Accel; analytic shapes through accel/shape_geometry.h), traced over the
-//    same tiles with the same parallelFor. Per pixel, the integrator's camera samples (StratumGrid
+//  - bare Embree: the very Embree scene Accel built from the RenderScene (Accel::embreeScene(), so
+//    it has every kind of geometry the scene has), traced with bare Embree calls over the same
+//    tiles with the same parallelFor. Per pixel, the integrator's camera samples (StratumGrid
 //    strata, jitter from the same SampleStream keys): one rtcIntersect1 each; at a hit that is not
 //    an emitter, for each light in scene order, the shadow rays the integrator would trace: point
 //    light 1 (rtcOccluded1); quad light n (render.shadow_samples) toward jittered points of the
@@ -40,10 +40,7 @@
 #include <string>
 #include <vector>
 
-#include <tbb/global_control.h>
-
 #include "accel/accel.h"
-#include "accel/shape_geometry.h"
 #include "core/fpu.h"
 #include "core/parallel.h"
 #include "integrator/pixel_sampler.h"
@@ -53,80 +50,6 @@
 
 namespace penumbra {
 namespace {
-
-constexpr unsigned kMaskSurface = 1u, kMaskEmitter = 2u;
-static_assert(sizeof(Vec3) == 3 * sizeof(float), "quad vertices are written as Vec3");
-
-// The RenderScene as a bare Embree scene, geometry for geometry as Accel builds it.
-struct BareScene {
-    RTCDevice device = rtcNewDevice(nullptr);
-    RTCScene scene = rtcNewScene(device);
-    unsigned emitterGeom = RTC_INVALID_GEOMETRY_ID;
-
-    explicit BareScene(const RenderScene& s) {
-        rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
-        for (const TriangleMesh& m : s.meshes) {
-            RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-            auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                                  3 * sizeof(float), m.positions.size()));
-            auto* i = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                     3 * sizeof(unsigned), m.triangleCount()));
-            std::copy_n(&m.positions[0].x, 3 * m.positions.size(), v);
-            std::copy(m.indices.begin(), m.indices.end(), i);
-            attach(g, kMaskSurface);
-        }
-        std::vector<Parallelogram> quads, emitters;
-        for (const QuadObject& q : s.quads) quads.push_back(q.shape);
-        for (const EmitterQuad& e : s.emitters) emitters.push_back(e.shape);
-        addQuads(quads, kMaskSurface);
-        emitterGeom = addQuads(emitters, kMaskEmitter);
-        addShapes(s.cylinders);
-        addShapes(s.cones);
-        addShapes(s.spheres);
-        addShapes(s.disks);
-        rtcCommitScene(scene);
-        if (rtcGetDeviceError(device) != RTC_ERROR_NONE) {
-            std::fprintf(stderr, "integrator_bench: Embree error building the bare scene\n");
-            std::exit(1);
-        }
-    }
-    ~BareScene() {
-        rtcReleaseScene(scene);
-        rtcReleaseDevice(device);
-    }
-
-    unsigned attach(RTCGeometry g, unsigned mask) {
-        rtcSetGeometryMask(g, mask);
-        rtcCommitGeometry(g);
-        const unsigned id = rtcAttachGeometry(scene, g);
-        rtcReleaseGeometry(g);
-        return id;
-    }
-    unsigned addQuads(const std::vector<Parallelogram>& quads, unsigned mask) {
-        if (quads.empty()) return RTC_INVALID_GEOMETRY_ID;
-        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_QUAD);
-        auto* v = static_cast<Vec3*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                             3 * sizeof(float), 4 * quads.size()));
-        auto* i = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4,
-                                                                 4 * sizeof(unsigned), quads.size()));
-        for (size_t k = 0; k < 4 * quads.size(); ++k) {
-            v[k] = quads[k / 4].vertex(int(k % 4));
-            i[k] = unsigned(k);
-        }
-        return attach(g, mask);
-    }
-    template <typename Shape>
-    void addShapes(const ShapeSet<Shape>& set) {
-        if (set.size() == 0) return;
-        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-        rtcSetGeometryUserPrimitiveCount(g, unsigned(set.size()));
-        rtcSetGeometryUserData(g, const_cast<Shape*>(set.shapes.data()));
-        rtcSetGeometryBoundsFunction(g, &ShapeGeometry<Shape>::bounds, nullptr);
-        rtcSetGeometryIntersectFunction(g, &ShapeGeometry<Shape>::intersect);
-        rtcSetGeometryOccludedFunction(g, &ShapeGeometry<Shape>::occluded);
-        attach(g, kMaskSurface);
-    }
-};
 
 // A light as the bare pass needs it: a point, or a quad emitting toward `normal`.
 struct BareLight {
@@ -153,7 +76,7 @@ void occludedPacket(RTCScene scene, const Vec3& o, const Vec3* targets, int coun
         p.org_x[i] = o.x, p.org_y[i] = o.y, p.org_z[i] = o.z;
         p.dir_x[i] = d.x, p.dir_y[i] = d.y, p.dir_z[i] = d.z;
         p.tnear[i] = 0, p.tfar[i] = 1, p.time[i] = 0;
-        p.mask[i] = kMaskSurface, p.id[i] = unsigned(i), p.flags[i] = 0;
+        p.mask[i] = Accel::kSurfaceMask, p.id[i] = unsigned(i), p.flags[i] = 0;
     }
     trace(valid, scene, &context, &p);
 }
@@ -165,7 +88,7 @@ void occludedRays(RTCScene scene, const Vec3& o, const Vec3* targets, int count)
         RTCIntersectContext context;
         rtcInitIntersectContext(&context);
         const Vec3 d = targets[0] - o;
-        RTCRay r{o.x, o.y, o.z, 0, d.x, d.y, d.z, 0, 1, kMaskSurface, 0, 0};
+        RTCRay r{o.x, o.y, o.z, 0, d.x, d.y, d.z, 0, 1, Accel::kSurfaceMask, 0, 0};
         rtcOccluded1(scene, &context, &r);
     } else if (count <= 4) {
         occludedPacket<4, RTCRay4>(scene, o, targets, count, rtcOccluded4);
@@ -175,6 +98,13 @@ void occludedRays(RTCScene scene, const Vec3& o, const Vec3* targets, int count)
         occludedPacket<16, RTCRay16>(scene, o, targets, count, rtcOccluded16);
     }
 }
+
+// The scene as the bare pass sees it: Embree's handle, and which geometry ids emit.
+struct BareScene {
+    RTCScene scene;
+    const Accel& accel;
+    bool isEmitter(unsigned geomID) const { return accel.geometry(geomID).isEmitter(); }
+};
 
 // One tile of the bare pass (renderImage's tile t).
 Counts bareTile(const BareScene& bare, const std::vector<BareLight>& lights, const PerspectiveCamera& camera,
@@ -199,11 +129,11 @@ Counts bareTile(const BareScene& bare, const std::vector<BareLight>& lights, con
                 rtcInitIntersectContext(&context);
                 RTCRayHit rh;
                 rh.ray = {ray.o.x, ray.o.y, ray.o.z, 0, ray.d.x, ray.d.y, ray.d.z, 0,
-                          std::numeric_limits<float>::infinity(), kMaskSurface | kMaskEmitter, 0, 0};
+                          std::numeric_limits<float>::infinity(), Accel::kAllMask, 0, 0};
                 rh.hit.geomID = rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
                 rtcIntersect1(bare.scene, &context, &rh);
                 ++n.camera;
-                if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || rh.hit.geomID == bare.emitterGeom) continue;
+                if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || bare.isEmitter(rh.hit.geomID)) continue;
                 const Vec3 p = ray.at(rh.ray.tfar);
                 Vec3 ng = normalize(Vec3{rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z});
                 if (dot(ng, ray.d) > 0) ng = -ng;
@@ -334,8 +264,8 @@ int main(int argc, char** argv) {
             return 1;
         }
         const RenderScene& scene = loaded.scene;
-        const Accel accel(scene);
-        const BareScene bare(scene);
+        const Accel accel(scene.geometries);
+        const BareScene bare{accel.embreeScene(), accel};
         std::vector<BareLight> lights;
         for (const auto& light : scene.lights) {
             BareLight l;
@@ -355,9 +285,7 @@ int main(int argc, char** argv) {
         std::array<Series, 2> series;
         for (int r = -1; r < runs; ++r)  // r = -1: the untimed warm-up
             for (int threads : {1, 2}) {
-                // Not penumbra's ThreadLimit: it copies its tbb::global_control out of a temporary
-                // whose destructor has already lifted the limit again (active_value stays at all cores).
-                const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+                const ThreadLimit limit(threads);
                 Film film(loaded.film.width, loaded.film.height, loaded.film.window, loaded.output.aovs);
                 const CpuClock c0 = CpuClock::now();
                 const RenderStats stats = renderImage(scene, accel, camera, loaded.render, film);

@@ -1,0 +1,84 @@
+// Geometry: one set of primitives of one kind — a triangle mesh, the scene's quads, the quad
+// lights' quads, every cone of the scene — that the tracer registers as one Embree geometry.
+// A kind owns all of its code: how the tracer represents it (native triangles or quads read
+// from the kind's own buffers, or analytic primitives through its bounds / intersect /
+// occluded), and how a hit on it becomes the full shading record (surfaceHit). The tracer
+// (accel/) knows those representations and nothing of the kinds: a new kind is a new class
+// here (or beside its maths), never a case in accel/.
+//
+// Two-phase hits (pbrt's BasicIntersect → InteractionFromIntersection): the tracer returns a
+// HitRecord (t, u, v, geometric normal, ids), cheap and written many times per ray; surfaceHit
+// turns the closest one into a SurfaceHit once. World space; t in units of |ray.d|.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "geometry/bounds.h"
+#include "geometry/ray.h"
+#include "geometry/shape_hit.h"
+#include "geometry/surface_hit.h"
+
+namespace penumbra {
+
+struct HitRecord {
+    float t = 0;
+    float u = 0, v = 0;
+    Vec3 ng;  // the tracer's geometric normal (not normalised); analytic shapes need theirs back
+    uint32_t geomID = ~0u;
+    uint32_t primID = ~0u;
+};
+
+enum class Representation : uint8_t { Triangles, Quads, Analytic };
+
+// Vertex and index buffers of a native kind, read by the tracer: `indices` holds 3 (Triangles)
+// or 4 (Quads, in Embree's order v0..v3) vertex numbers per primitive.
+struct IndexedBuffers {
+    const Vec3* positions = nullptr;
+    size_t vertexCount = 0;
+    const uint32_t* indices = nullptr;
+    size_t primitiveCount = 0;
+};
+
+class Geometry {
+  public:
+    virtual ~Geometry() = default;
+
+    // Plural noun for counts in the summary and --stats ("triangles", "cones").
+    virtual const char* kind() const = 0;
+    virtual size_t primitiveCount() const = 0;
+    virtual Representation representation() const = 0;
+    // Emitters (the quad lights' quads) are seen by camera and reflection rays, not by shadow
+    // rays: a light never shadows itself or another light.
+    virtual bool isEmitter() const { return false; }
+
+    // The shading record of a hit on primitive rec.primID. `hit` arrives with t, u, v and wo
+    // set; the kind fills p, pError, ng (unit, on the side its winding calls outside), ns
+    // (unit), dpdu, dpdv, pObject, objectFromWorld and material or light, and may replace u, v.
+    // The caller then turns both normals toward the viewer (orientTowardViewer).
+    virtual void surfaceHit(const Ray& ray, const HitRecord& rec, SurfaceHit& hit) const = 0;
+};
+
+// A kind the tracer intersects natively from vertex and index buffers.
+class NativeGeometry : public Geometry {
+  public:
+    virtual IndexedBuffers buffers() const = 0;
+};
+
+// A kind the tracer intersects through the kind's own maths, one primitive at a time. The
+// contract of Embree's user geometry holds: intersect reports only a t in (ray.tMin, ray.tMax)
+// and fills `hit` only then; nothing throws.
+class AnalyticGeometry : public Geometry {
+  public:
+    Representation representation() const final { return Representation::Analytic; }
+    virtual Bounds3 bounds(uint32_t prim) const = 0;
+    virtual bool intersect(uint32_t prim, const Ray& ray, ShapeHit& hit) const = 0;
+    virtual bool occluded(uint32_t prim, const Ray& ray) const = 0;
+};
+
+// A scene's geometry sets, in the order the tracer registers them (the order of geometry ids).
+using GeometryList = std::vector<std::unique_ptr<Geometry>>;
+
+}  // namespace penumbra

@@ -1,0 +1,35 @@
+// TriangleMesh: one triangle mesh in world space, native Embree triangles. Vertex normals, when
+// the file has them, give the shading normal (barycentric blend, normalised); otherwise shading
+// is flat. Object space, where textures live, is the mesh file's own (objectFromWorld is the
+// inverse of the scene's placement). The hit's (u, v) are the barycentrics of p1 and p2, and
+// dpdu = p1 − p0, dpdv = p2 − p0 (the file has no UVs); the outside is the side from which the
+// vertices turn counter-clockwise.
+#pragma once
+
+#include <vector>
+
+#include "geometry/geometry.h"
+#include "math/transform.h"
+
+namespace penumbra {
+
+class TriangleMesh final : public NativeGeometry {
+  public:
+    Transform objectFromWorld;
+    std::vector<Vec3> positions;    // world space
+    std::vector<Vec3> normals;      // per vertex, empty when the file has none
+    std::vector<uint32_t> indices;  // three per triangle
+    uint32_t material = 0;
+
+    size_t triangleCount() const { return indices.size() / 3; }
+
+    const char* kind() const override { return "triangles"; }
+    size_t primitiveCount() const override { return triangleCount(); }
+    Representation representation() const override { return Representation::Triangles; }
+    IndexedBuffers buffers() const override {
+        return {positions.data(), positions.size(), indices.data(), triangleCount()};
+    }
+    void surfaceHit(const Ray& ray, const HitRecord& rec, SurfaceHit& hit) const override;
+};
+
+}  // namespace penumbra
