@@ -21,17 +21,17 @@ struct LobeWeight {
 };
 
 // One stream of light samples: points of its own Owen-scrambled Sobol' sequence over the
-// light's (u, v) square. It keeps the visible contributions split into the diffuse and glossy
-// lobes, each lobe's integrand weight with and without visibility (for the ratio estimator),
-// and the per-channel range of the light reaching the point (Le·V) that the seed's stopping
-// criterion looks at.
+// light's (u, v) square. It keeps the visible contributions of each of the Bsdf's lobes, each
+// lobe's integrand weight with and without visibility (for the ratio estimator), and the
+// per-channel range of the light reaching the point (Le·V) that the seed's stopping criterion
+// looks at.
 struct LightStream {
     explicit LightStream(uint64_t seed) : points(seed) {}
 
     ScrambledSobol2D points;
     int count = 0;
-    Color diffuseVisible, glossyVisible;
-    LobeWeight diffuseWeight, glossyWeight;
+    Color visible[Bsdf::kMaxLobes];
+    LobeWeight weight[Bsdf::kMaxLobes];
     Color seenMin{INFINITY, INFINITY, INFINITY};
     Color seenMax{0, 0, 0};
 
@@ -62,9 +62,10 @@ float channelSum(const Color& c) { return c.r + c.g + c.b; }
 // only for the adaptive rule and the lobe weights only for the ratio estimator: per shadow ray,
 // a setting that is off costs nothing.
 void extend(std::initializer_list<SampleRange> ranges, const Light& light, const Accel& accel, const SurfaceHit& hit,
-            const Brdf& brdf, const ShadowSampling& sampling, ShadowScratch& scratch, int& shadowRays) {
+            const Bsdf& bsdf, const ShadowSampling& sampling, ShadowScratch& scratch, int& shadowRays) {
     const bool keepContrast = sampling.minSamples < sampling.maxSamples;
     const bool keepWeights = sampling.ratioEstimator;
+    const int lobes = bsdf.lobeCount();
     int pending = 0;
     // offsetRayOrigin depends on w only through the side of ng it points to: two origins
     // serve every shadow ray of this point.
@@ -75,10 +76,13 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
         for (int i = 0; i < pending; ++i) {
             const LightSample& ls = scratch.samples[i];
             const Color w = ls.weight * std::abs(dot(hit.ns, ls.wi));
-            scratch.diffuse[i] = brdf.diffuse(hit.ns, hit.wo, ls.wi) * w;
-            scratch.glossy[i] = brdf.glossy(hit.ns, hit.wo, ls.wi) * w;
+            bool contributes = false;
+            for (int l = 0; l < lobes; ++l) {
+                scratch.contribution[i][l] = bsdf.lobe(l).f(hit.wo, ls.wi) * w;
+                contributes = contributes || !scratch.contribution[i][l].isBlack();
+            }
             scratch.slot[i] = -1;
-            if (scratch.diffuse[i].isBlack() && scratch.glossy[i].isBlack()) continue;  // behind the surface or the light
+            if (!contributes) continue;  // behind the surface or the light
             Ray& ray = scratch.rays[traced];
             ray.o = dot(ls.wi, hit.ng) < 0 ? originBelow : originAbove;
             ray.d = ls.pLight - ray.o;  // t = 1 at the light; emitters never block shadow rays
@@ -97,14 +101,10 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
                 stream.seenMin = min(stream.seenMin, seen);
                 stream.seenMax = max(stream.seenMax, seen);
             }
-            if (visible) {
-                stream.diffuseVisible += scratch.diffuse[i];
-                stream.glossyVisible += scratch.glossy[i];
-            }
-            if (keepWeights) {
-                stream.diffuseWeight.add(channelSum(scratch.diffuse[i]), visible);
-                stream.glossyWeight.add(channelSum(scratch.glossy[i]), visible);
-            }
+            if (visible)
+                for (int l = 0; l < lobes; ++l) stream.visible[l] += scratch.contribution[i][l];
+            if (keepWeights)
+                for (int l = 0; l < lobes; ++l) stream.weight[l].add(channelSum(scratch.contribution[i][l]), visible);
         }
         pending = 0;
     };
@@ -117,41 +117,48 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
     if (pending > 0) flush();
 }
 
-// The fraction of a lobe's unshadowed light the two streams found visible,
-// Σ f·Le·V/pdf / Σ f·Le/pdf over both; negative when no sample saw the lobe at all.
-double visibleFraction(const LobeWeight LightStream::*lobe, const LightStream& a, const LightStream& b) {
-    const double all = (a.*lobe).all * a.inverseCount() + (b.*lobe).all * b.inverseCount();
-    const double visible = (a.*lobe).visible * a.inverseCount() + (b.*lobe).visible * b.inverseCount();
+// The fraction of the unshadowed light of the lobes [first, last) that the two streams found
+// visible, Σ f·Le·V/pdf / Σ f·Le/pdf over both; negative when no sample saw those lobes at all.
+double visibleFraction(const LightStream& a, const LightStream& b, int first, int last) {
+    double all = 0, visible = 0;
+    for (int l = first; l < last; ++l) {
+        all += a.weight[l].all * a.inverseCount() + b.weight[l].all * b.inverseCount();
+        visible += a.weight[l].visible * a.inverseCount() + b.weight[l].visible * b.inverseCount();
+    }
     return all > 0 ? visible / all : -1.0;
 }
 
-// The estimate from the two streams. Plain Monte Carlo: the average of the streams' means of
-// visible contributions. Ratio (Heitz, Hill, McGuire 2018): per lobe, the unshadowed light in
-// closed form (Lambert's polygon formula for the diffuse lobe, Arvo's Phong moment for the
-// glossy one; lights/polygon_moments.h) times the fraction of it the samples found visible —
-// the same samples in numerator and denominator, so lit and umbra points get no noise at
-// all. It is a ratio of estimates: consistent, with a bias that vanishes as the sample count
-// grows (measured in tests/render/adaptive_test.cpp). A narrow glossy lobe may catch none of
-// the light samples; its visibility is then the diffuse lobe's, the best estimate of the
+// The estimate from the two streams. Plain Monte Carlo: per lobe, the average of the streams'
+// means of visible contributions. Ratio (Heitz, Hill, McGuire 2018): per lobe with a closed form
+// over the light's polygon (Lambert's formula for a diffuse lobe, Arvo's moment for a Phong one;
+// materials/lobe.h), its unshadowed light times the fraction of it the samples found visible —
+// the same samples in numerator and denominator, so lit and umbra points get no noise at all.
+// It is a ratio of estimates: consistent, with a bias that vanishes as the sample count grows
+// (measured in tests/render/adaptive_test.cpp). A narrow lobe may catch none of the light
+// samples; its visibility is then that of all lobes together, the best estimate of the
 // shadowing there is (and as consistent: the case's probability vanishes with more samples).
 // A lobe without a closed form (a fractional exponent, say) keeps the plain estimate.
-Color combine(const LightStream& a, const LightStream& b, const Light& light, const SurfaceHit& hit, const Brdf& brdf,
+Color combine(const LightStream& a, const LightStream& b, const Light& light, const SurfaceHit& hit, const Bsdf& bsdf,
               bool ratio) {
-    Color glossy = (a.glossyVisible * a.inverseCount() + b.glossyVisible * b.inverseCount()) * 0.5f;
-    Color diffuse = (a.diffuseVisible * a.inverseCount() + b.diffuseVisible * b.inverseCount()) * 0.5f;
-    if (!ratio) return diffuse + glossy;
-    const double diffuseFraction = visibleFraction(&LightStream::diffuseWeight, a, b);
-    const double glossyFraction = visibleFraction(&LightStream::glossyWeight, a, b);
-    Color irradiance;
-    if (diffuseFraction >= 0 && light.unoccludedIrradiance(hit.p, hit.ns, irradiance))
-        diffuse = brdf.kd * float(1.0 / M_PI) * irradiance * float(diffuseFraction);
-    const double fraction = glossyFraction >= 0 ? glossyFraction : diffuseFraction;
-    const int exponent = brdf.closedFormExponent();
-    Color moment;
-    if (!brdf.ks.isBlack() && exponent >= 0 && fraction >= 0 &&
-        light.unoccludedPhongMoment(hit.p, hit.ns, reflect(hit.wo, hit.ns), exponent, moment))
-        glossy = brdf.ks * brdf.glossyNormalization() * moment * float(fraction);
-    return diffuse + glossy;
+    const int lobes = bsdf.lobeCount();
+    Color estimate[Bsdf::kMaxLobes];
+    for (int l = 0; l < lobes; ++l)
+        estimate[l] = (a.visible[l] * a.inverseCount() + b.visible[l] * b.inverseCount()) * 0.5f;
+    EmitterPolygon polygon;
+    if (ratio && light.emittingPolygon(hit.p, polygon)) {
+        const double allLobes = visibleFraction(a, b, 0, lobes);
+        for (int l = 0; l < lobes; ++l) {
+            double fraction = visibleFraction(a, b, l, l + 1);
+            if (fraction < 0) fraction = allLobes;
+            double integral;
+            const Lobe& lobe = bsdf.lobe(l);
+            if (fraction >= 0 && lobe.polygonIntegral(hit.p, polygon.vertices, polygon.count, integral))
+                estimate[l] = lobe.scale() * (polygon.radiance * float(integral)) * float(fraction);
+        }
+    }
+    Color sum;
+    for (int l = 0; l < lobes; ++l) sum += estimate[l];
+    return sum;
 }
 
 // The seed's adaptive shadow sampling, made unbiased by a cross-decision:
@@ -162,27 +169,27 @@ Color combine(const LightStream& a, const LightStream& b, const Light& light, co
 // an unbiased estimate for every possible count, hence unbiased overall, and so is the
 // average of the two stream means. (Deciding A's count from A's own samples — the seed's
 // rule taken literally — would correlate count and values and bias the result.)
-Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Brdf& brdf,
+Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Bsdf& bsdf,
                         const ShadowSampling& sampling, uint64_t lightKey, ShadowScratch& scratch, int& shadowRays) {
     const int pilot = sampling.minSamples / 2;
     const int full = sampling.maxSamples / 2;
     LightStream a(hashWords(lightKey, 0xA)), b(hashWords(lightKey, 0xB));
-    extend({{&a, pilot}, {&b, pilot}}, light, accel, hit, brdf, sampling, scratch, shadowRays);
+    extend({{&a, pilot}, {&b, pilot}}, light, accel, hit, bsdf, sampling, scratch, shadowRays);
     if (full > pilot) {
         const bool extendA = b.contrast() > sampling.tolerance;
         const bool extendB = a.contrast() > sampling.tolerance;
-        extend({{&a, extendA ? full : pilot}, {&b, extendB ? full : pilot}}, light, accel, hit, brdf, sampling, scratch,
+        extend({{&a, extendA ? full : pilot}, {&b, extendB ? full : pilot}}, light, accel, hit, bsdf, sampling, scratch,
                shadowRays);
     }
-    return combine(a, b, light, hit, brdf, sampling.ratioEstimator);
+    return combine(a, b, light, hit, bsdf, sampling.ratioEstimator);
 }
 
-Color estimateDeltaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Brdf& brdf,
+Color estimateDeltaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Bsdf& bsdf,
                          int& shadowRays) {
     LightSample ls;
     const float none = 0;
     light.sample(hit.p, 1, &none, &none, &ls);
-    const Color contribution = brdf.eval(hit.ns, hit.wo, ls.wi) * ls.weight * std::abs(dot(hit.ns, ls.wi));
+    const Color contribution = bsdf.f(hit.wo, ls.wi) * ls.weight * std::abs(dot(hit.ns, ls.wi));
     if (contribution.isBlack()) return {};
     Ray ray;
     ray.o = hit.spawnOrigin(ls.wi);
@@ -196,14 +203,14 @@ Color estimateDeltaLight(const Light& light, const Accel& accel, const SurfaceHi
 }  // namespace
 
 DirectLightingResult estimateDirectLighting(const RenderScene& scene, const Accel& accel, const SurfaceHit& hit,
-                                            const Brdf& brdf, const ShadowSampling& sampling, uint64_t sampleKey,
+                                            const Bsdf& bsdf, const ShadowSampling& sampling, uint64_t sampleKey,
                                             ShadowScratch& scratch) {
     DirectLightingResult result;
     for (size_t l = 0; l < scene.lights.size(); ++l) {
         const Light& light = *scene.lights[l];
         result.radiance += light.isDelta()
-                               ? estimateDeltaLight(light, accel, hit, brdf, result.shadowRays)
-                               : estimateAreaLight(light, accel, hit, brdf, sampling, hashWords(sampleKey, l), scratch,
+                               ? estimateDeltaLight(light, accel, hit, bsdf, result.shadowRays)
+                               : estimateAreaLight(light, accel, hit, bsdf, sampling, hashWords(sampleKey, l), scratch,
                                                    result.shadowRays);
     }
     return result;

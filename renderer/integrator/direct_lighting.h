@@ -1,5 +1,6 @@
 // Direct illumination of a shading point from every light (Whitted-style: no indirect
-// diffuse). For each light the estimate is Σ f(wo, wi)·|cos θi|·Le/pdf·V over its samples.
+// diffuse), through the non-delta lobes of its Bsdf. For each light the estimate is
+// Σ f(wo, wi)·|cos θi|·Le/pdf·V over its samples, kept per lobe.
 // Point lights take one shadow ray. Quad lights take adaptive, stratified shadow rays
 // (see estimateAreaLight in the .cpp for the sampling scheme and why it is unbiased).
 #pragma once
@@ -8,7 +9,7 @@
 
 #include "accel/accel.h"
 #include "core/stats.h"
-#include "materials/brdf.h"
+#include "materials/bsdf.h"
 #include "math/color.h"
 #include "scene/render_scene.h"
 
@@ -23,7 +24,7 @@ struct ShadowScratch {
     float u[kBatch], v[kBatch];
     LightStream* stream[kBatch];
     LightSample samples[kBatch];
-    Color diffuse[kBatch], glossy[kBatch];  // f·|cos|·Le/pdf per lobe, if the ray is not blocked
+    Color contribution[kBatch][Bsdf::kMaxLobes];  // f·|cos|·Le/pdf per lobe, if the ray is not blocked
     int slot[kBatch];                       // ray index of a sample, -1 when it needs no ray
     Ray rays[kBatch];
     uint8_t blocked[kBatch];
@@ -35,7 +36,7 @@ struct DirectLightingResult {
 };
 
 DirectLightingResult estimateDirectLighting(const RenderScene& scene, const Accel& accel, const SurfaceHit& hit,
-                                            const Brdf& brdf, const ShadowSampling& sampling,
+                                            const Bsdf& bsdf, const ShadowSampling& sampling,
                                             uint64_t sampleKey, ShadowScratch& scratch);
 
 }  // namespace penumbra

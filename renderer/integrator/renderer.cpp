@@ -58,24 +58,24 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
         *first = {true, c.camera.depth(hit.p), hit.ns,
                   hasAov(c.film.aovs(), Aov::Albedo) ? material.albedo(hit) : Color()};
     Color L;
-    const Brdf brdf = material.brdf(hit);  // textures evaluated once per hit
-    if (!brdf.isBlack()) {
+    Bsdf bsdf;
+    material.bsdf(hit, bsdf);  // textures evaluated once per hit
+    if (bsdf.lobeCount() > 0) {
         const DirectLightingResult direct =
-            estimateDirectLighting(c.scene, c.accel, hit, brdf, c.settings.shadow, key, state.scratch);
+            estimateDirectLighting(c.scene, c.accel, hit, bsdf, c.settings.shadow, key, state.scratch);
         L += direct.radiance;
         state.shadowRays += direct.shadowRays;
     }
     if (depth < c.settings.maxDepth) {
-        SpecularLobe lobes[2];
-        const int count = material.specular(hit, hit.wo, lobes);
-        for (int i = 0; i < count; ++i) {
-            const float next = throughput * lobes[i].weight.maxComponent();
+        for (int i = 0; i < bsdf.deltaCount(); ++i) {
+            const DeltaLobe& lobe = bsdf.delta(i);
+            const float next = throughput * lobe.weight.maxComponent();
             if (!(next >= c.settings.throughputCutoff)) continue;
             Ray bounce;
-            bounce.o = hit.spawnOrigin(lobes[i].wi);
-            bounce.d = lobes[i].wi;
-            ++(lobes[i].transmission ? state.rays.refraction : state.rays.reflection);
-            L += lobes[i].weight * radiance(c, bounce, depth + 1, next, hashWords(key, uint64_t(i) + 1), state, nullptr);
+            bounce.o = hit.spawnOrigin(lobe.wi);
+            bounce.d = lobe.wi;
+            ++(lobe.transmission ? state.rays.refraction : state.rays.reflection);
+            L += lobe.weight * radiance(c, bounce, depth + 1, next, hashWords(key, uint64_t(i) + 1), state, nullptr);
         }
     }
     // Hit from inside: the segment just travelled lay in this material (nested media are not

@@ -5,10 +5,9 @@
 // direct-light estimate of a sample is f(wo, wi) · |cos θi| · weight · visibility. Samples
 // come in batches so per-point set-up (a spherical rectangle) is done once per batch.
 // Delta lights (points) ignore (u, v) and need exactly one sample.
-// unoccludedIrradiance() and unoccludedPhongMoment() give, where a light knows them in closed
-// form, the exact light at p on a surface with normal n ignoring visibility (for the ratio
-// estimator): the irradiance ∫ Le·max(0, n·wi) dwi, and the same integral weighted by the
-// Phong lobe max(0, r·wi)^e about the unit direction r (materials/brdf.h).
+// emittingPolygon() gives, for a light that is a polygon of constant radiance, that polygon
+// as seen from p (no vertices when p is behind its emitting side) and its radiance: what a
+// lobe's closed form (materials/lobe.h) integrates for the ratio estimator.
 // New lights derive from this class in their own file in lights/ and get a parser entry
 // in scene/registry.cpp.
 #pragma once
@@ -17,6 +16,13 @@
 #include "math/vec3.h"
 
 namespace penumbra {
+
+struct EmitterPolygon {
+    static constexpr int kMaxVertices = 8;
+    Vec3d vertices[kMaxVertices];
+    int count = 0;
+    Color radiance;
+};
 
 struct LightSample {
     Vec3 pLight;     // the sampled point on the light (shadow-ray target)
@@ -30,10 +36,8 @@ class Light {
     virtual ~Light() = default;
     virtual bool isDelta() const = 0;
     virtual void sample(const Vec3& pRef, int count, const float* u, const float* v, LightSample* out) const = 0;
-    virtual bool unoccludedIrradiance(const Vec3& p, const Vec3& n, Color& irradiance) const { return false; }
-    virtual bool unoccludedPhongMoment(const Vec3& p, const Vec3& n, const Vec3& r, int exponent, Color& moment) const {
-        return false;
-    }
+    // False when the light is not a constant-radiance polygon.
+    virtual bool emittingPolygon(const Vec3& p, EmitterPolygon& out) const { return false; }
     // Radiance leaving the light's surface toward a viewer in direction wo (unit, pointing
     // away from the light); only lights with a surface (not points) can be seen.
     virtual Color emitted(const Vec3& wo) const = 0;

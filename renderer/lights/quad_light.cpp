@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "lights/polygon_moments.h"
 #include "lights/spherical_rectangle.h"
 
 namespace penumbra {
@@ -37,26 +36,13 @@ void QuadLight::sample(const Vec3& pRef, int count, const float* u, const float*
     for (int i = 0; i < count; ++i) out[i] = toSample(pRef, shape_.point(u[i], v[i]), 0);
 }
 
-template <typename Integral>
-Color QuadLight::unoccluded(const Vec3& p, Integral integral) const {
+bool QuadLight::emittingPolygon(const Vec3& p, EmitterPolygon& out) const {
+    out.radiance = radiance_;
+    out.count = 0;
     // One-sided: a point behind the emitting side receives nothing.
-    if (!(dot(p - shape_.corner, n_) > 0)) return {};
-    const Vec3d polygon[4] = {Vec3d(shape_.vertex(0)), Vec3d(shape_.vertex(1)), Vec3d(shape_.vertex(2)),
-                              Vec3d(shape_.vertex(3))};
-    return radiance_ * float(integral(Vec3d(p), polygon));
-}
-
-bool QuadLight::unoccludedIrradiance(const Vec3& p, const Vec3& n, Color& irradiance) const {
-    irradiance = unoccluded(p, [&](const Vec3d& pd, const Vec3d* polygon) {
-        return polygonProjectedSolidAngle(pd, Vec3d(n), polygon, 4);
-    });
-    return true;
-}
-
-bool QuadLight::unoccludedPhongMoment(const Vec3& p, const Vec3& n, const Vec3& r, int exponent, Color& moment) const {
-    moment = unoccluded(p, [&](const Vec3d& pd, const Vec3d* polygon) {
-        return polygonPhongMoment(pd, Vec3d(n), normalize(Vec3d(r)), exponent, polygon, 4);
-    });
+    if (!(dot(p - shape_.corner, n_) > 0)) return true;
+    for (int i = 0; i < 4; ++i) out.vertices[i] = Vec3d(shape_.vertex(i));
+    out.count = 4;
     return true;
 }
 

@@ -23,8 +23,7 @@ class QuadLight final : public Light {
 
     bool isDelta() const override { return false; }
     void sample(const Vec3& pRef, int count, const float* u, const float* v, LightSample* out) const override;
-    bool unoccludedIrradiance(const Vec3& p, const Vec3& n, Color& irradiance) const override;
-    bool unoccludedPhongMoment(const Vec3& p, const Vec3& n, const Vec3& r, int exponent, Color& moment) const override;
+    bool emittingPolygon(const Vec3& p, EmitterPolygon& out) const override;
     Color emitted(const Vec3& wo) const override { return dot(wo, n_) > 0 ? radiance_ : Color(); }
 
     const Parallelogram& shape() const { return shape_; }
@@ -32,9 +31,6 @@ class QuadLight final : public Light {
 
   private:
     LightSample toSample(const Vec3& pRef, const Vec3& pLight, float solidAnglePerSample) const;
-    // Le times a lobe's integral over the quad (lights/polygon_moments.h), zero behind it.
-    template <typename Integral>
-    Color unoccluded(const Vec3& p, Integral integral) const;
 
     Parallelogram shape_;
     Vec3 n_;

@@ -24,19 +24,15 @@ class GlassMaterial final : public Material {
         absorbs_ = density > 0 && !(absorption == Color(1.0f));
     }
 
-    Brdf brdf(const SurfaceHit&) const override { return {}; }
-    Color albedo(const SurfaceHit&) const override { return Color(1.0f); }
-
-    int specular(const SurfaceHit& hit, const Vec3& wo, SpecularLobe lobes[2]) const override {
+    void bsdf(const SurfaceHit& hit, Bsdf& out) const override {
         const float ior = ior_.at(hit);
         const float eta = hit.frontFace ? ior : 1.0f / ior;  // n_transmitted / n_incident
-        const float R = fresnelDielectric(dot(wo, hit.ns), eta);
-        lobes[0] = {reflect(wo, hit.ns), Color(R), false};
+        const float R = fresnelDielectric(dot(hit.wo, hit.ns), eta);
+        out.addDelta({reflect(hit.wo, hit.ns), Color(R), false});
         Vec3 wt;
-        if (R >= 1 || !refract(wo, hit.ns, eta, wt)) return 1;
-        lobes[1] = {wt, Color(1 - R), true};
-        return 2;
+        if (R < 1 && refract(hit.wo, hit.ns, eta, wt)) out.addDelta({wt, Color(1 - R), true});
     }
+    Color albedo(const SurfaceHit&) const override { return Color(1.0f); }
 
     Color interiorTransmittance(float distance) const override {
         if (!absorbs_) return Color(1.0f);

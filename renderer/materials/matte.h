@@ -2,6 +2,7 @@
 // ρ/π on the side of the shading normal that wo lies on.
 #pragma once
 
+#include "materials/lambert_lobe.h"
 #include "materials/material.h"
 #include "textures/texture.h"
 
@@ -11,7 +12,11 @@ class MatteMaterial final : public Material {
   public:
     explicit MatteMaterial(TexturedColor albedo) : albedo_(std::move(albedo)) {}
 
-    Brdf brdf(const SurfaceHit& hit) const override { return {albedo_.at(hit), Color(), 0}; }
+    void bsdf(const SurfaceHit& hit, Bsdf& out) const override {
+        const Color kd = albedo_.at(hit);
+        if (!kd.isBlack()) out.add<LambertLobe>(kd, hit.ns);
+    }
+    Color albedo(const SurfaceHit& hit) const override { return albedo_.at(hit); }
 
   private:
     TexturedColor albedo_;

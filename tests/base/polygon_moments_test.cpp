@@ -8,7 +8,7 @@
 #include <cmath>
 #include <functional>
 
-#include "lights/polygon_moments.h"
+#include "math/polygon_moments.h"
 
 namespace penumbra {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "lights/polygon_moments.h"
+#include "math/polygon_moments.h"
 #include "lights/spherical_rectangle.h"
 #include "math/hash.h"
 

@@ -11,7 +11,7 @@
 #include "accel/accel.h"
 #include "integrator/direct_lighting.h"
 #include "math/hash.h"
-#include "lights/polygon_moments.h"
+#include "math/polygon_moments.h"
 #include "support/render_text.h"
 
 namespace penumbra {
@@ -59,6 +59,14 @@ struct Moments {
     double mean, standardError, exact;
 };
 
+// The direct light at `hit` through its material's Bsdf.
+DirectLightingResult directLight(const LoadedScene& s, const Accel& accel, const SurfaceHit& hit,
+                                 const ShadowSampling& sampling, uint64_t key, ShadowScratch& scratch) {
+    Bsdf bsdf;
+    s.scene.materials[hit.material]->bsdf(hit, bsdf);
+    return estimateDirectLighting(s.scene, accel, hit, bsdf, sampling, key, scratch);
+}
+
 // Mean and standard error of n independent estimates at floor point (x, 0, 0.05).
 Moments estimateAt(const LoadedScene& s, const Accel& accel, const ShadowSampling& sampling, double x, int n,
                    LobeIntegral lobe = matteLobe) {
@@ -71,8 +79,7 @@ Moments estimateAt(const LoadedScene& s, const Accel& accel, const ShadowSamplin
     ShadowScratch scratch;
     double sum = 0, sum2 = 0;
     for (int k = 0; k < n; ++k) {
-        const double v = estimateDirectLighting(s.scene, accel, hit, s.scene.materials[hit.material]->brdf(hit), sampling,
-                                                hashWords(uint64_t(k), 77), scratch).radiance.g;
+        const double v = directLight(s, accel, hit, sampling, hashWords(uint64_t(k), 77), scratch).radiance.g;
         sum += v;
         sum2 += v * v;
     }
@@ -155,8 +162,7 @@ TEST(RatioEstimator, NarrowLobeMissedBySamplesTakesTheDiffuseVisibility) {
     ASSERT_GT(0.5 * (1000 + 2) / (2 * M_PI) * polygonPhongMoment(p, up, up, 1000, light), 0.4);  // the lobe is most of it
     ShadowScratch scratch;
     for (int k = 0; k < 50; ++k) {
-        const double v = estimateDirectLighting(s.scene, accel, hit, s.scene.materials[0]->brdf(hit), shadow,
-                                                hashWords(uint64_t(k), 3), scratch).radiance.g;
+        const double v = directLight(s, accel, hit, shadow, hashWords(uint64_t(k), 3), scratch).radiance.g;
         EXPECT_NEAR(v, exact, 1e-5 * exact) << "key " << k;
     }
 }
@@ -201,7 +207,7 @@ TEST(AdaptiveShadows, SpendsRaysOnlyInThePenumbra) {
         ShadowScratch scratch;
         double rays = 0;
         for (int k = 0; k < 1000; ++k)
-            rays += estimateDirectLighting(s.scene, accel, hit, s.scene.materials[0]->brdf(hit), sampling, hashWords(k, 5), scratch).shadowRays;
+            rays += directLight(s, accel, hit, sampling, hashWords(k, 5), scratch).shadowRays;
         return rays / 1000;
     };
     EXPECT_EQ(raysAt(0.9f), 4.0);   // fully lit: the pilot agrees, never extended

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <functional>
 
-#include "lights/polygon_moments.h"
+#include "math/polygon_moments.h"
 #include "support/render_text.h"
 
 namespace penumbra {

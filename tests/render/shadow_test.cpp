@@ -11,7 +11,7 @@
 
 #include <cmath>
 
-#include "lights/polygon_moments.h"
+#include "math/polygon_moments.h"
 #include "support/render_text.h"
 
 namespace penumbra {

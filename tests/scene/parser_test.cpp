@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "geometry/triangle_mesh.h"
+#include "materials/phong_lobe.h"
 #include "scene/loader.h"
 
 namespace penumbra {
@@ -167,11 +168,17 @@ TEST(Parser, ScalarParametersTakeTextures) {
         R"({"materials": {"p": {"type": "plastic", "color": 0.5, "specular": 0.1,
             "exponent": {"texture": "checker", "values": [10, 200]}}}})", "t.json", ".");
     ASSERT_EQ(s.scene.materials.size(), 1u);
-    SurfaceHit inCell0, inCell1;
-    inCell0.pObject = {0.5f, 0.5f, 0.5f};
-    inCell1.pObject = {1.5f, 0.5f, 0.5f};
-    EXPECT_FLOAT_EQ(s.scene.materials[0]->brdf(inCell0).exponent, 10.0f);
-    EXPECT_FLOAT_EQ(s.scene.materials[0]->brdf(inCell1).exponent, 200.0f);
+    // The plastic's lobes are Lambert then Phong; the Phong lobe carries the textured exponent.
+    auto exponentAt = [&](const Vec3& pObject) {
+        SurfaceHit hit;
+        hit.pObject = pObject;
+        hit.ns = hit.wo = {0, 0, 1};
+        Bsdf bsdf;
+        s.scene.materials[0]->bsdf(hit, bsdf);
+        return dynamic_cast<const PhongLobe&>(bsdf.lobe(1)).exponent();
+    };
+    EXPECT_FLOAT_EQ(exponentAt({0.5f, 0.5f, 0.5f}), 10.0f);
+    EXPECT_FLOAT_EQ(exponentAt({1.5f, 0.5f, 0.5f}), 200.0f);
     EXPECT_NE(loadError(R"({"materials": {"g": {"type": "glass", "ior": {"texture": "noise", "values": [1.5, 1000]}}}})")
                   .find("/materials/g/ior/values/1: must be in"),
               std::string::npos);

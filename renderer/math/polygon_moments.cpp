@@ -1,4 +1,4 @@
-#include "lights/polygon_moments.h"
+#include "math/polygon_moments.h"
 
 #include <algorithm>
 #include <cmath>

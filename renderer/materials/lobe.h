@@ -1,0 +1,49 @@
+// Lobe: one non-delta part of a BSDF at one hit — textures evaluated, frame fixed — that direct
+// lighting evaluates against light samples. Directions are unit and point away from the surface
+// (wo toward the viewer, wi toward the light); the shading normal ns faces wo.
+//  - f(wo, wi): the BSDF value, sr⁻¹, without the cosine.
+//  - sample(wo, u1, u2, wi) draws wi from (u1, u2) ∈ [0,1)² with density pdf(wo, wi) per unit
+//    solid angle (for tests and for transport that bounces off lobes; Whitted transport
+//    itself samples only lights).
+//  - The closed form, where the lobe has one: f = scale() · g(wi) for a shape g whose integral
+//    ∫ g(ω)·max(0, ns·ω) dω over a polygon seen from p (sr) polygonIntegral computes exactly
+//    (math/polygon_moments.h). Times a light's radiance it is the lobe's unshadowed light
+//    from that polygon, which the ratio estimator scales by the visibility it samples.
+// type() says which kind of light the lobe reflects, for transport and compositing passes.
+// Lobes live inside a Bsdf's own storage (materials/bsdf.h): trivially destructible, at most
+// Bsdf::kLobeBytes, never deleted through this class.
+#pragma once
+
+#include <cstdint>
+
+#include "math/color.h"
+#include "math/vec3.h"
+
+namespace penumbra {
+
+enum class LobeType : uint8_t { Diffuse, Glossy };
+
+class Lobe {
+  public:
+    LobeType type() const { return type_; }
+
+    virtual Color f(const Vec3& wo, const Vec3& wi) const = 0;
+    virtual float pdf(const Vec3& wo, const Vec3& wi) const = 0;
+    // False when (u1, u2) maps to no direction above the surface.
+    virtual bool sample(const Vec3& wo, float u1, float u2, Vec3& wi) const = 0;
+
+    virtual Color scale() const = 0;
+    // False when the lobe has no closed form (then callers keep their sampled estimate).
+    virtual bool polygonIntegral(const Vec3& p, const Vec3d* vertices, int count, double& integral) const {
+        return false;
+    }
+
+  protected:
+    explicit Lobe(LobeType type) : type_(type) {}
+    ~Lobe() = default;
+
+  private:
+    LobeType type_;
+};
+
+}  // namespace penumbra
