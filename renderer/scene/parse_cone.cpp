@@ -1,21 +1,26 @@
-// "cone": {"base", "top", "base_radius", "top_radius", "caps" (default true), "material"}; a
-// frustum (top_radius 0: a pointed cone; equal radii: a cylinder), analytic Embree user
-// geometry (geometry/cone.h).
+// "cone": a frustum, analytic Embree user geometry (geometry/cone.h).
 #include "geometry/cone.h"
 #include "scene/registry.h"
 
 namespace penumbra {
 
-void parseConeObject(JsonObject& object, SceneBuilder& builder) {
+const TypeSpec kConeSpec{
+    "object", "cone", "analytic cone frustum",
+    join({axisParams(),
+          {Param::number("base_radius").atLeast(0).required().means("radius at `base`"),
+           Param::number("top_radius").atLeast(0).required().means("radius at `top`"),
+           Param::boolean("caps").byDefault(true).means("close the frustum with disks (no disk at a point)"),
+           materialParam()}}),
+    "One radius may be 0 (a pointed cone), not both; equal radii are a cylinder, computed exactly."};
+
+void parseConeObject(Params& object, SceneBuilder& builder) {
     const Axis axis = parseAxis(object);
-    const float baseRadius = float(object.required("base_radius").nonNegativeNumber());
-    const JsonValue topRadiusKey = object.required("top_radius");
-    const float topRadius = float(topRadiusKey.nonNegativeNumber());
-    if (baseRadius == 0 && topRadius == 0) topRadiusKey.fail("base_radius and top_radius cannot both be 0");
-    const auto caps = object.optional("caps");
+    const float baseRadius = object.number("base_radius"), topRadius = object.number("top_radius");
+    if (baseRadius == 0 && topRadius == 0)
+        object.value("top_radius")->fail("base_radius and top_radius cannot both be 0");
+    const bool caps = object.boolean("caps");
     checkShape(object, validateCone(axis.base, axis.top, baseRadius, topRadius));
-    builder.shapes<Cone>().add(Cone::make(axis.base, axis.top, baseRadius, topRadius, caps ? caps->boolean() : true),
-                              builder.material(object));
+    builder.shapes<Cone>().add(Cone::make(axis.base, axis.top, baseRadius, topRadius, caps), builder.material(object));
 }
 
 }  // namespace penumbra

@@ -1,17 +1,22 @@
-// "cylinder": {"base", "top", "radius", "caps" (default true), "material"}; analytic
-// Embree user geometry (geometry/cylinder.h).
+// "cylinder": analytic Embree user geometry (geometry/cylinder.h).
 #include "geometry/cylinder.h"
 #include "scene/registry.h"
 
 namespace penumbra {
 
-void parseCylinderObject(JsonObject& object, SceneBuilder& builder) {
+const TypeSpec kCylinderSpec{
+    "object", "cylinder", "analytic cylinder (Embree user geometry; exact, no tessellation)",
+    join({axisParams(),
+          {Param::number("radius").positive().required().means("radius"),
+           Param::boolean("caps").byDefault(true).means("close the solid with disks at both ends; false: an open tube"),
+           materialParam()}})};
+
+void parseCylinderObject(Params& object, SceneBuilder& builder) {
     const Axis axis = parseAxis(object);
-    const float radius = float(object.required("radius").positiveNumber());
-    const auto caps = object.optional("caps");
+    const float radius = object.number("radius");
+    const bool caps = object.boolean("caps");
     checkShape(object, validateCylinder(axis.base, axis.top, radius));
-    builder.shapes<Cylinder>().add(Cylinder::make(axis.base, axis.top, radius, caps ? caps->boolean() : true),
-                                  builder.material(object));
+    builder.shapes<Cylinder>().add(Cylinder::make(axis.base, axis.top, radius, caps), builder.material(object));
 }
 
 }  // namespace penumbra

@@ -1,16 +1,19 @@
-// "disk": {"center", "normal", "radius", "material"}; a two-sided flat disk, analytic Embree
-// user geometry (geometry/disk.h).
+// "disk": a two-sided flat disk, analytic Embree user geometry (geometry/disk.h).
 #include "geometry/disk.h"
 #include "scene/registry.h"
 
 namespace penumbra {
 
-void parseDiskObject(JsonObject& object, SceneBuilder& builder) {
-    const Vec3 centre = object.required("center").vec3();
-    const JsonValue normalKey = object.required("normal");
-    const Vec3 normal = normalKey.vec3();
-    if (!(length(normal) > 0)) normalKey.fail("the normal must not be zero");
-    const float radius = float(object.required("radius").positiveNumber());
+const TypeSpec kDiskSpec{"object", "disk", "analytic flat disk, seen from both sides",
+                         {Param::vector("center").required().means("centre"),
+                          Param::vector("normal").required().means("non-zero; its direction is the disk's \"outside\" for glass"),
+                          Param::number("radius").positive().required().means("radius"), materialParam()}};
+
+void parseDiskObject(Params& object, SceneBuilder& builder) {
+    const Vec3 centre = object.vector("center");
+    const Vec3 normal = object.vector("normal");
+    if (!(length(normal) > 0)) object.value("normal")->fail("the normal must not be zero");
+    const float radius = object.number("radius");
     checkShape(object, validateDisk(centre, normal, radius));
     builder.shapes<Disk>().add(Disk::make(centre, normal, radius), builder.material(object));
 }

@@ -1,12 +1,15 @@
-// "matte": {"color": albedo in [0,1], constant or textured, default 0.5}.
+// "matte": a Lambertian reflector (materials/matte.h).
 #include "materials/matte.h"
 #include "scene/registry.h"
 
 namespace penumbra {
 
-std::unique_ptr<Material> parseMatteMaterial(JsonObject& object) {
-    // Albedo above 1 would reflect more energy than arrives.
-    return std::make_unique<MatteMaterial>(parseTexturedColor(object, "color", Color(0.5f), 1.0f));
+// An albedo above 1 would reflect more energy than arrives: colours are in [0, 1].
+const TypeSpec kMatteSpec{"material", "matte", "Lambertian reflector",
+                          {Param::texturedColor("color").byDefault(0.5).means("albedo ρ; BRDF ρ/π"), bumpParam()}};
+
+std::unique_ptr<Material> parseMatteMaterial(Params& object) {
+    return std::make_unique<MatteMaterial>(parseTexturedColor(object, "color"));
 }
 
 }  // namespace penumbra

@@ -1,15 +1,21 @@
-// "mesh" object: {"file": OBJ path (relative to the scene file), "transform", "material"}.
-// "transform": see scene/parse_transform.cpp.
+// "mesh" object: a triangle mesh from a Wavefront OBJ file (native Embree triangles).
 #include "core/error.h"
+#include "geometry/triangle_mesh.h"
 #include "math/transform.h"
 #include "scene/obj_loader.h"
 #include "scene/registry.h"
 
 namespace penumbra {
 
-void parseMeshObject(JsonObject& object, SceneBuilder& builder) {
-    const JsonValue fileKey = object.required("file");
-    const std::optional<JsonValue> transformKey = object.optional("transform");
+const TypeSpec kMeshSpec{
+    "object", "mesh", "triangle mesh from a Wavefront OBJ file (native Embree triangles)",
+    {Param::string("file").required().means("OBJ path, relative to the scene file's folder; polygons are "
+                                           "triangulated; vertex normals, when every face has them, give smooth shading"),
+     Param::object("transform", "transform").defaultIs("identity").means("placement of the mesh"), materialParam()}};
+
+void parseMeshObject(Params& object, SceneBuilder& builder) {
+    const JsonValue fileKey = *object.value("file");
+    const std::optional<JsonValue> transformKey = object.value("transform");
     const Transform worldFromObject = transformKey ? parseTransform(*transformKey) : Transform();
     const uint32_t material = builder.material(object);
     auto mesh = std::make_unique<TriangleMesh>();

@@ -1,11 +1,14 @@
-// "mirror": {"color": reflectance in [0,1], default 0.9, may be textured}; no Fresnel.
+// "mirror": perfect specular reflection without Fresnel (materials/mirror.h).
 #include "materials/mirror.h"
 #include "scene/registry.h"
 
 namespace penumbra {
 
-std::unique_ptr<Material> parseMirrorMaterial(JsonObject& object) {
-    return std::make_unique<MirrorMaterial>(parseTexturedColor(object, "color", Color(0.9f), 1.0f));
+const TypeSpec kMirrorSpec{"material", "mirror", "perfect specular reflector, no Fresnel (the same at every angle)",
+                           {Param::texturedColor("color").byDefault(0.9).means("reflectance"), bumpParam()}};
+
+std::unique_ptr<Material> parseMirrorMaterial(Params& object) {
+    return std::make_unique<MirrorMaterial>(parseTexturedColor(object, "color"));
 }
 
 }  // namespace penumbra

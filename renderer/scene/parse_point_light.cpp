@@ -1,12 +1,16 @@
-// "point" light: {"position", "intensity"}; intensity I in W·sr⁻¹ per channel.
+// "point" light: an isotropic point emitter (lights/point_light.h).
 #include "lights/point_light.h"
 #include "scene/registry.h"
 
 namespace penumbra {
 
-void parsePointLight(JsonObject& object, SceneBuilder& builder) {
-    const Vec3 position = object.required("position").vec3();
-    const Color intensity = object.required("intensity").color();
+const TypeSpec kPointLightSpec{"light", "point", "isotropic point light, hard shadows",
+                               {Param::vector("position").required().means("position"),
+                                Param::color("intensity").required().means("intensity I, W·sr⁻¹")}};
+
+void parsePointLight(Params& object, SceneBuilder& builder) {
+    const Vec3 position = object.vector("position");
+    const Color intensity = object.color("intensity");
     builder.scene().lights.push_back(std::make_unique<PointLight>(position, intensity));
 }
 

@@ -1,12 +1,16 @@
-// "sphere": {"center", "radius", "material"}; analytic Embree user geometry (geometry/sphere.h).
+// "sphere": analytic Embree user geometry (geometry/sphere.h).
 #include "geometry/sphere.h"
 #include "scene/registry.h"
 
 namespace penumbra {
 
-void parseSphereObject(JsonObject& object, SceneBuilder& builder) {
-    const Vec3 centre = object.required("center").vec3();
-    const float radius = float(object.required("radius").positiveNumber());
+const TypeSpec kSphereSpec{"object", "sphere", "analytic sphere",
+                           {Param::vector("center").required().means("centre"),
+                            Param::number("radius").positive().required().means("radius"), materialParam()}};
+
+void parseSphereObject(Params& object, SceneBuilder& builder) {
+    const Vec3 centre = object.vector("center");
+    const float radius = object.number("radius");
     checkShape(object, validateSphere(centre, radius));
     builder.shapes<Sphere>().add(Sphere::make(centre, radius), builder.material(object));
 }

@@ -1,17 +1,29 @@
-// "transform": {"scale": s or [sx,sy,sz], "rotate": {"axis", "degrees"} or a list of them
-// (applied in order), "translate": [x,y,z]}; the result is translate · rotate · scale.
-// Used to place meshes (worldFromObject) and textures (textureFromObject).
+// "transform": translate · rotate · scale; places meshes (worldFromObject) and textures
+// (textureFromObject).
 #include "scene/registry.h"
 
 namespace penumbra {
 
+const TypeSpec kTransformSpec{
+    "section", "transform", "placement of a mesh or a texture: scaled, then rotated, then translated",
+    {Param::custom("scale", "number or vector").defaultIs("1").means("scale factors (one for all axes, or per axis); not zero"),
+     Param::custom("rotate", "object (`transform.rotate`) or an array of them")
+         .defaultIs("none")
+         .means("rotations, applied in order"),
+     Param::vector("translate").byDefault(Vec3(0, 0, 0)).means("translation")},
+    "A mirroring scale keeps mesh normals outward."};
+
+const TypeSpec kRotateSpec{"section", "transform.rotate", "one rotation, right-handed",
+                           {Param::vector("axis").required().means("rotation axis; not zero"),
+                            Param::number("degrees").required().means("angle, degrees")}};
+
 namespace {
 
 Transform parseRotation(const JsonValue& value) {
-    JsonObject rotate(value);
-    const Vec3 axis = rotate.required("axis").vec3();
-    if (!(length(axis) > 0)) rotate.required("axis").fail("the rotation axis must not be zero");
-    const float degrees = float(rotate.required("degrees").number());
+    Params rotate(value, {&kRotateSpec});
+    const Vec3 axis = rotate.vector("axis");
+    if (!(length(axis) > 0)) rotate.value("axis")->fail("the rotation axis must not be zero");
+    const float degrees = rotate.number("degrees");
     rotate.finish();
     return Transform::rotate(degrees, axis);
 }
@@ -19,20 +31,21 @@ Transform parseRotation(const JsonValue& value) {
 }  // namespace
 
 Transform parseTransform(const JsonValue& value) {
-    JsonObject object(value);
+    Params object(value, {&kTransformSpec});
     Transform scale, rotation, translation;
-    if (const auto s = object.optional("scale")) {
-        const Vec3 factors = s->isNumber() ? Vec3(float(s->number()), float(s->number()), float(s->number())) : s->vec3();
+    if (const auto s = object.value("scale")) {
+        const float k = s->isNumber() ? checkedFloat(*s, s->number(), "a non-zero number") : 0;
+        const Vec3 factors = s->isNumber() ? Vec3(k, k, k) : Params::vector(*s);
         if (factors.x == 0 || factors.y == 0 || factors.z == 0) s->fail("scale factors must not be zero");
         scale = Transform::scale(factors);
     }
-    if (const auto r = object.optional("rotate")) {
+    if (const auto r = object.value("rotate")) {
         if (r->isArray())
             for (size_t i = 0; i < r->size(); ++i) rotation = parseRotation(r->at(i)) * rotation;
         else
             rotation = parseRotation(*r);
     }
-    if (const auto t = object.optional("translate")) translation = Transform::translate(t->vec3());
+    if (object.has("translate")) translation = Transform::translate(object.vector("translate"));
     object.finish();
     return translation * rotation * scale;
 }

@@ -1,49 +1,87 @@
+#include "core/error.h"
 #include "scene/registry.h"
 
 #include "materials/matte.h"
 
 namespace penumbra {
 
-const std::map<std::string, MaterialParser>& materialParsers() {
-    static const std::map<std::string, MaterialParser> table = {
-        {"glass", parseGlassMaterial},
-        {"matte", parseMatteMaterial},
-        {"mirror", parseMirrorMaterial},
-        {"plastic", parsePlasticMaterial},
-        {"whitted", parseWhittedMaterial},
+TypeTable<MaterialParser>& materialTypes() {
+    static TypeTable<MaterialParser> table = {
+        {"glass", {&kGlassSpec, parseGlassMaterial}},
+        {"matte", {&kMatteSpec, parseMatteMaterial}},
+        {"mirror", {&kMirrorSpec, parseMirrorMaterial}},
+        {"plastic", {&kPlasticSpec, parsePlasticMaterial}},
+        {"whitted", {&kWhittedSpec, parseWhittedMaterial}},
     };
     return table;
 }
 
-const std::map<std::string, LightParser>& lightParsers() {
-    static const std::map<std::string, LightParser> table = {
-        {"point", parsePointLight},
-        {"quad", parseQuadLight},
+TypeTable<LightParser>& lightTypes() {
+    static TypeTable<LightParser> table = {
+        {"point", {&kPointLightSpec, parsePointLight}},
+        {"quad", {&kQuadLightSpec, parseQuadLight}},
     };
     return table;
 }
 
-const std::map<std::string, ObjectParser>& objectParsers() {
-    static const std::map<std::string, ObjectParser> table = {
-        {"cone", parseConeObject},
-        {"cylinder", parseCylinderObject},
-        {"disk", parseDiskObject},
-        {"mesh", parseMeshObject},
-        {"quad", parseQuadObject},
-        {"sphere", parseSphereObject},
+TypeTable<ObjectParser>& objectTypes() {
+    static TypeTable<ObjectParser> table = {
+        {"cone", {&kConeSpec, parseConeObject}},
+        {"cylinder", {&kCylinderSpec, parseCylinderObject}},
+        {"disk", {&kDiskSpec, parseDiskObject}},
+        {"mesh", {&kMeshSpec, parseMeshObject}},
+        {"quad", {&kQuadSpec, parseQuadObject}},
+        {"sphere", {&kSphereSpec, parseSphereObject}},
     };
     return table;
 }
 
-void checkShape(JsonObject& object, const std::string& problem) {
-    if (!problem.empty()) object.value().fail(problem);
+TypeTable<PatternParser>& patternTypes() {
+    static TypeTable<PatternParser> table = {
+        {"checker", {&kCheckerSpec, parseCheckerPattern}},
+        {"marble", {&kMarbleSpec, parseMarblePattern}},
+        {"noise", {&kNoiseSpec, parseNoisePattern}},
+        {"turbulence", {&kTurbulenceSpec, parseTurbulencePattern}},
+        {"wood", {&kWoodSpec, parseWoodPattern}},
+    };
+    return table;
 }
 
-Axis parseAxis(JsonObject& object) {
-    const Vec3 base = object.required("base").vec3();
-    const JsonValue topKey = object.required("top");
-    const Vec3 top = topKey.vec3();
-    if (base == top) topKey.fail("top must differ from base (the axis would have no direction)");
+std::vector<const TypeSpec*> allTypeSpecs() {
+    std::vector<const TypeSpec*> all = {&kSceneSpec,   &kFilmSpec,   &kCameraSpec,    &kRenderSpec, &kAdaptiveSpec,
+                                        &kShadowSamplesSpec, &kOutputSpec, &kTransformSpec, &kRotateSpec};
+    auto append = [&](const auto& table) {
+        for (const auto& entry : table) all.push_back(entry.second.spec);
+    };
+    append(materialTypes());
+    append(lightTypes());
+    append(objectTypes());
+    all.push_back(&kTextureSpec);
+    all.push_back(&kBumpSpec);
+    append(patternTypes());
+    return all;
+}
+
+const TypeSpec kTypeKeySpec{"section", "(typed entry)", "the key that names an entry's type",
+                            {Param::string("type").required().means("the entry's type")}};
+
+Param materialParam() {
+    return Param::string("material").defaultIs("grey matte").means("material name, from `materials`");
+}
+
+std::vector<Param> axisParams() {
+    return {Param::vector("base").required().means("one end of the axis; any orientation"),
+            Param::vector("top").required().means("the other end; must differ from `base`")};
+}
+
+void checkShape(Params& object, const std::string& problem) {
+    if (!problem.empty()) object.fail(problem);
+}
+
+Axis parseAxis(Params& object) {
+    const Vec3 base = object.vector("base");
+    const Vec3 top = object.vector("top");
+    if (base == top) object.value("top")->fail("top must differ from base (the axis would have no direction)");
     return {base, top};
 }
 
@@ -57,8 +95,8 @@ void SceneBuilder::addMaterial(const std::string& name, std::unique_ptr<Material
     scene_.materialNames.push_back(name);
 }
 
-uint32_t SceneBuilder::material(JsonObject& object) {
-    const std::optional<JsonValue> key = object.optional("material");
+uint32_t SceneBuilder::material(Params& object) {
+    const std::optional<JsonValue> key = object.value("material");
     if (!key) {
         if (defaultMaterial_ < 0) {
             // pbrt's and Mitsuba's default surface: a 50% grey diffuse reflector.
@@ -70,10 +108,15 @@ uint32_t SceneBuilder::material(JsonObject& object) {
     const std::string name = key->string();
     for (size_t i = 0; i < scene_.materialNames.size(); ++i)
         if (scene_.materialNames[i] == name) return uint32_t(i);
+    std::vector<std::string> defined;
     std::string known;
     for (const std::string& n : scene_.materialNames)
-        if (n != "(default)") known += (known.empty() ? "\"" : ", \"") + n + "\"";
-    key->fail("unknown material \"" + name + "\"; defined in \"materials\": " + (known.empty() ? "none" : known));
+        if (n != "(default)") {
+            defined.push_back(n);
+            known += (known.empty() ? "\"" : ", \"") + n + "\"";
+        }
+    key->fail("unknown material \"" + excerpt(name) + "\"" + didYouMean(name, defined) + "; defined in \"materials\": " +
+              (known.empty() ? "none" : known));
 }
 
 }  // namespace penumbra

@@ -1,17 +1,27 @@
-// The tables that map a scene file's "type" strings to their parsers: adding an object,
-// light or material type is one line in registry.cpp plus a parse_<type>.cpp file.
-// Each parser reads its own keys from the JsonObject (the loader calls finish() after it).
+// The tables that map a scene file's "type" strings to their parameter tables (param_spec.h)
+// and parsers. A new object, light, material or texture pattern is a parse_<type>.cpp holding
+// its table and its parser, plus one line in registry.cpp; its documentation row in
+// scenes/README.md is generated from the table (tools/scene_docs.py). Parsers read their keys
+// through Params (params.h); the loader calls finish() after them. Types may also be
+// registered at run time (tests register a shape of their own).
 #pragma once
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "geometry/analytic_shapes.h"
 #include "geometry/parallelogram.h"
-#include "scene/json_reader.h"
+#include "math/transform.h"
+#include "scene/param_spec.h"
+#include "scene/params.h"
 #include "scene/render_scene.h"
 #include "textures/bump.h"
+#include "textures/fbm.h"
+#include "textures/noise.h"
+#include "textures/pattern.h"
 #include "textures/texture.h"
 
 namespace penumbra {
@@ -27,8 +37,8 @@ class SceneBuilder {
     const RenderSettings& settings() const { return settings_; }
     // Resolves a relative path against the scene file's folder.
     std::filesystem::path resolve(const std::string& path) const;
-    // The optional "material" key: a name from "materials", or the default grey matte.
-    uint32_t material(JsonObject& object);
+    // The optional "material" key (materialParam()): a name from "materials", or the default grey matte.
+    uint32_t material(Params& object);
     void addMaterial(const std::string& name, std::unique_ptr<Material> material);
 
     // A geometry set of its own (a mesh), registered in the order parsers add them.
@@ -58,50 +68,100 @@ class SceneBuilder {
     std::map<std::string, Geometry*> sharedGeometries_;
 };
 
-using MaterialParser = std::unique_ptr<Material> (*)(JsonObject& object);
-using LightParser = void (*)(JsonObject& object, SceneBuilder& builder);
-using ObjectParser = void (*)(JsonObject& object, SceneBuilder& builder);
+using MaterialParser = std::unique_ptr<Material> (*)(Params& object);
+using LightParser = void (*)(Params& object, SceneBuilder& builder);
+using ObjectParser = void (*)(Params& object, SceneBuilder& builder);
 
-const std::map<std::string, MaterialParser>& materialParsers();
-const std::map<std::string, LightParser>& lightParsers();
-const std::map<std::string, ObjectParser>& objectParsers();
+// A procedural pattern as a texture parser makes it: signed patterns (noise) have values in
+// [-bound, bound] and are mapped to the ramp by (v + 1)/2.
+struct ParsedPattern {
+    std::unique_ptr<Pattern> pattern;
+    bool signedValue = false;
+};
+using PatternParser = ParsedPattern (*)(Params& texture);
 
-// Parsers, one file each.
-std::unique_ptr<Material> parseMatteMaterial(JsonObject& object);
-std::unique_ptr<Material> parsePlasticMaterial(JsonObject& object);
-std::unique_ptr<Material> parseMirrorMaterial(JsonObject& object);
-std::unique_ptr<Material> parseGlassMaterial(JsonObject& object);
-std::unique_ptr<Material> parseWhittedMaterial(JsonObject& object);
-void parseQuadLight(JsonObject& object, SceneBuilder& builder);
-void parsePointLight(JsonObject& object, SceneBuilder& builder);
-void parseQuadObject(JsonObject& object, SceneBuilder& builder);
-void parseMeshObject(JsonObject& object, SceneBuilder& builder);
-void parseCylinderObject(JsonObject& object, SceneBuilder& builder);
-void parseConeObject(JsonObject& object, SceneBuilder& builder);
-void parseSphereObject(JsonObject& object, SceneBuilder& builder);
-void parseDiskObject(JsonObject& object, SceneBuilder& builder);
+template <typename Parser>
+struct TypeEntry {
+    const TypeSpec* spec;
+    Parser parse;
+};
+template <typename Parser>
+using TypeTable = std::map<std::string, TypeEntry<Parser>>;
 
-// A colour parameter that may be a constant (number or [r,g,b], channels in [0, maxValue]) or a
-// procedural texture object {"texture": type, ...} (scene/parse_texture.cpp); `fallback` when
-// the key is absent.
-TexturedColor parseTexturedColor(JsonObject& object, const std::string& key, const Color& fallback, float maxValue);
-// A scalar parameter, constant or textured ({"texture": ..., "values": [...]}), within [lo, hi].
-TexturedScalar parseTexturedScalar(JsonObject& object, const std::string& key, float fallback, double lo, double hi);
-// The optional "bump" key every material accepts: {"texture": type, "amount": a, ...}.
-std::unique_ptr<BumpMap> parseBump(JsonObject& material);
+TypeTable<MaterialParser>& materialTypes();
+TypeTable<LightParser>& lightTypes();
+TypeTable<ObjectParser>& objectTypes();
+TypeTable<PatternParser>& patternTypes();
+// Every table: the sections, the shared keys and every registered type, in documentation order.
+std::vector<const TypeSpec*> allTypeSpecs();
+
+// The tables of the sections (scene/parse_sections.cpp) and of the keys several types share.
+extern const TypeSpec kSceneSpec, kFilmSpec, kCameraSpec, kRenderSpec, kAdaptiveSpec, kShadowSamplesSpec, kOutputSpec;
+extern const TypeSpec kTransformSpec, kRotateSpec, kTextureSpec, kBumpSpec;
+// "type" of a typed entry, "material" of an object, "bump" of a material.
+extern const TypeSpec kTypeKeySpec;
+Param materialParam();
+Param bumpParam();
+
+// Parsers of the built-in types, one file each.
+extern const TypeSpec kMatteSpec, kPlasticSpec, kMirrorSpec, kGlassSpec, kWhittedSpec;
+std::unique_ptr<Material> parseMatteMaterial(Params& object);
+std::unique_ptr<Material> parsePlasticMaterial(Params& object);
+std::unique_ptr<Material> parseMirrorMaterial(Params& object);
+std::unique_ptr<Material> parseGlassMaterial(Params& object);
+std::unique_ptr<Material> parseWhittedMaterial(Params& object);
+extern const TypeSpec kQuadLightSpec, kPointLightSpec;
+void parseQuadLight(Params& object, SceneBuilder& builder);
+void parsePointLight(Params& object, SceneBuilder& builder);
+extern const TypeSpec kQuadSpec, kMeshSpec, kCylinderSpec, kConeSpec, kSphereSpec, kDiskSpec;
+void parseQuadObject(Params& object, SceneBuilder& builder);
+void parseMeshObject(Params& object, SceneBuilder& builder);
+void parseCylinderObject(Params& object, SceneBuilder& builder);
+void parseConeObject(Params& object, SceneBuilder& builder);
+void parseSphereObject(Params& object, SceneBuilder& builder);
+void parseDiskObject(Params& object, SceneBuilder& builder);
+extern const TypeSpec kNoiseSpec, kTurbulenceSpec, kMarbleSpec, kWoodSpec, kCheckerSpec;
+ParsedPattern parseNoisePattern(Params& texture);
+ParsedPattern parseTurbulencePattern(Params& texture);
+ParsedPattern parseMarblePattern(Params& texture);
+ParsedPattern parseWoodPattern(Params& texture);
+ParsedPattern parseCheckerPattern(Params& texture);
+
+// The keys every noise-based pattern takes (parse_noise.cpp), read into its parameter struct.
+std::vector<Param> noiseBasisParams();
+template <typename PatternParams>
+void parseNoiseBasis(Params& texture, PatternParams& params) {
+    params.seed = texture.unsignedInteger("seed");
+    params.interpolation = texture.choice("interpolation") == "cosine" ? Interpolation::Cosine : Interpolation::Quintic;
+    params.fbm.octaves = int(texture.integer("octaves"));
+    params.fbm.persistence = texture.number("persistence");
+    params.fbm.frequency = texture.number("frequency");
+    params.fbm.amplitude = texture.number("amplitude");
+}
+
+// A colour parameter: a constant (number or [r, g, b] within the parameter's range) or a
+// procedural texture object {"texture": pattern, ...} (scene/parse_texture.cpp).
+TexturedColor parseTexturedColor(Params& object, const std::string& key);
+// A scalar parameter, constant or textured ({"texture": ..., "values": [...]}), within its range.
+TexturedScalar parseTexturedScalar(Params& object, const std::string& key);
+// The optional "bump" key every material accepts: {"texture": pattern, "amount": a, ...}.
+std::unique_ptr<BumpMap> parseBump(Params& material);
 // Placement shared by meshes and textures: {"scale", "rotate", "translate"} (scene/parse_transform.cpp).
 Transform parseTransform(const JsonValue& value);
 
 // Shared by the analytic-shape parsers: fails at the object's path with the shape's own
 // validation message (geometry/<shape>.h) when it is not empty.
-void checkShape(JsonObject& object, const std::string& problem);
+void checkShape(Params& object, const std::string& problem);
 // "base" and "top" of an axial shape (cylinder, cone), which must differ.
 struct Axis {
     Vec3 base, top;
 };
-Axis parseAxis(JsonObject& object);
+Axis parseAxis(Params& object);
+std::vector<Param> axisParams();
 
-// Shared by parsers: a parallelogram from "corner", "edge_u", "edge_v" with positive area.
-Parallelogram parseParallelogram(JsonObject& object);
+// Shared by the quad object and the quad light: a parallelogram from "corner", "edge_u",
+// "edge_v" with positive area.
+Parallelogram parseParallelogram(Params& object);
+std::vector<Param> parallelogramParams();
 
 }  // namespace penumbra

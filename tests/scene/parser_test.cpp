@@ -55,9 +55,9 @@ TEST(Parser, CommentsAreAllowed) {
 
 TEST(Parser, UnknownKeyNamesPathAndAllowedKeys) {
     const std::string e = loadError(R"({"render": {"sppp": 4}})");
-    EXPECT_EQ(e, "test.json: /render/sppp: unknown key \"sppp\"; allowed here: \"spp\", \"max_depth\", \"seed\", "
-                 "\"tile_size\", \"throughput_cutoff\", \"light_sampling\", \"estimator\", \"camera_sampling\", "
-                 "\"adaptive\", \"shadow_samples\"");
+    EXPECT_EQ(e, "test.json: /render/sppp: unknown key \"sppp\" (did you mean \"spp\"?); allowed here: \"spp\", "
+                 "\"max_depth\", \"throughput_cutoff\", \"seed\", \"tile_size\", \"shadow_samples\", \"light_sampling\", "
+                 "\"estimator\", \"camera_sampling\", \"adaptive\"");
 }
 
 TEST(Parser, UnknownTopLevelKey) {
@@ -65,9 +65,10 @@ TEST(Parser, UnknownTopLevelKey) {
 }
 
 TEST(Parser, WrongTypeAndRange) {
-    EXPECT_EQ(loadError(R"({"film": {"width": -3}})"), "test.json: /film/width: expected a whole number from 1 to 65536, got -3");
-    EXPECT_EQ(loadError(R"({"render": {"spp": "many"}})"), "test.json: /render/spp: expected a number, got \"many\"");
-    EXPECT_EQ(loadError(R"({"camera": {"vfov": 180}})"), "test.json: /camera/vfov: vfov must be in (0, 180) degrees");
+    EXPECT_EQ(loadError(R"({"film": {"width": -3}})"), "test.json: /film/width: expected an integer 1…65536, got -3");
+    EXPECT_EQ(loadError(R"({"film": {"width": 64.5}})"), "test.json: /film/width: expected an integer 1…65536, got 64.5");
+    EXPECT_EQ(loadError(R"({"render": {"spp": "many"}})"), "test.json: /render/spp: expected an integer 1…1048576, got \"many\"");
+    EXPECT_EQ(loadError(R"({"camera": {"vfov": 180}})"), "test.json: /camera/vfov: expected a number in (0, 180), got 180");
 }
 
 TEST(Parser, NonFiniteNumberIsRejected) {
@@ -86,7 +87,7 @@ TEST(Parser, ZeroAreaLightIsRejected) {
 TEST(Parser, NegativeRadianceIsRejected) {
     const std::string e = loadError(
         R"({"lights": [{"type": "point", "position": [0,3,0], "intensity": [1,-1,1]}]})");
-    EXPECT_EQ(e, "test.json: /lights/0/intensity: colour channels must be >= 0, got [1,-1,1]");
+    EXPECT_EQ(e, "test.json: /lights/0/intensity: colour channels must be ≥ 0, got [1,-1,1]");
 }
 
 TEST(Parser, UnknownTypeListsTypes) {
@@ -97,12 +98,13 @@ TEST(Parser, UnknownTypeListsTypes) {
 TEST(Parser, UnknownMaterialListsMaterials) {
     const std::string e = loadError(R"({"materials": {"white": {"type": "matte"}},
         "objects": [{"type": "quad", "corner": [0,0,0], "edge_u": [1,0,0], "edge_v": [0,0,1], "material": "whte"}]})");
-    EXPECT_EQ(e, "test.json: /objects/0/material: unknown material \"whte\"; defined in \"materials\": \"white\"");
+    EXPECT_EQ(e, "test.json: /objects/0/material: unknown material \"whte\" (did you mean \"white\"?); defined in "
+                 "\"materials\": \"white\"");
 }
 
 TEST(Parser, AlbedoAboveOneIsRejected) {
     const std::string e = loadError(R"({"materials": {"m": {"type": "matte", "color": [0.5, 1.5, 0.5]}}})");
-    EXPECT_NE(e.find("test.json: /materials/m/color: colour channels must be <= 1"), std::string::npos) << e;
+    EXPECT_EQ(e, "test.json: /materials/m/color: colour channels must be in [0, 1], got [0.5,1.5,0.5]");
 }
 
 TEST(Parser, MissingMeshFile) {
@@ -150,13 +152,13 @@ TEST(Parser, OverridesApplyBeforeValidation) {
 
 TEST(Parser, TextureErrorsNameTheKey) {
     EXPECT_EQ(loadError(R"({"materials": {"m": {"type": "matte", "color": {"texture": "granite"}}}})"),
-              "test.json: /materials/m/color/texture: unknown value \"granite\"; allowed: \"noise\", \"turbulence\", "
-              "\"marble\", \"wood\", \"checker\"");
+              "test.json: /materials/m/color/texture: unknown value \"granite\"; allowed: \"checker\", \"marble\", "
+              "\"noise\", \"turbulence\", \"wood\"");
     EXPECT_NE(loadError(R"({"materials": {"m": {"type": "matte", "color": {"texture": "marble", "octave": 3}}}})")
                   .find("/materials/m/color/octave: unknown key \"octave\""),
               std::string::npos);
     EXPECT_NE(loadError(R"({"materials": {"m": {"type": "matte", "color": {"texture": "noise", "persistence": 2}}}})")
-                  .find("/materials/m/color/persistence: persistence must be in [0, 1]"),
+                  .find("/materials/m/color/persistence: expected a number in [0, 1], got 2"),
               std::string::npos);
     EXPECT_NE(loadError(R"({"materials": {"m": {"type": "matte", "bump": {"texture": "noise", "colors": [0, 1]}}}})")
                   .find("/materials/m/bump/colors: unknown key"),
@@ -180,7 +182,7 @@ TEST(Parser, ScalarParametersTakeTextures) {
     EXPECT_FLOAT_EQ(exponentAt({0.5f, 0.5f, 0.5f}), 10.0f);
     EXPECT_FLOAT_EQ(exponentAt({1.5f, 0.5f, 0.5f}), 200.0f);
     EXPECT_NE(loadError(R"({"materials": {"g": {"type": "glass", "ior": {"texture": "noise", "values": [1.5, 1000]}}}})")
-                  .find("/materials/g/ior/values/1: must be in"),
+                  .find("/materials/g/ior/values/1: expected a number in [0.001, 100], got 1000"),
               std::string::npos);
     EXPECT_NE(loadError(R"({"materials": {"g": {"type": "glass", "ior": {"texture": "noise"}}}})")
                   .find("/materials/g/ior: missing required key \"values\""),
@@ -191,7 +193,7 @@ TEST(Parser, ShapeErrorsNameTheKey) {
     EXPECT_EQ(loadError(R"({"objects": [{"type": "cylinder", "base": [0,0,0], "top": [0,0,0], "radius": 1}]})"),
               "test.json: /objects/0/top: top must differ from base (the axis would have no direction)");
     EXPECT_EQ(loadError(R"({"objects": [{"type": "sphere", "center": [0,0,0], "radius": -2}]})"),
-              "test.json: /objects/0/radius: expected a positive number, got -2");
+              "test.json: /objects/0/radius: expected a number > 0, got -2");
     EXPECT_EQ(loadError(R"({"objects": [{"type": "cone", "base": [0,0,0], "top": [0,1,0], "base_radius": 0, "top_radius": 0}]})"),
               "test.json: /objects/0/top_radius: base_radius and top_radius cannot both be 0");
     EXPECT_EQ(loadError(R"({"objects": [{"type": "disk", "center": [0,0,0], "normal": [0,0,0], "radius": 1}]})"),

@@ -1,0 +1,197 @@
+#include "scene/params.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+
+#include "core/check.h"
+#include "core/error.h"
+
+namespace penumbra {
+
+namespace {
+
+// "a number > 0", "an integer 1…65536": what an error says was expected.
+std::string expected(const Param& p) {
+    const std::string t = p.valueDescription();
+    const bool vowel = !t.empty() && std::string("aeiou").find(t[0]) != std::string::npos;
+    return (vowel ? "an " : "a ") + t;
+}
+
+}  // namespace
+
+float checkedFloat(const JsonValue& v, double x, const std::string& expected) {
+    const float f = float(x);
+    if (!std::isfinite(f))
+        v.fail(v.brief() + " is too large for the float it is used as (at most ±3.4e38); expected " + expected);
+    if (f != 0 && std::abs(f) < FLT_MIN)
+        v.fail(v.brief() + " is too close to 0 for the float it is used as (use 0, or a magnitude of at least 1.2e-38); expected " +
+               expected);
+    return f;
+}
+
+Params::Params(const JsonValue& value, std::initializer_list<const TypeSpec*> tables, std::vector<std::string> excluded)
+    : object_(value), tables_(tables), excluded_(std::move(excluded)) {}
+
+const Param& Params::row(const std::string& key) const {
+    // A key a parser reads but its tables do not list would be undocumented: a bug, not input.
+    const bool applies = std::find(excluded_.begin(), excluded_.end(), key) == excluded_.end();
+    for (const TypeSpec* t : tables_)
+        if (const Param* p = t->find(key)) {
+            CHECK(applies);
+            return *p;
+        }
+    checkFailed(__FILE__, __LINE__, "the key \"" + key + "\" is read but in no parameter table");
+}
+
+std::optional<JsonValue> Params::value(const std::string& key) {
+    const Param& p = row(key);
+    std::optional<JsonValue> v = object_.optional(key);
+    if (v && v->isNull()) v.reset();
+    if (!v && p.isRequired) object_.required(key);  // fails, with a did-you-mean for a typo
+    return v;
+}
+
+bool Params::has(const std::string& key) { return value(key).has_value(); }
+
+float Params::number(const JsonValue& v, const Param& p) {
+    if (!v.isNumber()) v.fail("expected " + expected(p) + ", got " + v.brief());
+    const double x = v.number();
+    if (!p.range.contains(x)) v.fail("expected " + expected(p) + ", got " + v.brief());
+    return checkedFloat(v, x, expected(p));
+}
+
+long long Params::integer(const JsonValue& v, const Param& p) {
+    long long n;
+    double x = 0;
+    if (v.isNumber()) x = v.number();
+    if (!v.isNumber() || (!v.integer(n) && x != std::floor(x)) || !p.range.contains(x))
+        v.fail("expected " + expected(p) + ", got " + v.brief());
+    if (!v.integer(n)) n = (long long)x;  // 4.0 or 1e3: whole, and within the range checked above
+    return n;
+}
+
+Vec3 Params::vector(const JsonValue& v) {
+    if (!v.isArray() || v.size() != 3) v.fail("expected [x, y, z], an array of 3 numbers, got " + v.brief());
+    Vec3 out;
+    for (size_t i = 0; i < 3; ++i) out[i] = checkedFloat(v.at(i), v.at(i).number(), "a finite float");
+    return out;
+}
+
+Color Params::color(const JsonValue& v, const Param& p) {
+    Color c;
+    if (v.isNumber()) {
+        c = Color(checkedFloat(v, v.number(), expected(p)));
+    } else {
+        if (!v.isArray() || v.size() != 3)
+            v.fail("expected a colour ([r, g, b] or one number), channels" + p.range.describe(false) + ", got " + v.brief());
+        c = {checkedFloat(v.at(0), v.at(0).number(), expected(p)), checkedFloat(v.at(1), v.at(1).number(), expected(p)),
+             checkedFloat(v.at(2), v.at(2).number(), expected(p))};
+    }
+    for (int k = 0; k < 3; ++k)
+        if (!p.range.contains(c[k])) v.fail("colour channels must be" + p.range.describe(false) + ", got " + v.brief());
+    return c;
+}
+
+float Params::number(const std::string& key) {
+    const Param& p = row(key);
+    CHECK(p.kind == ParamKind::Number);
+    const std::optional<JsonValue> v = value(key);
+    if (!v) {
+        CHECK(p.hasDefault);
+        return float(p.defaultNumber);
+    }
+    return number(*v, p);
+}
+
+long long Params::integer(const std::string& key) {
+    const Param& p = row(key);
+    CHECK(p.kind == ParamKind::Integer);
+    const std::optional<JsonValue> v = value(key);
+    if (!v) {
+        CHECK(p.hasDefault);
+        return (long long)p.defaultNumber;
+    }
+    return integer(*v, p);
+}
+
+uint64_t Params::unsignedInteger(const std::string& key) {
+    const Param& p = row(key);
+    CHECK(p.kind == ParamKind::Integer);
+    const std::optional<JsonValue> v = value(key);
+    if (!v) {
+        CHECK(p.hasDefault);
+        return uint64_t(p.defaultNumber);
+    }
+    uint64_t n;
+    if (!v->unsignedInteger(n)) v->fail("expected " + expected(p) + ", got " + v->brief());
+    return n;
+}
+
+bool Params::boolean(const std::string& key) {
+    const Param& p = row(key);
+    CHECK(p.kind == ParamKind::Boolean);
+    const std::optional<JsonValue> v = value(key);
+    if (!v) {
+        CHECK(p.hasDefault);
+        return p.defaultFlag;
+    }
+    return v->boolean();
+}
+
+std::string Params::string(const std::string& key) {
+    const Param& p = row(key);
+    CHECK(p.kind == ParamKind::String);
+    const std::optional<JsonValue> v = value(key);
+    if (!v) {
+        CHECK(p.hasDefault);
+        return p.defaultText;
+    }
+    return v->string();
+}
+
+std::string Params::choice(const std::string& key) {
+    const Param& p = row(key);
+    CHECK(p.kind == ParamKind::Choice);
+    const std::optional<JsonValue> v = value(key);
+    if (!v) {
+        CHECK(p.hasDefault);
+        return p.defaultText;
+    }
+    const std::string s = v->string();
+    if (std::find(p.choices.begin(), p.choices.end(), s) == p.choices.end())
+        v->fail("unknown value \"" + excerpt(s) + "\"" + didYouMean(s, p.choices) + "; allowed: " + p.typeDescription());
+    return s;
+}
+
+Vec3 Params::vector(const std::string& key) {
+    const Param& p = row(key);
+    CHECK(p.kind == ParamKind::Vector);
+    const std::optional<JsonValue> v = value(key);
+    if (!v) {
+        CHECK(p.hasDefault);
+        return p.defaultVector;
+    }
+    return vector(*v);
+}
+
+Color Params::color(const std::string& key) {
+    const Param& p = row(key);
+    CHECK(p.kind == ParamKind::Color);
+    const std::optional<JsonValue> v = value(key);
+    if (!v) {
+        CHECK(p.hasDefault);
+        return Color(p.defaultVector.x, p.defaultVector.y, p.defaultVector.z);
+    }
+    return color(*v, p);
+}
+
+void Params::finish() const {
+    std::vector<std::string> allowed;
+    for (const TypeSpec* t : tables_)
+        for (const Param& p : t->params)
+            if (std::find(excluded_.begin(), excluded_.end(), p.key) == excluded_.end()) allowed.push_back(p.key);
+    object_.finish(allowed);
+}
+
+}  // namespace penumbra

@@ -1,0 +1,66 @@
+// Params: reads one JSON object of a scene file through its parameter tables (param_spec.h):
+// every key a parser asks for must be in the tables, its value is checked against the kind and
+// range the table states (so the documented range is the enforced one), an absent key gets the
+// table's default, and finish() rejects every key the tables do not list — with a did-you-mean
+// when a known key is one or two edits away. JSON null counts as absent: `--set key=null`
+// restores a default.
+// Numbers are checked as the float they become: a value that overflows a float, or is so small
+// that it would be a denormal, is refused with the key path and the allowed range.
+#pragma once
+
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "math/color.h"
+#include "math/vec3.h"
+#include "scene/json_reader.h"
+#include "scene/param_spec.h"
+
+namespace penumbra {
+
+class Params {
+  public:
+    // `tables`: the tables whose keys this object takes; `excluded`: keys of those tables that
+    // do not apply here (e.g. a texture's "colors" where a number is textured).
+    Params(const JsonValue& value, std::initializer_list<const TypeSpec*> tables,
+           std::vector<std::string> excluded = {});
+
+    bool has(const std::string& key);
+    // The value of `key` when given; fails at the object when a required key is missing.
+    std::optional<JsonValue> value(const std::string& key);
+
+    float number(const std::string& key);
+    long long integer(const std::string& key);
+    uint64_t unsignedInteger(const std::string& key);
+    bool boolean(const std::string& key);
+    std::string string(const std::string& key);
+    std::string choice(const std::string& key);
+    Vec3 vector(const std::string& key);
+    Color color(const std::string& key);
+
+    // The table row of `key` (a parser bug, checked, if no table lists it).
+    const Param& row(const std::string& key) const;
+    const JsonValue& self() const { return object_.value(); }
+    [[noreturn]] void fail(const std::string& what) const { object_.value().fail(what); }
+    // Rejects every key that is not in the tables (or is excluded).
+    void finish() const;
+
+    // The checks of one value against one parameter, for values inside arrays and the like.
+    static float number(const JsonValue& v, const Param& p);
+    static long long integer(const JsonValue& v, const Param& p);
+    static Vec3 vector(const JsonValue& v);
+    static Color color(const JsonValue& v, const Param& p);
+
+  private:
+    JsonObject object_;
+    std::vector<const TypeSpec*> tables_;
+    std::vector<std::string> excluded_;
+};
+
+// A float from a JSON number, or a failure at `v` saying what `expected` allows: non-finite as
+// a float, or denormal.
+float checkedFloat(const JsonValue& v, double x, const std::string& expected);
+
+}  // namespace penumbra

@@ -1,0 +1,50 @@
+// "output": the files a render writes.
+#include <algorithm>
+
+#include "image/aov.h"
+#include "core/error.h"
+#include "scene/registry.h"
+#include "scene/sections.h"
+
+namespace penumbra {
+
+const TypeSpec kOutputSpec{
+    "section", "output", "files written",
+    {Param::string("path").defaultIs("`<scene file stem>.exr`").means(
+         "the EXR written (relative to the working directory); `-o` overrides"),
+     Param::custom("aovs", "array of AOV names (below)").defaultIs("`[]`").means("extra channels, see below"),
+     Param::string("preview").defaultIs("none").means(
+         "a PNG or JPEG preview through OpenColorIO (`.png`, `.jpg`, `.jpeg`)"),
+     Param::choice("format", {"half", "float"}).byDefault("half").means("pixel type of R, G, B, A"),
+     Param::choice("compression", {"none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"})
+         .byDefault("zip")
+         .means("EXR compression (the first five are lossless)"),
+     Param::string("display").byDefault("sRGB").means("OCIO display for the preview"),
+     Param::string("view").byDefault("Standard").means(
+         "OCIO view: `\"Standard\"` (sRGB transfer) or `\"Raw\"` in the shipped config")}};
+
+void parseOutput(Params& output, OutputSettings& o, const std::string& sceneStem) {
+    o.path = output.has("path") ? output.string("path") : sceneStem + ".exr";
+    if (o.path.empty()) output.value("path")->fail("path must not be empty");
+    o.preview = output.has("preview") ? output.string("preview") : std::string();
+    if (const auto v = output.value("aovs")) {
+        const std::vector<std::string> names = aovNames();
+        for (size_t i = 0; i < v->size(); ++i) {
+            const JsonValue item = v->at(i);
+            const std::string name = item.string();
+            const auto it = std::find(names.begin(), names.end(), name);
+            if (it == names.end()) {
+                std::string list;
+                for (const std::string& n : names) list += (list.empty() ? "\"" : ", \"") + n + "\"";
+                item.fail("unknown value \"" + excerpt(name) + "\"" + didYouMean(name, names) + "; allowed: " + list);
+            }
+            o.aovs |= uint32_t(aovTable()[size_t(it - names.begin())].aov);
+        }
+    }
+    o.exr.beautyFormat = output.choice("format") == "float" ? PixelFormat::Float : PixelFormat::Half;
+    o.exr.compression = output.choice("compression");
+    o.display = output.string("display");
+    o.view = output.string("view");
+}
+
+}  // namespace penumbra

@@ -1,0 +1,98 @@
+// "render": sampling settings (RenderSettings in render_scene.h), with its two nested objects.
+#include "scene/registry.h"
+#include "scene/sections.h"
+
+namespace penumbra {
+
+const TypeSpec kRenderSpec{
+    "section", "render", "sampling settings",
+    {Param::integer("spp").within(1, 1 << 20).byDefault(16).means(
+         "camera samples per pixel, laid out as an nx × ny grid of jittered strata with nx = ⌊√spp⌋, "
+         "ny = ⌈spp / nx⌉, so the count used is nx·ny ≥ spp (16 → 4×4, 8 → 2×4, 10 → 3×4); box filter"),
+     Param::integer("max_depth").within(0, 1000).byDefault(8).means(
+         "maximum number of specular bounces (mirror reflection, refraction) a path follows; 0: direct light only"),
+     Param::number("throughput_cutoff").atLeast(0).byDefault(1e-3).means(
+         "a specular path whose weight (largest channel of the product of reflectances/transmittances so far) falls "
+         "below this is not traced further"),
+     Param::integer("seed").atLeast(0).byDefault(0).means(
+         "random seed; every random number is a function of (pixel, sample, dimension, seed)"),
+     Param::integer("tile_size").within(1, 1024).byDefault(16).means(
+         "tile edge in pixels; tiles render in parallel; does not change the image"),
+     Param::object("shadow_samples", "render.shadow_samples").defaultIs("see below").means(
+         "adaptive soft-shadow sampling of quad lights"),
+     Param::choice("light_sampling", {"area", "solid_angle"})
+         .byDefault("area")
+         .means("how shadow-ray targets are picked on quad lights: uniformly by area, or uniformly in the solid angle "
+                "the light subtends (Ureña et al. 2013; rectangles only, parallelograms fall back to area)"),
+     Param::choice("estimator", {"monte_carlo", "ratio"})
+         .byDefault("monte_carlo")
+         .means("`ratio`: Heitz et al. 2018 — each lobe's unshadowed light from a quad light in closed form "
+                "(Lambert's polygon formula for the diffuse lobe, Arvo's moment for the Phong lobe) times the "
+                "visibility the shadow rays measure for it; noise-free where fully lit or in umbra, consistent (bias "
+                "measured in `tests/render/adaptive_test.cpp`)"),
+     Param::choice("camera_sampling", {"stratified", "sobol"})
+         .byDefault("stratified")
+         .means("camera-sample pattern inside the pixel: jittered strata, or Owen-scrambled Sobol′ points"),
+     Param::object("adaptive", "render.adaptive").defaultIs("off").means("adaptive anti-aliasing, below")}};
+
+const TypeSpec kAdaptiveSpec{
+    "section", "render.adaptive", "adaptive anti-aliasing",
+    {Param::integer("max_spp").within(1, 1 << 20).byDefault(256).means("upper limit per pixel"),
+     Param::number("target_error").positive().byDefault(0.02).means("relative standard error to reach")},
+    "When present, each pixel takes rounds of `spp` camera samples until the standard error of its luminance is "
+    "at most `target_error` × its mean (or 1e-3 absolute), or `max_spp` samples: more samples only where the "
+    "pixel's samples disagree (edges, penumbrae, textures)."};
+
+const TypeSpec kShadowSamplesSpec{
+    "section", "render.shadow_samples", "soft-shadow rays per quad light",
+    {Param::integer("min").within(1, 1 << 16).byDefault(8).means(
+         "shadow rays per quad light per shading point when the pilot agrees (rounded up to even)"),
+     Param::integer("max").within(1, 1 << 16).byDefault(8).means(
+         "shadow rays where the pilot disagrees, i.e. in the penumbra (rounded up to even); at least `min`"),
+     Param::number("tolerance").atLeast(0).byDefault(0.05).means(
+         "the seed's criterion: more rays where `(max − min)/(max + min)` of the light reaching the point exceeds "
+         "this on any of R, G, B")}};
+
+namespace {
+
+void parseAdaptive(const JsonValue& value, AdaptiveSampling& out) {
+    Params a(value, {&kAdaptiveSpec});
+    out.enabled = true;
+    out.maxSpp = int(a.integer("max_spp"));
+    out.targetError = a.number("target_error");
+    a.finish();
+}
+
+void parseShadowSamples(const JsonValue& value, ShadowSampling& out) {
+    Params s(value, {&kShadowSamplesSpec});
+    // Rounded up to even: the estimator splits samples into two equal streams.
+    auto even = [](long long n) { return int(n + (n & 1)); };
+    out.minSamples = even(s.integer("min"));
+    out.maxSamples = even(s.integer("max"));
+    out.tolerance = s.number("tolerance");
+    if (out.maxSamples < out.minSamples) {
+        const std::optional<JsonValue> max = s.value("max");
+        const std::string what =
+            "max (" + std::to_string(out.maxSamples) + ") must be >= min (" + std::to_string(out.minSamples) + ")";
+        if (max) max->fail(what);
+        s.fail(what);
+    }
+    s.finish();
+}
+
+}  // namespace
+
+void parseRender(Params& render, RenderSettings& r) {
+    r.spp = int(render.integer("spp"));
+    r.maxDepth = int(render.integer("max_depth"));
+    r.throughputCutoff = render.number("throughput_cutoff");
+    r.seed = render.unsignedInteger("seed");
+    r.tileSize = int(render.integer("tile_size"));
+    r.lightSampling = render.choice("light_sampling") == "area" ? LightSampling::Area : LightSampling::SolidAngle;
+    r.shadow.ratioEstimator = render.choice("estimator") == "ratio";
+    r.cameraSampling = render.choice("camera_sampling") == "sobol" ? CameraSampling::Sobol : CameraSampling::Stratified;
+    if (const auto v = render.value("adaptive")) parseAdaptive(*v, r.adaptive);
+    if (const auto v = render.value("shadow_samples")) parseShadowSamples(*v, r.shadow);
+}
+
+}  // namespace penumbra
