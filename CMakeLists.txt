@@ -1,8 +1,10 @@
 # Penumbra: an Embree-based Whitted-style distribution ray tracer.
 # Modules are static libraries so each third-party library is linked into exactly one:
 #   base (core, math, geometry, camera, lights, textures, materials; TBB behind core/parallel)
-#   ← accel (Embree) ← integrator;  base ← image (OIIO, OpenEXR, OCIO);
+#   ← accel (Embree) ← integrator;  base ← image (OpenEXR, OCIO, libpng, libjpeg);
 #   base ← scene (nlohmann_json, tinyobjloader);  all ← app (CLI11, fmt).
+# OpenImageIO is for the tests only (reading images back): its Debian build links 264 shared
+# libraries, which cost the renderer about a second and 100 MiB at every start.
 cmake_minimum_required(VERSION 3.20)
 project(Penumbra VERSION 0.1.0 LANGUAGES CXX)
 
@@ -17,6 +19,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 find_package(embree 3.13 REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(OpenEXR REQUIRED)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 # Debian 12 installs the OCIO package file straight into /usr/share/cmake.
 find_package(OpenColorIO REQUIRED PATHS /usr/share/cmake)
 find_package(TBB REQUIRED)
@@ -63,7 +67,7 @@ penumbra_module(penumbra_accel renderer/accel/*.cpp)
 target_link_libraries(penumbra_accel PUBLIC penumbra_base PRIVATE embree)
 
 penumbra_module(penumbra_image renderer/image/*.cpp)
-target_link_libraries(penumbra_image PUBLIC penumbra_base PRIVATE OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
+target_link_libraries(penumbra_image PUBLIC penumbra_base PRIVATE OpenEXR::OpenEXR OpenColorIO::OpenColorIO PNG::PNG JPEG::JPEG)
 # The shipped OCIO config is compiled into the binary so previews work from any folder.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/renderer/image/penumbra.ocio PENUMBRA_OCIO_CONFIG)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/renderer/image/penumbra.ocio)

@@ -10,7 +10,8 @@ BUILD_DIR="${PENUMBRA_BUILD_DIR:-$PENUMBRA_ROOT/build}"
 
 PACKAGES=(
   cmake ninja-build g++ pkg-config
-  libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev libopencolorio-dev libtbb-dev
+  libembree-dev libopenexr-dev libopencolorio-dev libpng-dev libjpeg62-turbo-dev libtbb-dev
+  libopenimageio-dev openimageio-tools  # tests only: they read images back with OpenImageIO
   nlohmann-json3-dev libcli11-dev libfmt-dev libtinyobjloader-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <system_error>
 
 #include "core/error.h"
@@ -34,7 +35,7 @@ void removeQuietly(const std::string& file) {
 
 }  // namespace
 
-void writeFileAtomically(const std::string& path, const std::function<void(const std::string& tempPath)>& write) {
+void writeFileAtomically(const std::string& path, const std::function<void(std::ofstream& out)>& write) {
     const fs::path target(path);
     if (target.filename().empty()) throw Error(path + ": not a file name");
     const fs::path parent = target.parent_path();
@@ -46,7 +47,12 @@ void writeFileAtomically(const std::string& path, const std::function<void(const
 
     const std::string temp = tempPathFor(target);
     try {
-        write(temp);
+        std::ofstream out(temp, std::ios::binary);
+        if (!out) throw Error(path + ": cannot create a temporary file beside it: " + std::strerror(errno));
+        write(out);
+        // Closing flushes the last buffered bytes; a failure there is as fatal as one before.
+        out.close();
+        if (!out) throw Error(path + ": writing failed");
     } catch (const Error&) {
         removeQuietly(temp);
         throw;

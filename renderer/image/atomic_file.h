@@ -4,15 +4,17 @@
 // module; both the EXR and the preview writer use it.
 #pragma once
 
+#include <fstream>
 #include <functional>
 #include <string>
 
 namespace penumbra {
 
-// Creates the missing parent folders of `path`, calls write(tempPath) and renames tempPath
-// onto `path` (replacing an existing file). The temp name keeps `path`'s extension last,
-// because OpenImageIO picks the format from it. On any failure, including an exception from
-// `write`, the temp file is removed and penumbra::Error (naming `path`) is thrown.
-void writeFileAtomically(const std::string& path, const std::function<void(const std::string& tempPath)>& write);
+// Creates the missing parent folders of `path`, opens a temp file beside it (binary), calls
+// write(out) on it, closes it and renames it onto `path` (replacing an existing file). The
+// temp name keeps `path`'s extension last, so a leftover still opens as what it is. On any
+// failure (opening, an exception from `write`, a stream left failed, closing, renaming) the
+// temp file is removed and penumbra::Error naming `path` is thrown.
+void writeFileAtomically(const std::string& path, const std::function<void(std::ofstream& out)>& write);
 
 }  // namespace penumbra

@@ -1,12 +1,23 @@
-// OpenEXR output through OpenImageIO; channel layout and conventions in exr_writer.h.
+// OpenEXR output through OpenEXR's C++ API; channel layout and conventions in exr_writer.h.
 #include "image/exr_writer.h"
 
-#include <OpenImageIO/imageio.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFloatAttribute.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
+#include <OpenEXR/ImfStdIO.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <Imath/half.h>
 
 #include <algorithm>
 #include <array>
-#include <memory>
+#include <ctime>
+#include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -16,33 +27,62 @@ namespace penumbra {
 
 namespace {
 
-constexpr std::array<const char*, 10> kCompressions = {"none", "rle",  "zips", "zip",  "piz",
-                                                       "pxr24", "b44", "b44a", "dwaa", "dwab"};
+// The names ExrOptions::compression accepts, in the order messages list them.
+constexpr std::array<std::pair<const char*, Imf::Compression>, 10> kCompressions = {{
+    {"none", Imf::NO_COMPRESSION},
+    {"rle", Imf::RLE_COMPRESSION},
+    {"zips", Imf::ZIPS_COMPRESSION},
+    {"zip", Imf::ZIP_COMPRESSION},
+    {"piz", Imf::PIZ_COMPRESSION},
+    {"pxr24", Imf::PXR24_COMPRESSION},
+    {"b44", Imf::B44_COMPRESSION},
+    {"b44a", Imf::B44A_COMPRESSION},
+    {"dwaa", Imf::DWAA_COMPRESSION},
+    {"dwab", Imf::DWAB_COMPRESSION},
+}};
 
-// Rec.709 primaries and D65 white as CIE xy (R, G, B, white): the EXR "chromaticities" layout.
-constexpr float kRec709Chromaticities[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
+Imf::Compression compressionNamed(const std::string& path, const std::string& name) {
+    const auto it = std::find_if(kCompressions.begin(), kCompressions.end(),
+                                 [&](const auto& entry) { return name == entry.first; });
+    if (it == kCompressions.end())
+        throw Error(path + ": unknown EXR compression \"" + name + "\" (allowed: " + exrCompressionNames() + ")");
+    return it->second;
+}
+
+// Rec.709 primaries and D65 white as CIE xy.
+const Imf::Chromaticities kRec709(Imath::V2f(0.64f, 0.33f), Imath::V2f(0.30f, 0.60f), Imath::V2f(0.15f, 0.06f),
+                                  Imath::V2f(0.3127f, 0.3290f));
 
 // Our Mat4 acts on column vectors (p' = M·p, translation in the last column); Imath, and so the
 // EXR worldToCamera / worldToNDC attributes, act on row vectors (p' = p·M, translation in the
-// last row). The same map is therefore the transpose, written row-major.
-std::array<float, 16> toImathMatrix(const Mat4& m) {
-    std::array<float, 16> out{};
-    const Mat4 t = m.transposed();
+// last row). The same map is therefore the transpose.
+Imath::M44f toImathMatrix(const Mat4& m) {
+    Imath::M44f out;
     for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) out[size_t(r * 4 + c)] = t.m[size_t(r)][size_t(c)];
+        for (int c = 0; c < 4; ++c) out[r][c] = m.m[size_t(c)][size_t(r)];
     return out;
 }
 
-// One output channel: its name, its file type and where each pixel's value comes from.
+// The EXR capDate: local time, "YYYY:MM:DD hh:mm:ss" (what OpenImageIO wrote as DateTime).
+std::string captureDate() {
+    const std::time_t now = std::time(nullptr);
+    std::tm local{};
+    localtime_r(&now, &local);
+    char text[20];
+    std::strftime(text, sizeof(text), "%Y:%m:%d %H:%M:%S", &local);
+    return text;
+}
+
+// One output channel: its name, its type in the file and where its values are in the film.
 struct Channel {
     const char* name;
-    OIIO::TypeDesc type;
+    Imf::PixelType fileType;
     const float* data;  // data-window sized buffer start
     size_t stride;      // floats between consecutive pixels
 };
 
 std::vector<Channel> channelsOf(const Film& film, PixelFormat beautyFormat) {
-    const OIIO::TypeDesc beauty = beautyFormat == PixelFormat::Float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF;
+    const Imf::PixelType beauty = beautyFormat == PixelFormat::Float ? Imf::FLOAT : Imf::HALF;
     // Color and Vec3 are plain float triples, so their buffers are read as strided floats.
     static_assert(sizeof(Color) == 3 * sizeof(float) && sizeof(Vec3) == 3 * sizeof(float));
     const float* rgb = &film.rgbBuffer()[0].r;
@@ -52,98 +92,113 @@ std::vector<Channel> channelsOf(const Film& film, PixelFormat beautyFormat) {
                                {"A", beauty, film.alphaBuffer().data(), 1}};
     const AovSet aovs = film.aovs();
     // Depth stays float: half's 11-bit mantissa is too coarse for depth compositing.
-    if (hasAov(aovs, Aov::Depth)) ch.push_back({"Z", OIIO::TypeDesc::FLOAT, film.depthBuffer().data(), 1});
+    if (hasAov(aovs, Aov::Depth)) ch.push_back({"Z", Imf::FLOAT, film.depthBuffer().data(), 1});
     if (hasAov(aovs, Aov::Normal)) {
         const float* n = &film.normalBuffer()[0].x;
-        ch.push_back({"N.X", OIIO::TypeDesc::HALF, n + 0, 3});
-        ch.push_back({"N.Y", OIIO::TypeDesc::HALF, n + 1, 3});
-        ch.push_back({"N.Z", OIIO::TypeDesc::HALF, n + 2, 3});
+        ch.push_back({"N.X", Imf::HALF, n + 0, 3});
+        ch.push_back({"N.Y", Imf::HALF, n + 1, 3});
+        ch.push_back({"N.Z", Imf::HALF, n + 2, 3});
     }
     if (hasAov(aovs, Aov::Albedo)) {
         const float* a = &film.albedoBuffer()[0].r;
-        ch.push_back({"albedo.R", OIIO::TypeDesc::HALF, a + 0, 3});
-        ch.push_back({"albedo.G", OIIO::TypeDesc::HALF, a + 1, 3});
-        ch.push_back({"albedo.B", OIIO::TypeDesc::HALF, a + 2, 3});
+        ch.push_back({"albedo.R", Imf::HALF, a + 0, 3});
+        ch.push_back({"albedo.G", Imf::HALF, a + 1, 3});
+        ch.push_back({"albedo.B", Imf::HALF, a + 2, 3});
     }
     // Counts can exceed half's exact-integer range (2048), so float.
-    if (hasAov(aovs, Aov::Samples)) ch.push_back({"samples.Y", OIIO::TypeDesc::FLOAT, film.samplesBuffer().data(), 1});
-    if (hasAov(aovs, Aov::Spp)) ch.push_back({"spp.Y", OIIO::TypeDesc::FLOAT, film.sppBuffer().data(), 1});
-    if (hasAov(aovs, Aov::Error)) ch.push_back({"error.Y", OIIO::TypeDesc::FLOAT, film.errorBuffer().data(), 1});
+    if (hasAov(aovs, Aov::Samples)) ch.push_back({"samples.Y", Imf::FLOAT, film.samplesBuffer().data(), 1});
+    if (hasAov(aovs, Aov::Spp)) ch.push_back({"spp.Y", Imf::FLOAT, film.sppBuffer().data(), 1});
+    if (hasAov(aovs, Aov::Error)) ch.push_back({"error.Y", Imf::FLOAT, film.errorBuffer().data(), 1});
     return ch;
 }
 
-void checkCompression(const std::string& path, const std::string& name) {
-    if (std::find(kCompressions.begin(), kCompressions.end(), name) == kCompressions.end())
-        throw Error(path + ": unknown EXR compression \"" + name + "\" (allowed: " + exrCompressionNames() + ")");
+// EXR boxes are inclusive: the data window [x0, x1) × [y0, y1) is (x0, y0)-(x1-1, y1-1).
+Imath::Box2i dataWindowOf(const Film& film) {
+    const PixelBounds& w = film.dataWindow();
+    return Imath::Box2i(Imath::V2i(w.x0, w.y0), Imath::V2i(w.x1 - 1, w.y1 - 1));
 }
 
-OIIO::ImageSpec specFor(const Film& film, const std::vector<Channel>& channels, const ImageMetadata& meta,
-                        const ExrOptions& options) {
-    const PixelBounds& window = film.dataWindow();
-    OIIO::ImageSpec spec(window.width(), window.height(), int(channels.size()), OIIO::TypeDesc::HALF);
-    spec.x = window.x0;
-    spec.y = window.y0;
-    spec.full_x = 0;
-    spec.full_y = 0;
-    spec.full_width = film.fullWidth();
-    spec.full_height = film.fullHeight();
-    spec.channelnames.clear();
-    spec.channelformats.clear();
-    for (const Channel& c : channels) {
-        spec.channelnames.emplace_back(c.name);
-        spec.channelformats.push_back(c.type);
-    }
-    spec.alpha_channel = 3;
-    spec.z_channel = hasAov(film.aovs(), Aov::Depth) ? 4 : -1;
+Imf::Header headerFor(const Film& film, const std::vector<Channel>& channels, const ImageMetadata& meta,
+                      Imf::Compression compression) {
+    const Imath::Box2i display(Imath::V2i(0, 0), Imath::V2i(film.fullWidth() - 1, film.fullHeight() - 1));
+    // Square pixels, the default screen window (centre 0,0, width 1), top row first.
+    Imf::Header header(display, dataWindowOf(film), 1.f, Imath::V2f(0.f, 0.f), 1.f, Imf::INCREASING_Y, compression);
+    for (const Channel& c : channels) header.channels().insert(c.name, Imf::Channel(c.fileType));
 
-    spec.attribute("compression", options.compression);
-    spec.attribute("Software", meta.software);
-    spec.attribute("penumbra:renderTime", float(meta.renderSeconds));
-    spec.attribute("penumbra:spp", meta.spp);
+    // "Software" is the name OpenImageIO wrote (and reads back as its standard metadata).
+    header.insert("Software", Imf::StringAttribute(meta.software));
+    header.insert("penumbra:renderTime", Imf::FloatAttribute(float(meta.renderSeconds)));
+    header.insert("penumbra:spp", Imf::IntAttribute(meta.spp));
     // EXR has no 64-bit integer attribute type; a decimal string keeps every seed exact.
-    spec.attribute("penumbra:seed", std::to_string(meta.seed));
-    spec.attribute("penumbra:scene", meta.sceneFile);
-    const std::array<float, 16> worldToCamera = toImathMatrix(meta.worldToCamera);
-    const std::array<float, 16> worldToNDC = toImathMatrix(meta.worldToNDC);
-    spec.attribute("worldToCamera", OIIO::TypeMatrix44, worldToCamera.data());
-    spec.attribute("worldToNDC", OIIO::TypeMatrix44, worldToNDC.data());
-    // OIIO uses oiio:ColorSpace itself but does not store it in the EXR; the chromaticities
-    // are the standard record, the penumbra: name the one our own tools match on.
-    spec.attribute("oiio:ColorSpace", "lin_rec709");
-    spec.attribute("penumbra:colorSpace", "lin_rec709");
-    spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), kRec709Chromaticities);
-    return spec;
+    header.insert("penumbra:seed", Imf::StringAttribute(std::to_string(meta.seed)));
+    header.insert("penumbra:scene", Imf::StringAttribute(meta.sceneFile));
+    // The chromaticities are the standard record, the penumbra: name the one our tools match on.
+    header.insert("penumbra:colorSpace", Imf::StringAttribute("lin_rec709"));
+    Imf::addChromaticities(header, kRec709);
+    Imf::addWorldToCamera(header, toImathMatrix(meta.worldToCamera));
+    Imf::addWorldToNDC(header, toImathMatrix(meta.worldToNDC));
+    Imf::addCapDate(header, captureDate());
+    // The DWA quantisation level is a header field OpenEXR uses but does not store; recorded,
+    // as OpenImageIO did, so a reader can tell how lossy the file is.
+    if (compression == Imf::DWAA_COMPRESSION || compression == Imf::DWAB_COMPRESSION)
+        header.insert("dwaCompressionLevel", Imf::FloatAttribute(header.dwaCompressionLevel()));
+    return header;
+}
+
+// The pixels as OpenEXR reads them. OutputFile does not convert pixel types, so each half
+// channel is rounded (to nearest even, as Imath's half does) into a planar buffer of its own;
+// float channels are read straight from the film's buffers.
+struct FilePixels {
+    Imf::FrameBuffer frameBuffer;
+    std::vector<std::vector<half>> halves;  // the buffers frameBuffer's half slices point into
+};
+
+FilePixels filePixelsOf(const Film& film, const std::vector<Channel>& channels) {
+    FilePixels pixels;
+    pixels.halves.reserve(channels.size());
+    const Imath::Box2i window = dataWindowOf(film);
+    const size_t width = size_t(film.dataWindow().width());
+    const size_t count = width * size_t(film.dataWindow().height());
+    for (const Channel& c : channels) {
+        if (c.fileType == Imf::FLOAT) {
+            const size_t xStride = c.stride * sizeof(float);
+            pixels.frameBuffer.insert(c.name, Imf::Slice::Make(Imf::FLOAT, c.data, window, xStride, xStride * width));
+            continue;
+        }
+        std::vector<half>& converted = pixels.halves.emplace_back(count);
+        for (size_t i = 0; i < count; ++i) converted[i] = half(c.data[i * c.stride]);
+        pixels.frameBuffer.insert(c.name, Imf::Slice::Make(Imf::HALF, converted.data(), window));
+    }
+    return pixels;
 }
 
 }  // namespace
 
-const char* exrCompressionNames() { return "none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab"; }
+const char* exrCompressionNames() {
+    static const std::string names = [] {
+        std::string out;
+        for (const auto& entry : kCompressions) out += (out.empty() ? "" : ", ") + std::string(entry.first);
+        return out;
+    }();
+    return names.c_str();
+}
 
 void writeExr(const std::string& path, const Film& film, const ImageMetadata& meta, const ExrOptions& options) {
-    checkCompression(path, options.compression);
+    const Imf::Compression compression = compressionNamed(path, options.compression);
     const PixelBounds& window = film.dataWindow();
     if (window.width() <= 0 || window.height() <= 0) throw Error(path + ": the film's data window is empty");
 
     const std::vector<Channel> channels = channelsOf(film, options.beautyFormat);
-    const OIIO::ImageSpec spec = specFor(film, channels, meta, options);
+    const Imf::Header header = headerFor(film, channels, meta, compression);
+    const FilePixels pixels = filePixelsOf(film, channels);
 
-    // Interleave into one float buffer; OIIO converts each channel to its channelformats type.
-    const size_t pixelCount = size_t(window.width()) * size_t(window.height());
-    const size_t n = channels.size();
-    std::vector<float> pixels(pixelCount * n);
-    for (size_t c = 0; c < n; ++c)
-        for (size_t i = 0; i < pixelCount; ++i) pixels[i * n + c] = channels[c].data[i * channels[c].stride];
-
-    writeFileAtomically(path, [&](const std::string& tempPath) {
-        std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(tempPath);
-        if (!out) throw Error(path + ": cannot create an EXR writer: " + OIIO::geterror());
-        if (!out->open(tempPath, spec)) throw Error(path + ": cannot open for writing: " + out->geterror());
-        const bool written = out->write_image(OIIO::TypeDesc::FLOAT, pixels.data());
-        const std::string writeError = written ? std::string() : out->geterror();
-        // close() flushes the file; a failure there is as fatal as one while writing.
-        const bool closed = out->close();
-        if (!written) throw Error(path + ": cannot write pixels: " + writeError);
-        if (!closed) throw Error(path + ": cannot finish the file: " + out->geterror());
+    writeFileAtomically(path, [&](std::ofstream& out) {
+        // OutputFile writes the line offset table in its destructor, which swallows errors; a
+        // failed write still leaves `out` failed, and writeFileAtomically checks that.
+        Imf::StdOFStream exrOut(out, path.c_str());
+        Imf::OutputFile file(exrOut, header);
+        file.setFrameBuffer(pixels.frameBuffer);
+        file.writePixels(window.height());
     });
 }
 

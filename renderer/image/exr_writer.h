@@ -1,15 +1,23 @@
-// Scene-linear OpenEXR output of a Film. Pixels are written as they are in the film: linear
-// Rec.709 / D65 ("lin_rec709"), not premultiplied by alpha, no clamping. Channels:
+// Scene-linear OpenEXR output of a Film, through OpenEXR's C++ API (Imf::OutputFile: one
+// part, scanlines, top row first). Pixels are written as they are in the film: linear
+// Rec.709 / D65 ("lin_rec709"), not premultiplied by alpha, no clamping; half channels are the
+// film's floats rounded to nearest even. Channels:
 //   R,G,B,A        half (default) or float (ExrOptions::beautyFormat)
 //   Z              float, camera-space depth, +inf where nothing was hit       (Aov::Depth)
 //   N.X,N.Y,N.Z    half, world-space shading normal                            (Aov::Normal)
 //   albedo.R,G,B   half                                                        (Aov::Albedo)
 //   samples.Y      float, shadow rays per camera sample                        (Aov::Samples)
-// Display window = the full image (0,0)-(fullWidth,fullHeight); data window = the film's.
+//   spp.Y          float, camera samples taken in the pixel                    (Aov::Spp)
+//   error.Y        float, standard error of the pixel's luminance estimate     (Aov::Error)
+// Display window = the full image [0,fullWidth) × [0,fullHeight); data window = the film's
+// (EXR stores both as inclusive boxes, max = end - 1).
 // Header: Software; penumbra:renderTime (float, seconds); penumbra:spp (int); penumbra:seed
 // (decimal string: uint64 exact); penumbra:scene; penumbra:colorSpace = "lin_rec709";
 // chromaticities (Rec.709/D65); worldToCamera and worldToNDC as M44f in Imath's row-vector
-// convention, i.e. the transpose of our column-vector Mat4.
+// convention, i.e. the transpose of our column-vector Mat4; capDate (local time, what
+// OpenImageIO calls DateTime); pixelAspectRatio 1, screenWindowCenter (0,0), screenWindowWidth 1;
+// for dwaa/dwab, dwaCompressionLevel (45, OpenEXR's default).
+// The files are byte for byte those OpenImageIO 2.4 wrote before, capDate and renderTime aside.
 #pragma once
 
 #include <string>

@@ -2,7 +2,6 @@
 #include "image/preview.h"
 
 #include <OpenColorIO/OpenColorIO.h>
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cctype>
@@ -10,7 +9,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
-#include <memory>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -19,6 +18,8 @@
 #include "core/error.h"
 #include "image/atomic_file.h"
 #include "image/builtin_ocio_config.h"
+#include "image/jpeg_encoder.h"
+#include "image/png_encoder.h"
 
 namespace OCIO = OCIO_NAMESPACE;
 
@@ -85,6 +86,9 @@ void applyDisplayView(std::vector<float>& rgba, int width, int height, const Pre
     }
 }
 
+// OpenImageIO's setting for our previews before; at 95 the 8-bit preview shows no artefacts.
+constexpr int kJpegQuality = 95;
+
 uint8_t quantise(float v) {
     // NaN compares false and so becomes 0, like a missing value.
     const float clipped = v > 0.f ? std::min(v, 1.f) : 0.f;
@@ -129,18 +133,11 @@ void writePreview(const std::string& path, const Film& film, const PreviewOption
     for (size_t i = 0; i < pixelCount; ++i)
         for (size_t c = 0; c < 3; ++c) bytes[i * 3 + c] = quantise(rgba[i * 4 + c]);
 
-    OIIO::ImageSpec spec(window.width(), window.height(), 3, OIIO::TypeDesc::UINT8);
-    if (format == "jpeg") spec.attribute("Compression", "jpeg:95");
-
-    writeFileAtomically(path, [&](const std::string& tempPath) {
-        std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(tempPath);
-        if (!out) throw Error(path + ": cannot create an image writer: " + OIIO::geterror());
-        if (!out->open(tempPath, spec)) throw Error(path + ": cannot open for writing: " + out->geterror());
-        const bool written = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
-        const std::string writeError = written ? std::string() : out->geterror();
-        const bool closed = out->close();
-        if (!written) throw Error(path + ": cannot write pixels: " + writeError);
-        if (!closed) throw Error(path + ": cannot finish the file: " + out->geterror());
+    writeFileAtomically(path, [&](std::ofstream& out) {
+        const std::vector<uint8_t> encoded = format == "jpeg"
+                                                 ? encodeJpeg(window.width(), window.height(), bytes.data(), kJpegQuality)
+                                                 : encodePng(window.width(), window.height(), bytes.data());
+        out.write(reinterpret_cast<const char*>(encoded.data()), std::streamsize(encoded.size()));
     });
 }
 

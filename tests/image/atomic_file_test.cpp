@@ -28,15 +28,15 @@ std::string contents(const std::string& path) {
 TEST(AtomicFile, WritesThroughATempFileBesideTheTarget) {
     TempFolder folder;
     const std::string path = folder.file("out.exr");
-    std::string seenTemp;
-    writeFileAtomically(path, [&](const std::string& temp) {
-        seenTemp = temp;
+    std::vector<std::string> seen;
+    writeFileAtomically(path, [&](std::ofstream& out) {
+        seen = folder.entries();  // the temp file, in the target's folder (same file system)
         EXPECT_FALSE(fs::exists(path)) << "the target must not appear before it is complete";
-        std::ofstream(temp) << "new";
+        out << "new";
     });
-    EXPECT_NE(seenTemp, path);
-    EXPECT_EQ(fs::path(seenTemp).parent_path(), fs::path(path).parent_path());  // same file system
-    EXPECT_EQ(fs::path(seenTemp).extension(), ".exr");                          // OIIO picks by extension
+    ASSERT_EQ(seen.size(), 1u);
+    EXPECT_EQ(seen[0].rfind("out.exr.", 0), 0u) << seen[0];  // says which file it belongs to
+    EXPECT_EQ(fs::path(seen[0]).extension(), ".exr");        // and still opens as one
     EXPECT_EQ(contents(path), "new");
     EXPECT_EQ(folder.entries(), std::vector<std::string>{"out.exr"});
 }
@@ -46,8 +46,8 @@ TEST(AtomicFile, FailedWriteKeepsTheOldFileAndRemovesTheTemp) {
     const std::string path = folder.file("out.png");
     std::ofstream(path) << "old";
     try {
-        writeFileAtomically(path, [&](const std::string& temp) {
-            std::ofstream(temp) << "half-writ";
+        writeFileAtomically(path, [&](std::ofstream& out) {
+            out << "half-writ";
             throw std::runtime_error("disk full");
         });
         FAIL() << "expected penumbra::Error";
@@ -60,11 +60,26 @@ TEST(AtomicFile, FailedWriteKeepsTheOldFileAndRemovesTheTemp) {
     EXPECT_EQ(folder.entries(), std::vector<std::string>{"out.png"});
 }
 
+TEST(AtomicFile, FailedStreamThrowsAndKeepsTheOldFile) {
+    // A writer that reports nothing but leaves the stream failed (as OpenEXR's destructor does).
+    TempFolder folder;
+    const std::string path = folder.file("out.exr");
+    std::ofstream(path) << "old";
+    try {
+        writeFileAtomically(path, [](std::ofstream& out) { out.setstate(std::ios::badbit); });
+        FAIL() << "expected penumbra::Error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(contents(path), "old");
+    EXPECT_EQ(folder.entries(), std::vector<std::string>{"out.exr"});
+}
+
 TEST(AtomicFile, ReplacesTheOldFile) {
     TempFolder folder;
     const std::string path = folder.file("out.png");
     std::ofstream(path) << "old";
-    writeFileAtomically(path, [](const std::string& temp) { std::ofstream(temp) << "new"; });
+    writeFileAtomically(path, [](std::ofstream& out) { out << "new"; });
     EXPECT_EQ(contents(path), "new");
     EXPECT_EQ(folder.entries(), std::vector<std::string>{"out.png"});
 }

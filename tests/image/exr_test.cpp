@@ -220,7 +220,11 @@ TEST(Exr, EveryAllowedCompressionWrites) {
         options.compression = name;
         const std::string path = folder.file(std::string(name) + ".exr");
         EXPECT_NO_THROW(writeExr(path, makeFilm(kAllAovs), testMetadata(), options));
-        EXPECT_EQ(readBack(path).spec.get_string_attribute("compression"), name);
+        const OIIO::ImageSpec spec = readBack(path).spec;
+        EXPECT_EQ(spec.get_string_attribute("compression"), name);
+        // The lossy DWA modes record their quantisation level (OpenEXR's default, 45).
+        const bool dwa = std::string(name).rfind("dwa", 0) == 0;
+        EXPECT_EQ(spec.get_float_attribute("openexr:dwaCompressionLevel", -1.f), dwa ? 45.f : -1.f);
     }
 }
 
