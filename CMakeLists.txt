@@ -4,7 +4,7 @@
 #   ← accel (Embree) ← integrator;  base ← image (OpenEXR, OCIO, libpng, libjpeg);
 #   base ← scene (nlohmann_json, tinyobjloader);  all ← app (CLI11, fmt).
 # OpenImageIO is for the tests only (reading images back): its Debian build links 264 shared
-# libraries, which cost the renderer about a second and 100 MiB at every start.
+# libraries, which cost the renderer about half a second and 120 MiB at every start.
 cmake_minimum_required(VERSION 3.20)
 project(Penumbra VERSION 0.1.0 LANGUAGES CXX)
 
