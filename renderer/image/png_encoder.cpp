@@ -44,7 +44,12 @@ bool encodeInto(std::vector<uint8_t>& out, int width, int height, const uint8_t*
         return false;
     }
     png_infop info = png_create_info_struct(png);
-    if (!info || setjmp(png_jmpbuf(png))) {
+    if (!info) {
+        png_destroy_write_struct(&png, nullptr);
+        std::strcpy(errors.message, "cannot create a PNG writer");
+        return false;
+    }
+    if (setjmp(png_jmpbuf(png))) {
         png_destroy_write_struct(&png, &info);
         return false;
     }
