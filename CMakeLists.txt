@@ -1,8 +1,8 @@
 # Penumbra: an Embree-based Whitted-style distribution ray tracer.
-# Modules are static libraries so each third-party library is linked into exactly one:
-#   base (core, math, geometry, camera, lights, textures, materials; TBB behind core/parallel)
-#   ← accel (Embree) ← integrator;  base ← image (OpenEXR, OCIO, libpng, libjpeg);
-#   base ← scene (nlohmann_json, tinyobjloader);  all ← app (CLI11, fmt).
+# Every module of renderer/ is a static library whose link list is its dependency direction
+# (penumbra_module below), and each third-party library is linked into exactly one of them:
+# TBB → core, Embree → accel, OpenEXR/OCIO/libpng/libjpeg → image, nlohmann_json and
+# tinyobjloader → scene, CLI11 and fmt → app.
 # OpenImageIO is for the tests only (reading images back): its Debian build links 264 shared
 # libraries, which cost the renderer about half a second and 120 MiB at every start.
 cmake_minimum_required(VERSION 3.20)
@@ -52,37 +52,57 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # every sqrt, which also stops loops over samples from vectorising. Values are unchanged.
 add_compile_options(-fno-math-errno)
 
-function(penumbra_module name)
-  file(GLOB_RECURSE _sources CONFIGURE_DEPENDS ${ARGN})
-  add_library(${name} STATIC ${_sources})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/renderer)
+# One static library per module of renderer/, named penumbra_<module>. Its link list IS the
+# dependency direction: a module sees the headers of itself and of the modules it links, and no
+# others — its include root (build/include/<module>) holds only a link to its own folder, so
+# `#include "accel/accel.h"` from a module that does not link penumbra_accel fails to build.
+# A module of headers only is an INTERFACE library.
+function(penumbra_module module)
+  cmake_parse_arguments(M "" "" "DEPENDS;PRIVATE" ${ARGN})
+  set(_root ${CMAKE_CURRENT_BINARY_DIR}/include/${module})
+  file(MAKE_DIRECTORY ${_root})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/renderer/${module} ${_root}/${module} SYMBOLIC)
+  file(GLOB _sources CONFIGURE_DEPENDS renderer/${module}/*.cpp)
+  set(_deps)
+  foreach(_d IN LISTS M_DEPENDS)
+    list(APPEND _deps penumbra_${_d})
+  endforeach()
+  if(_sources)
+    add_library(penumbra_${module} STATIC ${_sources})
+    target_include_directories(penumbra_${module} PUBLIC ${_root})
+    target_link_libraries(penumbra_${module} PUBLIC ${_deps} PRIVATE ${M_PRIVATE})
+  else()
+    add_library(penumbra_${module} INTERFACE)
+    target_include_directories(penumbra_${module} INTERFACE ${_root})
+    target_link_libraries(penumbra_${module} INTERFACE ${_deps})
+  endif()
 endfunction()
 
-penumbra_module(penumbra_base
-  renderer/core/*.cpp renderer/math/*.cpp renderer/geometry/*.cpp renderer/camera/*.cpp
-  renderer/lights/*.cpp renderer/materials/*.cpp renderer/textures/*.cpp)
-target_link_libraries(penumbra_base PRIVATE TBB::tbb)
-
-penumbra_module(penumbra_accel renderer/accel/*.cpp)
-target_link_libraries(penumbra_accel PUBLIC penumbra_base PRIVATE embree)
-
-penumbra_module(penumbra_image renderer/image/*.cpp)
-target_link_libraries(penumbra_image PUBLIC penumbra_base PRIVATE OpenEXR::OpenEXR OpenColorIO::OpenColorIO PNG::PNG JPEG::JPEG)
+# The dependency direction, module by module (left: what it may use):
+penumbra_module(core PRIVATE TBB::tbb)
+penumbra_module(math)
+penumbra_module(geometry DEPENDS core math)
+penumbra_module(camera DEPENDS geometry)
+penumbra_module(lights DEPENDS geometry)
+penumbra_module(textures DEPENDS geometry)
+penumbra_module(materials DEPENDS textures)
+penumbra_module(accel DEPENDS geometry PRIVATE embree)
+penumbra_module(image DEPENDS core math PRIVATE OpenEXR::OpenEXR OpenColorIO::OpenColorIO PNG::PNG JPEG::JPEG)
 # The shipped OCIO config is compiled into the binary so previews work from any folder.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/renderer/image/penumbra.ocio PENUMBRA_OCIO_CONFIG)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/renderer/image/penumbra.ocio)
 configure_file(renderer/image/builtin_ocio_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_ocio_config.cpp @ONLY)
 target_sources(penumbra_image PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_ocio_config.cpp)
+penumbra_module(scene DEPENDS camera lights materials image PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader)
+penumbra_module(integrator DEPENDS accel scene)
 
-penumbra_module(penumbra_scene renderer/scene/*.cpp)
-target_link_libraries(penumbra_scene PUBLIC penumbra_base PRIVATE nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader)
-
-penumbra_module(penumbra_integrator renderer/integrator/*.cpp)
-target_link_libraries(penumbra_integrator PUBLIC penumbra_accel penumbra_image)
-
+# The app is the executable on top of everything, with its own include root as the modules have.
 file(GLOB _app_sources CONFIGURE_DEPENDS renderer/app/*.cpp)
 add_executable(penumbra ${_app_sources})
-target_link_libraries(penumbra PRIVATE penumbra_integrator penumbra_scene penumbra_image CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/include/app)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/renderer/app ${CMAKE_CURRENT_BINARY_DIR}/include/app/app SYMBOLIC)
+target_include_directories(penumbra PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include/app)
+target_link_libraries(penumbra PRIVATE penumbra_integrator CLI11::CLI11 fmt::fmt)
 
 enable_testing()
 include(GoogleTest)
@@ -95,10 +115,10 @@ function(penumbra_test_binary name dir)
   target_compile_definitions(${name} PRIVATE PENUMBRA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
-penumbra_test_binary(base_tests base penumbra_base)
+penumbra_test_binary(base_tests base penumbra_camera penumbra_lights penumbra_materials)
 penumbra_test_binary(image_tests image penumbra_image OpenImageIO::OpenImageIO)
 penumbra_test_binary(scene_tests scene penumbra_scene)
-penumbra_test_binary(render_tests render penumbra_integrator penumbra_scene OpenImageIO::OpenImageIO embree)
+penumbra_test_binary(render_tests render penumbra_integrator OpenImageIO::OpenImageIO embree)
 target_compile_definitions(render_tests PRIVATE PENUMBRA_BINARY="$<TARGET_FILE:penumbra>")
 add_dependencies(render_tests penumbra)
 
@@ -112,7 +132,7 @@ if(benchmark_FOUND)
   file(GLOB _bench_sources CONFIGURE_DEPENDS tools/bench/*.cpp)
   if(_bench_sources)
     add_executable(penumbra_bench ${_bench_sources})
-    target_link_libraries(penumbra_bench PRIVATE penumbra_integrator penumbra_scene embree benchmark::benchmark)
+    target_link_libraries(penumbra_bench PRIVATE penumbra_integrator benchmark::benchmark)
   endif()
 endif()
 
@@ -121,7 +141,7 @@ endif()
 file(GLOB _integrator_bench_sources CONFIGURE_DEPENDS tools/bench/integrator/*.cpp)
 if(_integrator_bench_sources)
   add_executable(integrator_bench ${_integrator_bench_sources})
-  target_link_libraries(integrator_bench PRIVATE penumbra_integrator penumbra_scene embree TBB::tbb)
+  target_link_libraries(integrator_bench PRIVATE penumbra_integrator embree)
 endif()
 
 # The hard-case report (tools/hardcase_report.sh): our analytic shapes against the textbook float
@@ -129,5 +149,5 @@ endif()
 # needs GoogleTest's headers and library but not its main).
 file(GLOB _hardcase_sources CONFIGURE_DEPENDS tools/hardcases/*.cpp tests/base/support/*.cpp)
 add_executable(hardcase_report ${_hardcase_sources})
-target_include_directories(hardcase_report PRIVATE tests/base renderer)
-target_link_libraries(hardcase_report PRIVATE penumbra_base GTest::gtest)
+target_include_directories(hardcase_report PRIVATE tests/base)
+target_link_libraries(hardcase_report PRIVATE penumbra_geometry GTest::gtest)

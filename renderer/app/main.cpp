@@ -4,7 +4,6 @@
 
 #include <cstdio>
 #include <fstream>
-#include <nlohmann/json.hpp>
 
 #include "app/options.h"
 #include "app/render_job.h"

@@ -29,6 +29,7 @@ struct JobStats {
     RayCounts rays;
 
     void addPrimitives(const std::string& kind, size_t count);
+    double mraysPerSecond() const { return renderSeconds > 0 ? double(rays.total()) / renderSeconds / 1e6 : 0; }
 };
 
 JobStats renderSceneFile(const std::string& scenePath, const Options& options);

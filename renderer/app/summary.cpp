@@ -3,8 +3,9 @@
 #include <fmt/core.h>
 
 #include <cstdio>
-#include <nlohmann/json.hpp>
 
+#include "app/stats_fields.h"
+#include "core/json_writer.h"
 #include "core/version.h"
 
 namespace penumbra {
@@ -14,20 +15,6 @@ namespace {
 constexpr double kMiB = 1024.0 * 1024.0;
 
 std::string millions(uint64_t n) { return fmt::format("{:.2f}M", double(n) / 1e6); }
-
-double mraysPerSecond(const JobStats& s) { return s.renderSeconds > 0 ? double(s.rays.total()) / s.renderSeconds / 1e6 : 0; }
-
-// Primitive counts per kind (JSON keys are the kinds with spaces as underscores) and lights.
-nlohmann::json sceneSize(const JobStats& s) {
-    nlohmann::json j = nlohmann::json::object();
-    for (const auto& [kind, count] : s.primitives) {
-        std::string key = kind;
-        for (char& c : key) c = c == ' ' ? '_' : c;
-        j[key] = count;
-    }
-    j["lights"] = s.lights;
-    return j;
-}
 
 }  // namespace
 
@@ -45,25 +32,32 @@ void printSummary(const JobStats& s) {
                s.previewPath.empty() ? "" : ", " + s.previewPath);
     fmt::print(stderr, "  rays       camera {}, shadow {}, reflection {}, refraction {}; {:.1f} Mrays/s\n",
                millions(s.rays.camera), millions(s.rays.shadow), millions(s.rays.reflection),
-               millions(s.rays.refraction), mraysPerSecond(s));
+               millions(s.rays.refraction), s.mraysPerSecond());
     fmt::print(stderr, "  memory     peak {:.1f} MiB\n", double(s.peakBytes) / kMiB);
 }
 
 std::string statsJson(const JobStats& s) {
-    const nlohmann::json j = {
-        {"penumbra_version", kVersion},
-        {"scene", s.scene},
-        {"output", {{"exr", s.exrPath}, {"preview", s.previewPath}}},
-        {"image", {{"width", s.width}, {"height", s.height}, {"pixel_bounds", {s.cropX0, s.cropX1, s.cropY0, s.cropY1}}, {"spp", s.spp}, {"mean_spp", s.meanSpp}}},
-        {"threads", s.threads},
-        {"scene_size", sceneSize(s)},
-        {"seconds", {{"load", s.loadSeconds}, {"build", s.buildSeconds}, {"render", s.renderSeconds}, {"write", s.writeSeconds}}},
-        {"rays", {{"camera", s.rays.camera}, {"shadow", s.rays.shadow}, {"reflection", s.rays.reflection},
-                  {"refraction", s.rays.refraction}, {"total", s.rays.total()}}},
-        {"mrays_per_second", mraysPerSecond(s)},
-        {"memory_bytes", {{"peak_resident", s.peakBytes}, {"embree", s.embreeBytes}}},
-    };
-    return j.dump(2);
+    JsonWriter w;
+    w.beginObject();
+    std::vector<std::string> open;  // the nested objects of the current field's path
+    for (const StatsField& f : statsFields()) {
+        std::vector<std::string> path;
+        for (size_t start = 0;;) {
+            const size_t dot = std::string_view(f.path).find('.', start);
+            path.emplace_back(std::string_view(f.path).substr(start, dot - start));
+            if (dot == std::string_view::npos) break;
+            start = dot + 1;
+        }
+        size_t common = 0;
+        while (common < open.size() && common + 1 < path.size() && open[common] == path[common]) ++common;
+        for (; open.size() > common; open.pop_back()) w.endObject();
+        for (; open.size() + 1 < path.size(); open.push_back(path[open.size()])) w.key(path[open.size()]).beginObject();
+        w.key(path.back());
+        f.write(w, s);
+    }
+    for (; !open.empty(); open.pop_back()) w.endObject();
+    w.endObject();
+    return w.text();
 }
 
 }  // namespace penumbra

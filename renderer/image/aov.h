@@ -21,6 +21,8 @@ struct AovInfo {
     const char* meaning;
 };
 
+// Types: depth stays float (half's 11-bit mantissa is too coarse for depth compositing); counts
+// can exceed half's exact-integer range (2048), so float; normals and albedo are half.
 inline const std::vector<AovInfo>& aovTable() {
     static const std::vector<AovInfo> table = {
         {Aov::Depth, "depth", {"Z"}, ChannelType::Float,

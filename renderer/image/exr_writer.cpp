@@ -21,13 +21,14 @@
 #include <vector>
 
 #include "core/error.h"
+#include "image/aov.h"
 #include "image/atomic_file.h"
 
 namespace penumbra {
 
 namespace {
 
-// The names ExrOptions::compression accepts, in the order messages list them.
+// The names ExrOptions::compression accepts, in the order messages and the manual list them.
 constexpr std::array<std::pair<const char*, Imf::Compression>, 10> kCompressions = {{
     {"none", Imf::NO_COMPRESSION},
     {"rle", Imf::RLE_COMPRESSION},
@@ -83,32 +84,18 @@ struct Channel {
 
 std::vector<Channel> channelsOf(const Film& film, PixelFormat beautyFormat) {
     const Imf::PixelType beauty = beautyFormat == PixelFormat::Float ? Imf::FLOAT : Imf::HALF;
-    // Color and Vec3 are plain float triples, so their buffers are read as strided floats.
-    static_assert(sizeof(Color) == 3 * sizeof(float) && sizeof(Vec3) == 3 * sizeof(float));
     const float* rgb = &film.rgbBuffer()[0].r;
     std::vector<Channel> ch = {{"R", beauty, rgb + 0, 3},
                                {"G", beauty, rgb + 1, 3},
                                {"B", beauty, rgb + 2, 3},
                                {"A", beauty, film.alphaBuffer().data(), 1}};
-    const AovSet aovs = film.aovs();
-    // Depth stays float: half's 11-bit mantissa is too coarse for depth compositing.
-    if (hasAov(aovs, Aov::Depth)) ch.push_back({"Z", Imf::FLOAT, film.depthBuffer().data(), 1});
-    if (hasAov(aovs, Aov::Normal)) {
-        const float* n = &film.normalBuffer()[0].x;
-        ch.push_back({"N.X", Imf::HALF, n + 0, 3});
-        ch.push_back({"N.Y", Imf::HALF, n + 1, 3});
-        ch.push_back({"N.Z", Imf::HALF, n + 2, 3});
+    for (const AovInfo& aov : aovTable()) {
+        if (!hasAov(film.aovs(), aov.aov)) continue;
+        const FilmChannels data = film.channels(aov.aov);
+        for (size_t c = 0; c < aov.channels.size(); ++c)
+            ch.push_back({aov.channels[c], aov.type == ChannelType::Float ? Imf::FLOAT : Imf::HALF, data.first + c,
+                          data.stride});
     }
-    if (hasAov(aovs, Aov::Albedo)) {
-        const float* a = &film.albedoBuffer()[0].r;
-        ch.push_back({"albedo.R", Imf::HALF, a + 0, 3});
-        ch.push_back({"albedo.G", Imf::HALF, a + 1, 3});
-        ch.push_back({"albedo.B", Imf::HALF, a + 2, 3});
-    }
-    // Counts can exceed half's exact-integer range (2048), so float.
-    if (hasAov(aovs, Aov::Samples)) ch.push_back({"samples.Y", Imf::FLOAT, film.samplesBuffer().data(), 1});
-    if (hasAov(aovs, Aov::Spp)) ch.push_back({"spp.Y", Imf::FLOAT, film.sppBuffer().data(), 1});
-    if (hasAov(aovs, Aov::Error)) ch.push_back({"error.Y", Imf::FLOAT, film.errorBuffer().data(), 1});
     return ch;
 }
 
@@ -181,6 +168,12 @@ const char* exrCompressionNames() {
         return out;
     }();
     return names.c_str();
+}
+
+std::vector<std::string> exrCompressions() {
+    std::vector<std::string> names;
+    for (const auto& entry : kCompressions) names.push_back(entry.first);
+    return names;
 }
 
 void writeExr(const std::string& path, const Film& film, const ImageMetadata& meta, const ExrOptions& options) {

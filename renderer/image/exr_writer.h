@@ -3,12 +3,8 @@
 // Rec.709 / D65 ("lin_rec709"), not premultiplied by alpha, no clamping; half channels are the
 // film's floats rounded to nearest even. Channels:
 //   R,G,B,A        half (default) or float (ExrOptions::beautyFormat)
-//   Z              float, camera-space depth, +inf where nothing was hit       (Aov::Depth)
-//   N.X,N.Y,N.Z    half, world-space shading normal                            (Aov::Normal)
-//   albedo.R,G,B   half                                                        (Aov::Albedo)
-//   samples.Y      float, shadow rays per camera sample                        (Aov::Samples)
-//   spp.Y          float, camera samples taken in the pixel                    (Aov::Spp)
-//   error.Y        float, standard error of the pixel's luminance estimate     (Aov::Error)
+//   then each AOV the film holds, in the order, with the channel names and types, of
+//   image/aov.h's table (Z; N.X,N.Y,N.Z; albedo.R,G,B; samples.Y; spp.Y; error.Y).
 // Display window = the full image [0,fullWidth) × [0,fullHeight); data window = the film's
 // (EXR stores both as inclusive boxes, max = end - 1).
 // Header: Software; penumbra:renderTime (float, seconds); penumbra:spp (int); penumbra:seed
@@ -21,13 +17,16 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "image/film.h"
 
 namespace penumbra {
 
-// The compression names ExrOptions::compression accepts, comma-separated, for messages.
+// The compression names ExrOptions::compression accepts, comma-separated, for messages, and as
+// a list (the scene format's table of `output.compression`).
 const char* exrCompressionNames();
+std::vector<std::string> exrCompressions();
 
 // Writes atomically (temp file + rename), creating missing parent folders. Throws
 // penumbra::Error naming `path` on an unknown compression or any I/O failure; `path` is then

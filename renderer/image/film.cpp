@@ -15,6 +15,20 @@ Film::Film(int fullWidth, int fullHeight, const PixelBounds& dataWindow, AovSet 
     if (hasAov(aovs, Aov::Error)) error_.resize(n);
 }
 
+FilmChannels Film::channels(Aov aov) const {
+    // Color and Vec3 are plain float triples, so their buffers are read as strided floats.
+    static_assert(sizeof(Color) == 3 * sizeof(float) && sizeof(Vec3) == 3 * sizeof(float));
+    switch (aov) {
+        case Aov::Depth: return {depth_.data(), 1};
+        case Aov::Normal: return {&normal_.data()->x, 3};
+        case Aov::Albedo: return {&albedo_.data()->r, 3};
+        case Aov::Samples: return {samples_.data(), 1};
+        case Aov::Spp: return {spp_.data(), 1};
+        case Aov::Error: return {error_.data(), 1};
+    }
+    return {nullptr, 0};
+}
+
 void Film::set(int x, int y, const FilmPixel& px) {
     const size_t i = index(x, y);
     rgb_[i] = px.rgb;

@@ -44,6 +44,13 @@ struct FilmPixel {
     float error = 0;
 };
 
+// Where one AOV's floats are: its first channel at `first`, consecutive pixels `stride` floats
+// apart, further channels at first + 1, first + 2.
+struct FilmChannels {
+    const float* first;
+    size_t stride;
+};
+
 class Film {
   public:
     Film(int fullWidth, int fullHeight, const PixelBounds& dataWindow, AovSet aovs);
@@ -67,6 +74,8 @@ class Film {
     const std::vector<float>& samplesBuffer() const { return samples_; }
     const std::vector<float>& sppBuffer() const { return spp_; }
     const std::vector<float>& errorBuffer() const { return error_; }
+    // Any AOV's buffer as strided floats (only for an AOV the film holds).
+    FilmChannels channels(Aov aov) const;
 
   private:
     size_t index(int x, int y) const { return size_t(y - window_.y0) * size_t(window_.width()) + size_t(x - window_.x0); }

@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "image/aov.h"
+#include "image/exr_writer.h"
 #include "core/error.h"
 #include "scene/registry.h"
 #include "scene/sections.h"
@@ -16,7 +17,7 @@ const TypeSpec kOutputSpec{
      Param::string("preview").defaultIs("none").means(
          "a PNG or JPEG preview through OpenColorIO (`.png`, `.jpg`, `.jpeg`)"),
      Param::choice("format", {"half", "float"}).byDefault("half").means("pixel type of R, G, B, A"),
-     Param::choice("compression", {"none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"})
+     Param::choice("compression", exrCompressions())
          .byDefault("zip")
          .means("EXR compression (the first five are lossless)"),
      Param::string("display").byDefault("sRGB").means("OCIO display for the preview"),
