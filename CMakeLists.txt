@@ -122,6 +122,11 @@ penumbra_test_binary(render_tests render penumbra_integrator OpenImageIO::OpenIm
 target_compile_definitions(render_tests PRIVATE PENUMBRA_BINARY="$<TARGET_FILE:penumbra>")
 add_dependencies(render_tests penumbra)
 
+# The manuals' key tables are what the parser's own tables generate (tools/scene_docs.py).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME SceneDocs.ManualsMatchTheParserTables
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/scene_docs.py --check --penumbra $<TARGET_FILE:penumbra>)
+
 # Agreement with an independent renderer (Mitsuba 3's direct integrator) on diffuse scenes;
 # the script installs Mitsuba from PyPI into .venv-tools/ and exits 77 (skipped) where it cannot.
 add_test(NAME MitsubaAgreement

@@ -38,7 +38,12 @@ Options parseCommandLine(int argc, char** argv) {
     std::string pixelBounds, cropWindow, resolution, preview;
     int spp = 0;
     long long seed = -1;
-    app.add_option("scenes", o.scenes, "Scene files to render, one after another")->required();
+    app.add_option("scenes", o.scenes, "Scene files to render, one after another");
+    app.add_option("--describe", o.describe,
+                   "Print the scene format's keys: the list of types, or one TYPE's table (e.g. cone, render), "
+                   "aovs, stats")
+        ->expected(0, 1);
+    app.add_flag("--describe-markdown", o.describeMarkdown, "Print every table as Markdown (tools/scene_docs.py)")->group("");
     app.add_option("-o,--outfile", o.outfile, "Output EXR (only with a single scene; default: output.path)");
     app.add_option("--spp", spp, "Camera samples per pixel (render.spp)")->check(CLI::PositiveNumber);
     app.add_option("-t,--nthreads", o.threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
@@ -68,6 +73,9 @@ Options parseCommandLine(int argc, char** argv) {
     std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
     try {
         app.parse(reversed);
+        o.describeRequested = app.count("--describe") > 0;
+        if (o.scenes.empty() && !o.describeRequested && !o.describeMarkdown)
+            throw CLI::RequiredError("scenes");
         if (!o.outfile.empty() && o.scenes.size() > 1)
             throw CLI::ValidationError("-o", "names one output file; with several scenes each uses its output.path");
         o.overrides = sets;

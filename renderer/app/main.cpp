@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "app/describe_command.h"
 #include "app/options.h"
 #include "app/render_job.h"
 #include "app/summary.h"
@@ -34,6 +35,8 @@ void writeStats(const Options& options, const std::vector<std::string>& jsons) {
 
 int main(int argc, char** argv) {
     const Options options = parseCommandLine(argc, argv);
+    if (options.describeMarkdown) return describeMarkdownCommand();
+    if (options.describeRequested) return describeCommand(options.describe);
     const ThreadLimit threads(options.threads);
     int failures = 0;
     std::vector<std::string> stats;

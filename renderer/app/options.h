@@ -17,6 +17,9 @@ struct Options {
     bool quiet = false;
     bool stats = false;                  // --stats: write the stats JSON
     std::string statsFile;               // "-" or empty: stdout
+    bool describeRequested = false;      // --describe [TYPE]: print the format's tables, render nothing
+    std::string describe;                // its TYPE; empty: the list of types
+    bool describeMarkdown = false;       // --describe-markdown
 };
 
 // Returns the parsed options, or exits the process with CLI11's usage/error text

@@ -41,6 +41,67 @@ TEST(Parser, MinimalSceneHasDocumentedDefaults) {
     EXPECT_FLOAT_EQ(s.camera.vfovDegrees, 40);
 }
 
+TEST(Parser, TablesAndStructsAgreeOnDefaults) {
+    // The parameter tables give an empty scene its settings; the structs' own initialisers are
+    // what code that builds settings directly (tests, benchmarks) gets. They must not drift.
+    const LoadedScene s = loadSceneFromText("{}", "empty.json", ".");
+    const RenderSettings r;
+    EXPECT_EQ(s.render.spp, r.spp);
+    EXPECT_EQ(s.render.maxDepth, r.maxDepth);
+    EXPECT_EQ(s.render.throughputCutoff, r.throughputCutoff);
+    EXPECT_EQ(s.render.seed, r.seed);
+    EXPECT_EQ(s.render.tileSize, r.tileSize);
+    EXPECT_EQ(s.render.shadow.minSamples, r.shadow.minSamples);
+    EXPECT_EQ(s.render.shadow.maxSamples, r.shadow.maxSamples);
+    EXPECT_EQ(s.render.shadow.tolerance, r.shadow.tolerance);
+    EXPECT_EQ(s.render.shadow.ratioEstimator, r.shadow.ratioEstimator);
+    EXPECT_EQ(s.render.lightSampling, r.lightSampling);
+    EXPECT_EQ(s.render.cameraSampling, r.cameraSampling);
+    EXPECT_EQ(s.render.adaptive.enabled, r.adaptive.enabled);
+    const LoadedScene a = loadSceneFromText(R"({"render": {"adaptive": {}}})", "a.json", ".");
+    EXPECT_EQ(a.render.adaptive.maxSpp, r.adaptive.maxSpp);
+    EXPECT_EQ(a.render.adaptive.targetError, r.adaptive.targetError);
+    const CameraDesc c;
+    EXPECT_EQ(s.camera.position, c.position);
+    EXPECT_EQ(s.camera.lookAt, c.lookAt);
+    EXPECT_EQ(s.camera.up, c.up);
+    EXPECT_EQ(s.camera.vfovDegrees, c.vfovDegrees);
+    const FilmSettings f;
+    EXPECT_EQ(s.film.width, f.width);
+    EXPECT_EQ(s.film.height, f.height);
+    const OutputSettings o;
+    EXPECT_EQ(s.output.exr.compression, o.exr.compression);
+    EXPECT_EQ(s.output.exr.beautyFormat, o.exr.beautyFormat);
+    EXPECT_EQ(s.output.display, o.display);
+    EXPECT_EQ(s.output.view, o.view);
+}
+
+TEST(Parser, TyposOfKeysAndValuesGetADidYouMean) {
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "sphere", "center": [0,0,0], "raduis": 1}]})"),
+              "test.json: /objects/0/raduis: unknown key \"raduis\" (did you mean \"radius\"?) (\"radius\" is required here)");
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "sphre"}]})"),
+              "test.json: /objects/0/type: unknown value \"sphre\" (did you mean \"sphere\"?); allowed: \"cone\", "
+              "\"cylinder\", \"disk\", \"mesh\", \"quad\", \"sphere\"");
+    EXPECT_EQ(loadError(R"({"render": {"estimator": "ratoi"}})"),
+              "test.json: /render/estimator: unknown value \"ratoi\" (did you mean \"ratio\"?); allowed: "
+              "\"monte_carlo\" or \"ratio\"");
+}
+
+TEST(Parser, NullMeansTheDefault) {
+    const LoadedScene s = loadSceneFromText(R"({"render": {"spp": null}, "film": {"crop_window": null}})", "n.json", ".");
+    EXPECT_EQ(s.render.spp, 16);
+    EXPECT_EQ(s.film.window, (PixelBounds{0, 640, 0, 480}));
+}
+
+TEST(Parser, NumbersMustFitTheFloatTheyBecome) {
+    EXPECT_NE(loadError(R"({"camera": {"position": [0, 1e39, 0]}})").find("/camera/position/1: 1e+39 is too large"),
+              std::string::npos);
+    EXPECT_NE(loadError(R"({"camera": {"vfov": 1e-45}})").find("/camera/vfov: 1e-45 is too close to 0"), std::string::npos);
+    EXPECT_NE(loadError(R"({"lights": [{"type": "point", "position": [0,1,0], "intensity": 1e308}]})")
+                  .find("/lights/0/intensity: 1e+308 is too large"),
+              std::string::npos);
+}
+
 TEST(Parser, SyntaxErrorHasLineAndColumn) {
     const std::string text = "{\n  \"film\": {\"width\": 64,}\n}";
     const std::string e = loadError(text);
