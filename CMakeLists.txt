@@ -52,6 +52,17 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # every sqrt, which also stops loops over samples from vectorising. Values are unchanged.
 add_compile_options(-fno-math-errno)
 
+# Debug builds check the hot paths' invariants (core/check.h's DCHECKs); PENUMBRA_SANITIZE adds
+# AddressSanitizer and UndefinedBehaviorSanitizer ("address,undefined") or ThreadSanitizer
+# ("thread"), with DCHECKs on. tools/test.sh runs the test suite in such a build too.
+set(PENUMBRA_SANITIZE "" CACHE STRING "Sanitizers for this build: empty, address,undefined, or thread")
+add_compile_definitions($<$<CONFIG:Debug>:PENUMBRA_DCHECKS>)
+if(PENUMBRA_SANITIZE)
+  add_compile_definitions(PENUMBRA_DCHECKS)
+  add_compile_options(-fsanitize=${PENUMBRA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${PENUMBRA_SANITIZE})
+endif()
+
 # One static library per module of renderer/, named penumbra_<module>. Its link list IS the
 # dependency direction: a module sees the headers of itself and of the modules it links, and no
 # others — its include root (build/include/<module>) holds only a link to its own folder, so

@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Shared by tools/render.sh and tools/test.sh: installs the Debian 12 packages Penumbra needs
-# (only those missing), configures a Release build in build/ with Ninja and builds it — the
-# targets given as arguments (e.g. penumbra), or everything.
+# (only those missing), configures a build with Ninja and builds it — the targets given as
+# arguments (e.g. penumbra), or everything. By default a Release build in build/;
+# PENUMBRA_BUILD_DIR, PENUMBRA_BUILD_TYPE and PENUMBRA_SANITIZE (CMake's PENUMBRA_SANITIZE,
+# e.g. address,undefined) choose another.
 # Idempotent: with everything installed and built it does nothing but check, in seconds.
 set -euo pipefail
 
 PENUMBRA_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${PENUMBRA_BUILD_DIR:-$PENUMBRA_ROOT/build}"
+BUILD_TYPE="${PENUMBRA_BUILD_TYPE:-Release}"
+SANITIZE="${PENUMBRA_SANITIZE:-}"
 
 PACKAGES=(
   cmake ninja-build g++ pkg-config
@@ -31,7 +35,8 @@ install_missing_packages() {
 
 configure_and_build() {
   if [ ! -f "$BUILD_DIR/build.ninja" ]; then
-    cmake -S "$PENUMBRA_ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >&2
+    cmake -S "$PENUMBRA_ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" \
+      -DPENUMBRA_SANITIZE="$SANITIZE" >&2
   fi
   local targets=()
   for t in "$@"; do targets+=(--target "$t"); done

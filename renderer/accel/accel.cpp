@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "accel/analytic_adapter.h"
+#include "core/check.h"
 #include "core/error.h"
 
 namespace penumbra {
@@ -211,6 +212,7 @@ void occludedPacket(RTCScene scene, RTCIntersectContext& context, const Ray* ray
 }  // namespace
 
 void Accel::occluded(const Ray* rays, int count, uint8_t* blocked) const {
+    DCHECK_GE(count, 0);
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     // Shadow rays of one shading point toward one light are coherent: packets let Embree
@@ -236,6 +238,7 @@ void Accel::occluded(const Ray* rays, int count, uint8_t* blocked) const {
 }
 
 SurfaceHit Accel::surfaceHit(const Ray& ray, const HitRecord& rec) const {
+    DCHECK_LT(rec.geomID, impl_->geometries.size());
     SurfaceHit hit;
     hit.t = rec.t;
     hit.u = rec.u;
@@ -243,6 +246,7 @@ SurfaceHit Accel::surfaceHit(const Ray& ray, const HitRecord& rec) const {
     hit.wo = -normalize(ray.d);
     geometry(rec.geomID).surfaceHit(ray, rec, hit);
     orientTowardViewer(hit);
+    DCHECK_GE(dot(hit.ng, hit.wo), 0.0f);
     return hit;
 }
 

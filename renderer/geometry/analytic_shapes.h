@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "core/check.h"
 #include "geometry/geometry.h"
 #include "math/frame.h"
 
@@ -32,6 +33,7 @@ class AnalyticShapes final : public AnalyticGeometry {
     bool occluded(uint32_t prim, const Ray& ray) const override { return shapes_[prim].occluded(ray); }
 
     void surfaceHit(const Ray& ray, const HitRecord& rec, SurfaceHit& hit) const override {
+        DCHECK_LT(rec.primID, shapes_.size());
         const Shape& shape = shapes_[rec.primID];
         const ShapeSurface surface = shape.surface(ray, ShapeHit{rec.t, rec.ng, rec.u, rec.v});
         const FrameT<double>& frame = shape.local.frame;

@@ -1,5 +1,7 @@
 #include "geometry/quad_set.h"
 
+#include "core/check.h"
+
 namespace penumbra {
 
 void QuadSet::add(const Parallelogram& shape, uint32_t id) {
@@ -12,6 +14,7 @@ void QuadSet::add(const Parallelogram& shape, uint32_t id) {
 }
 
 void QuadSet::surfaceHit(const Ray&, const HitRecord& rec, SurfaceHit& hit) const {
+    DCHECK_LT(rec.primID, shapes_.size());
     const Parallelogram& quad = shapes_[rec.primID];
     hit.p = quad.point(rec.u, rec.v);
     hit.pError = quad.pointError(rec.u, rec.v);

@@ -1,10 +1,12 @@
 #include "geometry/triangle_mesh.h"
 
+#include "core/check.h"
 #include "geometry/triangle.h"
 
 namespace penumbra {
 
 void TriangleMesh::surfaceHit(const Ray&, const HitRecord& rec, SurfaceHit& hit) const {
+    DCHECK_LT(rec.primID, triangleCount());
     const uint32_t* tri = &indices[3 * size_t(rec.primID)];
     const Vec3 &p0 = positions[tri[0]], &p1 = positions[tri[1]], &p2 = positions[tri[2]];
     const TrianglePoint tp = reconstructTrianglePoint(p0, p1, p2, rec.u, rec.v);

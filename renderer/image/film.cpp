@@ -1,5 +1,7 @@
 #include "image/film.h"
 
+#include "core/check.h"
+
 namespace penumbra {
 
 Film::Film(int fullWidth, int fullHeight, const PixelBounds& dataWindow, AovSet aovs)
@@ -30,6 +32,7 @@ FilmChannels Film::channels(Aov aov) const {
 }
 
 void Film::set(int x, int y, const FilmPixel& px) {
+    DCHECK(x >= window_.x0 && x < window_.x1 && y >= window_.y0 && y < window_.y1);
     const size_t i = index(x, y);
     rgb_[i] = px.rgb;
     alpha_[i] = px.alpha;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <initializer_list>
 
+#include "core/check.h"
 #include "math/hash.h"
 #include "math/sobol2d.h"
 
@@ -110,6 +111,7 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
     };
     for (const SampleRange& range : ranges)
         for (int index = range.stream->count; index < range.end; ++index) {
+            DCHECK_LT(pending, ShadowScratch::kBatch);
             range.stream->points.point(uint32_t(index), scratch.u[pending], scratch.v[pending]);
             scratch.stream[pending] = range.stream;
             if (++pending == ShadowScratch::kBatch) flush();
@@ -171,6 +173,7 @@ Color combine(const LightStream& a, const LightStream& b, const Light& light, co
 // rule taken literally — would correlate count and values and bias the result.)
 Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Bsdf& bsdf,
                         const ShadowSampling& sampling, uint64_t lightKey, ShadowScratch& scratch, int& shadowRays) {
+    DCHECK(sampling.minSamples >= 2 && sampling.minSamples % 2 == 0 && sampling.maxSamples >= sampling.minSamples);
     const int pilot = sampling.minSamples / 2;
     const int full = sampling.maxSamples / 2;
     LightStream a(hashWords(lightKey, 0xA)), b(hashWords(lightKey, 0xB));

@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/check.h"
 #include "core/fpu.h"
 #include "core/parallel.h"
 #include "integrator/direct_lighting.h"
@@ -45,6 +46,7 @@ struct SampleState {
 // sample's key, extended by the lobe index at each bounce, so every path gets its own numbers.
 Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput, uint64_t key, SampleState& state,
                FirstHit* first) {
+    DCHECK_LE(depth, c.settings.maxDepth);
     HitRecord record;
     if (!c.accel.intersect(ray, record)) return {};
     SurfaceHit hit = c.accel.surfaceHit(ray, record);
@@ -174,6 +176,7 @@ RenderStats renderImage(const RenderScene& scene, const Accel& accel, const Pers
     stats.samplesPerPixel = context.grid.count();
     stats.meanSamplesPerPixel = double(stats.rays.camera) / double(std::max<size_t>(1, size_t(window.width()) * size_t(window.height())));
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    accel.checkErrors("rendering");
     return stats;
 }
 

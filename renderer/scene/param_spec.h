@@ -172,6 +172,14 @@ struct Param {
 // "texture"; `name` is how files spell it ("cone", "render.adaptive"); `summary` is one line;
 // `notes`, optional, a paragraph of rules that involve several keys.
 struct TypeSpec {
+    TypeSpec(std::string category_, std::string name_, std::string summary_, std::vector<Param> params_,
+             std::string notes_ = "")
+        : category(std::move(category_)),
+          name(std::move(name_)),
+          summary(std::move(summary_)),
+          params(std::move(params_)),
+          notes(std::move(notes_)) {}
+
     std::string category;
     std::string name;
     std::string summary;
