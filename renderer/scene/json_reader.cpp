@@ -1,22 +1,17 @@
-// JsonValue, JsonObject and JsonDocument on nlohmann_json, the one file that includes it.
+// JsonValue and JsonObject over the nodes json_document.cpp builds.
 #include "scene/json_reader.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <sstream>
+#include <limits>
 
 #include "core/error.h"
-#include "scene/json_document.h"
+#include "scene/json_node.h"
 
 namespace penumbra {
 
 namespace {
-
-using nlohmann::json;
-
-const json& node(const void* p) { return *static_cast<const json*>(p); }
 
 std::string joinQuoted(const std::vector<std::string>& items) {
     std::string out;
@@ -39,23 +34,43 @@ size_t editDistance(const std::string& a, const std::string& b, size_t limit) {
     return d[a.size()][b.size()];
 }
 
-// "file:line:column: message" for a JSON syntax error at byte offset `byte` (1-based, as
-// nlohmann reports the position after the offending character).
-[[noreturn]] void throwSyntaxError(const std::string& text, const std::string& file, size_t byte, const std::string& what) {
-    size_t line = 1, column = 1;
-    for (size_t i = 0; i + 1 < byte && i < text.size(); ++i) {  // byte 0: unknown, report 1:1
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
+// JSON pointer escaping (RFC 6901): "~" → "~0", "/" → "~1".
+std::string pointerToken(const std::string& key) {
+    std::string out;
+    for (char c : key) out += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+    return out;
+}
+
+std::string numberText(double v) {
+    char buffer[32];
+    return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);
+}
+
+// Compact JSON of a node, stopping once `out` is longer than `limit`.
+void dump(const JsonNode& n, std::string& out, size_t limit) {
+    if (out.size() > limit) return;
+    switch (n.kind) {
+        case JsonNode::Kind::Null: out += "null"; break;
+        case JsonNode::Kind::Boolean: out += n.flag ? "true" : "false"; break;
+        case JsonNode::Kind::Number:
+            out += n.integer == JsonNode::Integer::Signed     ? std::to_string(n.signedValue)
+                   : n.integer == JsonNode::Integer::Unsigned ? std::to_string(n.unsignedValue)
+                                                              : numberText(n.number);
+            break;
+        case JsonNode::Kind::String: out += "\"" + n.text.substr(0, limit) + "\""; break;
+        case JsonNode::Kind::Array:
+        case JsonNode::Kind::Object: {
+            const bool object = n.kind == JsonNode::Kind::Object;
+            out += object ? '{' : '[';
+            for (size_t i = 0; i < n.items.size() && out.size() <= limit; ++i) {
+                if (i) out += ',';
+                if (object) out += "\"" + n.items[i].key.substr(0, limit) + "\":";
+                dump(n.items[i], out, limit);
+            }
+            out += object ? '}' : ']';
+            break;
         }
     }
-    // nlohmann's message reads "[json.exception.parse_error.101] parse error at line L, column C: detail".
-    std::string detail = what;
-    const size_t colon = detail.find(": ");
-    if (colon != std::string::npos) detail = detail.substr(colon + 2);
-    throw SceneError(file + ":" + std::to_string(line) + ":" + std::to_string(column), detail);
 }
 
 }  // namespace
@@ -74,75 +89,92 @@ std::string didYouMean(const std::string& key, const std::vector<std::string>& k
     return meant.empty() ? "" : " (did you mean \"" + meant + "\"?)";
 }
 
-void JsonValue::fail(const std::string& what) const {
-    throw SceneError(excerpt(*file_, 200) + ": " + (path_.empty() ? "/" : excerpt(path_, 120)), what);
+std::string JsonValue::path() const {
+    std::vector<const JsonNode*> chain;
+    const JsonNode* root = node_;
+    for (; root->parent; root = root->parent) chain.push_back(root);
+    std::string out = root->tree->rootPath;  // a node from an override sits in a tree of the file
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+        const JsonNode* n = *it;
+        out += "/" + (n->parent->kind == JsonNode::Kind::Object ? pointerToken(n->key) : std::to_string(n->index));
+    }
+    return out.empty() ? "/" : out;
 }
 
-bool JsonValue::isString() const { return node(node_).is_string(); }
-bool JsonValue::isNumber() const { return node(node_).is_number(); }
-bool JsonValue::isBoolean() const { return node(node_).is_boolean(); }
-bool JsonValue::isArray() const { return node(node_).is_array(); }
-bool JsonValue::isObject() const { return node(node_).is_object(); }
-bool JsonValue::isNull() const { return node(node_).is_null(); }
+const std::string& JsonValue::file() const { return *node_->tree->file; }
 
-JsonValue JsonValue::emptyObject(std::string path, const std::string& file) {
-    static const json kEmpty = json::object();
-    return {&kEmpty, std::move(path), file};
+std::string JsonValue::where() const {
+    const JsonTree& tree = *node_->tree;
+    const std::string file = excerpt(*tree.file, 200);
+    if (!tree.text) return file + " (" + excerpt(tree.origin, 80) + ")";
+    size_t line = 1, lineStart = 0;
+    const std::string& text = *tree.text;
+    const size_t end = std::min(node_->offset, text.size());
+    for (size_t i = 0; i < end; ++i)
+        if (text[i] == '\n') {
+            ++line;
+            lineStart = i + 1;
+        }
+    return file + ":" + std::to_string(line) + ":" + std::to_string(end - lineStart + 1);
 }
+
+void JsonValue::fail(const std::string& what) const { throw SceneError(where() + ": " + excerpt(path(), 120), what); }
+
+bool JsonValue::isString() const { return node_->kind == JsonNode::Kind::String; }
+bool JsonValue::isNumber() const { return node_->kind == JsonNode::Kind::Number; }
+bool JsonValue::isBoolean() const { return node_->kind == JsonNode::Kind::Boolean; }
+bool JsonValue::isArray() const { return node_->kind == JsonNode::Kind::Array; }
+bool JsonValue::isObject() const { return node_->kind == JsonNode::Kind::Object; }
+bool JsonValue::isNull() const { return node_->kind == JsonNode::Kind::Null; }
 
 std::string JsonValue::brief() const {
-    std::string text = node(node_).dump();
-    if (text.size() > 40) text = text.substr(0, 37) + "...";
+    std::string text;
+    dump(*node_, text, 40);
+    if (text.size() > 40) text = excerpt(text, 40);
     return text;
 }
 
 double JsonValue::number() const {
     if (!isNumber()) fail("expected a number, got " + brief());
-    const double v = node(node_).get<double>();
-    if (!std::isfinite(v)) fail("expected a finite number, got " + brief());
-    return v;
+    return node_->number;  // finite: the parser refuses numbers out of a double's range
 }
 
 bool JsonValue::boolean() const {
     if (!isBoolean()) fail("expected true or false, got " + brief());
-    return node(node_).get<bool>();
+    return node_->flag;
 }
 
 std::string JsonValue::string() const {
     if (!isString()) fail("expected a string, got " + brief());
-    return node(node_).get<std::string>();
+    return node_->text;
 }
 
 size_t JsonValue::size() const {
     if (!isArray()) fail("expected an array, got " + brief());
-    return node(node_).size();
+    return node_->items.size();
 }
 
-JsonValue JsonValue::at(size_t index) const {
-    return {&node(node_)[index], path_ + "/" + std::to_string(index), *file_};
-}
+JsonValue JsonValue::at(size_t index) const { return JsonValue(node_->items[index]); }
 
 bool JsonValue::integer(long long& out) const {
-    const json& j = node(node_);
-    if (j.is_number_integer() && !j.is_number_unsigned()) {
-        out = j.get<long long>();
+    if (node_->integer == JsonNode::Integer::Signed) {
+        out = node_->signedValue;
         return true;
     }
-    if (j.is_number_unsigned() && j.get<uint64_t>() <= uint64_t(std::numeric_limits<long long>::max())) {
-        out = (long long)j.get<uint64_t>();
+    if (node_->integer == JsonNode::Integer::Unsigned && node_->unsignedValue <= uint64_t(std::numeric_limits<long long>::max())) {
+        out = (long long)node_->unsignedValue;
         return true;
     }
     return false;
 }
 
 bool JsonValue::unsignedInteger(uint64_t& out) const {
-    const json& j = node(node_);
-    if (j.is_number_unsigned()) {
-        out = j.get<uint64_t>();
+    if (node_->integer == JsonNode::Integer::Unsigned) {
+        out = node_->unsignedValue;
         return true;
     }
-    if (j.is_number_integer() && j.get<long long>() >= 0) {
-        out = uint64_t(j.get<long long>());
+    if (node_->integer == JsonNode::Integer::Signed && node_->signedValue >= 0) {
+        out = uint64_t(node_->signedValue);
         return true;
     }
     return false;
@@ -150,24 +182,20 @@ bool JsonValue::unsignedInteger(uint64_t& out) const {
 
 std::vector<std::string> JsonValue::keys() const {
     std::vector<std::string> out;
-    for (auto it = node(node_).begin(); it != node(node_).end(); ++it) out.push_back(it.key());
+    for (const JsonNode& m : node_->items) out.push_back(m.key);
     return out;
 }
 
 std::optional<JsonValue> JsonValue::member(const std::string& key) const {
-    const json& j = node(node_);
-    const auto it = j.find(key);
-    if (it == j.end()) return std::nullopt;
-    return JsonValue(&*it, path_ + "/" + key, *file_);
+    if (const JsonNode* m = node_->member(key)) return JsonValue(*m);
+    return std::nullopt;
 }
 
 JsonObject::JsonObject(const JsonValue& value) : value_(value) {
     if (!value.isObject()) value.fail("expected an object {...}, got " + value.brief());
 }
 
-std::optional<JsonValue> JsonObject::optional(const std::string& key) { return value_.member(key); }
-
-JsonValue JsonObject::required(const std::string& key) {
+JsonValue JsonObject::required(const std::string& key) const {
     std::optional<JsonValue> v = optional(key);
     if (!v) {
         // A typo of the key is the likelier mistake than leaving it out: name both.
@@ -185,57 +213,6 @@ void JsonObject::finish(const std::vector<std::string>& allowed) const {
         if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
             value_.member(key)->fail("unknown key \"" + excerpt(key) + "\"" + didYouMean(key, allowed) +
                                      "; allowed here: " + joinQuoted(allowed));
-}
-
-struct JsonDocument::Impl {
-    json root;
-};
-
-JsonDocument::JsonDocument(const std::string& text, std::string file) : impl_(std::make_unique<Impl>()), file_(std::move(file)) {
-    try {
-        impl_->root = json::parse(text, nullptr, true, /*ignore_comments=*/true);
-    } catch (const json::parse_error& e) {
-        throwSyntaxError(text, file_, e.byte, e.what());
-    } catch (const json::out_of_range& e) {
-        // A number literal too large for a double ("1e999"); nlohmann names the literal but
-        // not where it is, so locate its first occurrence.
-        const std::string what = e.what();
-        const size_t open = what.find('\''), close = what.rfind('\'');
-        const std::string literal = open < close ? what.substr(open + 1, close - open - 1) : "";
-        const size_t at = literal.empty() ? std::string::npos : text.find(literal);
-        throwSyntaxError(text, file_, at == std::string::npos ? 0 : at + 1,
-                         ": number out of range (not a finite double): " + literal);
-    }
-}
-
-JsonDocument::~JsonDocument() = default;
-
-JsonValue JsonDocument::root() const { return {&impl_->root, "", file_}; }
-
-void JsonDocument::applyOverride(const std::string& assignment) {
-    const size_t eq = assignment.find('=');
-    if (eq == std::string::npos || eq == 0)
-        throw SceneError(file_, "--set \"" + excerpt(assignment) + "\": expected key.path=value");
-    const std::string keyPath = assignment.substr(0, eq), text = assignment.substr(eq + 1);
-    json value = json::parse(text, nullptr, false);
-    if (value.is_discarded()) value = text;  // not JSON: a plain string such as a file name
-    json* n = &impl_->root;
-    std::stringstream keys(keyPath);
-    std::string key;
-    while (std::getline(keys, key, '.')) {
-        if (key.empty()) throw SceneError(file_, "--set \"" + excerpt(assignment) + "\": empty key in the path");
-        if (n->is_array()) {
-            const bool isIndex = key.size() <= 18 && key.find_first_not_of("0123456789") == std::string::npos;
-            if (!isIndex || std::stoull(key) >= n->size())
-                throw SceneError(file_, "--set \"" + excerpt(assignment) + "\": \"" + excerpt(key) + "\" is not an index of that array (size " +
-                                            std::to_string(n->size()) + ")");
-            n = &(*n)[std::stoull(key)];
-        } else {
-            if (!n->is_object()) *n = json::object();
-            n = &(*n)[key];
-        }
-    }
-    *n = std::move(value);
 }
 
 }  // namespace penumbra

@@ -1,9 +1,8 @@
-// Path-aware access to a parsed JSON scene; the JSON library itself stays inside
-// json_reader.cpp. JsonValue pairs a value with its JSON-pointer key path (e.g.
-// "/objects/3/radius") and its file, so every error names the file and the exact key.
-// JsonObject checks object-ness and records which keys were looked at; finish(allowed) rejects
-// any other key, naming the allowed ones and, for a likely typo, the key meant — a typo is an
-// error, never a silent default.
+// Path-aware access to a parsed JSON scene. JsonValue is one value with its place in the file:
+// every error it raises names the file, the line and column, and the JSON-pointer key path
+// (e.g. "scene.json:12:21: /objects/3/radius: …"), or the --set override it came from.
+// JsonObject checks object-ness; finish(allowed) rejects any key not allowed, naming the
+// allowed ones and, for a likely typo, the key meant — a typo is an error, never a silent default.
 #pragma once
 
 #include <cstdint>
@@ -13,13 +12,18 @@
 
 namespace penumbra {
 
-class JsonDocument;
+struct JsonNode;
 
 class JsonValue {
   public:
+    explicit JsonValue(const JsonNode& node) : node_(&node) {}
+
     [[noreturn]] void fail(const std::string& what) const;
-    const std::string& path() const { return path_; }
-    const std::string& file() const { return *file_; }
+    // "/objects/3/radius" ("/" for the whole file); "file:line:column" (or the file and the
+    // --set override it came from): what errors start with.
+    std::string path() const;
+    std::string where() const;
+    const std::string& file() const;
 
     bool isString() const;
     bool isNumber() const;
@@ -44,25 +48,16 @@ class JsonValue {
     // The value as compact JSON, cut to about 40 characters, for messages.
     std::string brief() const;
 
-    // An empty object standing for a section the file leaves out, at `path`.
-    static JsonValue emptyObject(std::string path, const std::string& file);
-
   private:
-    friend class JsonDocument;
-    JsonValue(const void* node, std::string path, const std::string& file)
-        : node_(node), path_(std::move(path)), file_(&file) {}
-
-    const void* node_;  // the library's node, owned by the document
-    std::string path_;
-    const std::string* file_;
+    const JsonNode* node_;
 };
 
 class JsonObject {
   public:
     explicit JsonObject(const JsonValue& value);
 
-    std::optional<JsonValue> optional(const std::string& key);
-    JsonValue required(const std::string& key);
+    std::optional<JsonValue> optional(const std::string& key) const { return value_.member(key); }
+    JsonValue required(const std::string& key) const;
     // Fails at the first key not in `allowed`, listing them, with a did-you-mean.
     void finish(const std::vector<std::string>& allowed) const;
     const JsonValue& value() const { return value_; }

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "scene/json_document.h"
+#include "scene/json_node.h"
 #include "scene/registry.h"
 #include "scene/sections.h"
 
@@ -40,62 +41,93 @@ const TypeEntry<Parser>& lookupType(const JsonValue& entry, const TypeTable<Pars
     type.fail("unknown value \"" + excerpt(name) + "\"" + didYouMean(name, names) + "; allowed: " + list);
 }
 
-// A section's Params: its value in the file, or an empty object when the file has none.
-template <typename Parse>
-void parseSection(Params& top, const char* key, const TypeSpec& spec, Parse parse) {
-    const std::optional<JsonValue> v = top.value(key);
-    Params section(v ? *v : JsonValue::emptyObject(std::string("/") + key, top.self().file()), {&spec});
-    parse(section);
-    section.finish();
-}
+// Builds a LoadedScene from the reader's sections and objects. The sections' order is the
+// format's, not the file's: render before lights (a quad light samples as render says), and
+// materials and lights before any object.
+class SceneLoader final : public SceneJsonHandler {
+  public:
+    SceneLoader(LoadedScene& out, const std::string& file, const std::string& baseDir)
+        : out_(out), file_(file), builder_(out.scene, out.render, std::filesystem::path(baseDir)) {}
 
-template <typename Parser, typename Apply>
-void parseList(Params& top, const char* key, const TypeTable<Parser>& table, Apply apply) {
-    const std::optional<JsonValue> list = top.value(key);
-    if (!list) return;
-    for (size_t i = 0; i < list->size(); ++i) {
-        const JsonValue item = list->at(i);
-        const TypeEntry<Parser>& entry = lookupType(item, table);
-        Params params(item, {&kTypeKeySpec, entry.spec});
-        apply(entry, params);
+    void sections(const JsonValue& topValue) override {
+        top_.emplace(topValue, std::initializer_list<const TypeSpec*>{&kSceneSpec});
+        Params& top = *top_;
+        top.integer("version");  // 1, the only version; the table's range says so
+        section("film", kFilmSpec, [&](Params& p) { parseFilm(p, out_.film); });
+        section("camera", kCameraSpec, [&](Params& p) { parseCamera(p, out_.camera); });
+        section("render", kRenderSpec, [&](Params& p) { parseRender(p, out_.render); });
+        const std::string stem = std::filesystem::path(file_).stem().string();
+        section("output", kOutputSpec, [&](Params& p) { parseOutput(p, out_.output, stem.empty() ? "penumbra" : stem); });
+        if (const auto materials = top.value("materials")) {
+            JsonObject table(*materials);
+            for (const std::string& name : materials->keys()) {
+                const JsonValue item = table.required(name);
+                const TypeEntry<MaterialParser>& entry = lookupType(item, materialTypes());
+                Params params(item, {&kTypeKeySpec, entry.spec});
+                std::unique_ptr<Material> material = entry.parse(params);
+                if (std::unique_ptr<BumpMap> bump = parseBump(params)) material->setBump(std::move(bump));
+                builder_.addMaterial(name, std::move(material));
+                params.finish();
+            }
+        }
+        if (const auto lights = top.value("lights"))
+            for (size_t i = 0; i < lights->size(); ++i) entry(lights->at(i), lightTypes());
+        if (const auto objects = top.value("objects")) objects->size();  // must be an array; its elements come one by one
+        top.finish();
+    }
+
+    void object(const JsonValue& element) override { entry(element, objectTypes()); }
+
+  private:
+    // A section's Params: its value in the file, or an empty object when the file has none.
+    template <typename Parse>
+    void section(const char* key, const TypeSpec& spec, Parse parse) {
+        std::optional<JsonValue> v = top_->value(key);
+        if (!v) {
+            defaults_.push_back(std::make_unique<JsonTree>());
+            JsonTree& tree = *defaults_.back();
+            tree.root.kind = JsonNode::Kind::Object;
+            tree.root.tree = &tree;
+            tree.rootPath = std::string("/") + key;
+            tree.file = &file_;
+            tree.origin = "its defaults";
+            v = JsonValue(tree.root);
+        }
+        Params params(*v, {&spec});
+        parse(params);
         params.finish();
     }
-}
+    template <typename Parser>
+    void entry(const JsonValue& item, const TypeTable<Parser>& table) {
+        const TypeEntry<Parser>& e = lookupType(item, table);
+        Params params(item, {&kTypeKeySpec, e.spec});
+        e.parse(params, builder_);
+        params.finish();
+    }
+
+    LoadedScene& out_;
+    const std::string& file_;
+    SceneBuilder builder_;
+    std::optional<Params> top_;
+    std::vector<std::unique_ptr<JsonTree>> defaults_;
+};
 
 }  // namespace
 
 LoadedScene loadSceneFromText(const std::string& text, const std::string& file, const std::string& baseDir,
                               const std::vector<std::string>& overrides) {
-    JsonDocument document(text, file);
-    for (const std::string& o : overrides) document.applyOverride(o);
-
-    LoadedScene out;
-    out.file = file;
-    Params top(document.root(), {&kSceneSpec});
-    top.integer("version");  // 1, the only version; the table's range says so
-    parseSection(top, "film", kFilmSpec, [&](Params& p) { parseFilm(p, out.film); });
-    parseSection(top, "camera", kCameraSpec, [&](Params& p) { parseCamera(p, out.camera); });
-    parseSection(top, "render", kRenderSpec, [&](Params& p) { parseRender(p, out.render); });
-    const std::string stem = std::filesystem::path(file).stem().string();
-    parseSection(top, "output", kOutputSpec, [&](Params& p) { parseOutput(p, out.output, stem.empty() ? "penumbra" : stem); });
-
-    SceneBuilder builder(out.scene, out.render, std::filesystem::path(baseDir));
-    if (const auto materials = top.value("materials")) {
-        JsonObject table(*materials);
-        for (const std::string& name : materials->keys()) {
-            const JsonValue item = table.required(name);
-            const TypeEntry<MaterialParser>& entry = lookupType(item, materialTypes());
-            Params params(item, {&kTypeKeySpec, entry.spec});
-            std::unique_ptr<Material> material = entry.parse(params);
-            if (std::unique_ptr<BumpMap> bump = parseBump(params)) material->setBump(std::move(bump));
-            builder.addMaterial(name, std::move(material));
-            params.finish();
-        }
+    auto read = [&](bool buffered) {
+        LoadedScene out;
+        out.file = file;
+        SceneLoader loader(out, file, baseDir);
+        readSceneJson(text, file, overrides, buffered, loader);
+        return out;
+    };
+    try {
+        return read(false);
+    } catch (const ReadBuffered&) {
+        return read(true);  // a key follows "objects": read again, building the elements after the file
     }
-    parseList(top, "lights", lightTypes(), [&](const auto& entry, Params& p) { entry.parse(p, builder); });
-    parseList(top, "objects", objectTypes(), [&](const auto& entry, Params& p) { entry.parse(p, builder); });
-    top.finish();
-    return out;
 }
 
 LoadedScene loadScene(const std::string& path, const std::vector<std::string>& overrides) {

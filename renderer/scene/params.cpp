@@ -24,7 +24,7 @@ float checkedFloat(const JsonValue& v, double x, const std::string& expected) {
     const float f = float(x);
     if (!std::isfinite(f))
         v.fail(v.brief() + " is too large for the float it is used as (at most ±3.4e38); expected " + expected);
-    if (f != 0 && std::abs(f) < FLT_MIN)
+    if (x != 0 && !(std::abs(f) >= FLT_MIN))  // flushed to 0 or a denormal
         v.fail(v.brief() + " is too close to 0 for the float it is used as (use 0, or a magnitude of at least 1.2e-38); expected " +
                expected);
     return f;

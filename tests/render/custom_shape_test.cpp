@@ -158,7 +158,7 @@ TEST(CustomShape, ItsParameterTableIsEnforcedLikeABuiltInOne) {
         FAIL() << "no error";
     } catch (const SceneError& e) {
         EXPECT_STREQ(e.what(),
-                     "box.json: /objects/0/mxa: unknown key \"mxa\" (did you mean \"max\"?) (\"max\" is required here)");
+                     "box.json:1:53: /objects/0/mxa: unknown key \"mxa\" (did you mean \"max\"?) (\"max\" is required here)");
     }
 }
 

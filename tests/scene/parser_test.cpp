@@ -15,11 +15,18 @@
 namespace penumbra {
 namespace {
 
-std::string loadError(const std::string& text, const std::vector<std::string>& overrides = {}) {
+// The error of loading `text` as "test.json". Meaning errors read "test.json:L:C: /key/path: …";
+// with `keepPosition` false the ":L:C" is dropped, for checks of the path and the words
+// (Parser.MeaningErrorsHaveLineAndColumn checks positions).
+std::string loadError(const std::string& text, const std::vector<std::string>& overrides = {}, bool keepPosition = false) {
     try {
         loadSceneFromText(text, "test.json", PENUMBRA_SOURCE_DIR "/scenes", overrides);
     } catch (const SceneError& e) {
-        return e.what();
+        std::string what = e.what();
+        const size_t path = what.find(": /");
+        const size_t colon = what.find(':');
+        if (!keepPosition && path != std::string::npos && colon < path) what.erase(colon, path - colon);
+        return what;
     }
     return "(no error)";
 }
@@ -109,6 +116,17 @@ TEST(Parser, SyntaxErrorHasLineAndColumn) {
     EXPECT_NE(e.find("syntax error"), std::string::npos) << e;
 }
 
+TEST(Parser, MeaningErrorsHaveLineAndColumn) {
+    // The value's line and column (1-based; a container's opening bracket, a number's first digit).
+    const std::string text = "{\n  \"film\": {\"width\": 64},\n  \"camera\": {\"vfov\": 400}\n}";
+    EXPECT_EQ(loadError(text, {}, true), "test.json:3:22: /camera/vfov: expected a number in (0, 180), got 400");
+    EXPECT_EQ(loadError("{\"render\": {\"spp\": 4}}", {"render.spp=0"}, true),
+              "test.json (--set render.spp=0): /render/spp: expected an integer 1…1048576, got 0");
+    const std::string objects = "{\"objects\": [\n {\"type\": \"sphere\", \"center\": [0,0,0], \"radius\": 1},\n"
+                                " {\"type\": \"sphere\", \"center\": [0,0,0],\n  \"radius\": -1}]}";
+    EXPECT_EQ(loadError(objects, {}, true), "test.json:4:13: /objects/1/radius: expected a number > 0, got -1");
+}
+
 TEST(Parser, CommentsAreAllowed) {
     const LoadedScene s = loadSceneFromText("{ // a comment\n \"film\": {\"width\": 32 /* inline */}}", "c.json", ".");
     EXPECT_EQ(s.film.width, 32);
@@ -135,7 +153,7 @@ TEST(Parser, WrongTypeAndRange) {
 TEST(Parser, NonFiniteNumberIsRejected) {
     // JSON has no NaN literal; an overflowing literal is the way a non-finite number gets in.
     const std::string e = loadError("{\"camera\":\n {\"position\": [0, 1e999, 0]}}");
-    EXPECT_EQ(e, "test.json:2:19: number out of range (not a finite double): 1e999");
+    EXPECT_EQ(e, "test.json:2:19: number out of range (not a finite double)");
 }
 
 TEST(Parser, ZeroAreaLightIsRejected) {

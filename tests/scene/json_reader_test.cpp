@@ -1,0 +1,99 @@
+// The scene file's JSON reader (scene/json_document.h): one pass with the elements of "objects"
+// built one at a time, the buffered second read when a key follows "objects", --set into the
+// elements, and the errors a hostile file gets — deep nesting, duplicate keys, invalid UTF-8,
+// numbers out of range — each at its line and column. Numbers convert exactly as strtod does.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "core/error.h"
+#include "geometry/analytic_shapes.h"
+#include "geometry/sphere.h"
+#include "scene/loader.h"
+
+namespace penumbra {
+namespace {
+
+std::string loadError(const std::string& text, const std::vector<std::string>& overrides = {}) {
+    try {
+        loadSceneFromText(text, "j.json", ".", overrides);
+    } catch (const SceneError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+const std::vector<Sphere>& spheres(const LoadedScene& s) {
+    for (const auto& g : s.scene.geometries)
+        if (const auto* set = dynamic_cast<const AnalyticShapes<Sphere>*>(g.get())) return set->shapes();
+    static const std::vector<Sphere> none;
+    return none;
+}
+
+const char* kMaterials = R"("materials": {"red": {"type": "matte", "color": [1, 0, 0]}})";
+const char* kObjects = R"("objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "red"},
+                                      {"type": "sphere", "center": [3, 0, 0], "radius": 2}])";
+
+TEST(JsonReader, ObjectsBeforeTheirMaterialsAreReadBuffered) {
+    const LoadedScene streamed = loadSceneFromText(std::string("{") + kMaterials + ", " + kObjects + "}", "a.json", ".");
+    const LoadedScene buffered = loadSceneFromText(std::string("{") + kObjects + ", " + kMaterials + "}", "b.json", ".");
+    ASSERT_EQ(spheres(streamed).size(), 2u);
+    ASSERT_EQ(spheres(buffered).size(), 2u);
+    for (size_t i = 0; i < 2; ++i) EXPECT_EQ(spheres(streamed)[i].radius, spheres(buffered)[i].radius);
+    EXPECT_EQ(streamed.scene.materialNames, buffered.scene.materialNames);
+    // An error in an element is still found, at its place, in either order.
+    const std::string bad = R"("objects": [{"type": "sphere", "center": [0, 0, 0], "radius": -1}])";
+    EXPECT_EQ(loadError(std::string("{") + bad + ", " + kMaterials + "}"),
+              "j.json:1:64: /objects/0/radius: expected a number > 0, got -1");
+    EXPECT_EQ(loadError(std::string("{") + kMaterials + ", " + bad + "}"),
+              "j.json:1:125: /objects/0/radius: expected a number > 0, got -1");
+}
+
+TEST(JsonReader, OverridesReachTheElements) {
+    const std::string text = std::string("{") + kMaterials + ", " + kObjects + "}";
+    const LoadedScene s = loadSceneFromText(text, "o.json", ".", {"objects.1.radius=5"});
+    EXPECT_EQ(spheres(s)[1].radius, 5.0);
+    const LoadedScene whole = loadSceneFromText(
+        text, "o.json", ".", {R"(objects.0={"type": "sphere", "center": [1, 1, 1], "radius": 0.5})"});
+    EXPECT_EQ(spheres(whole)[0].radius, 0.5);
+    const LoadedScene replaced = loadSceneFromText(
+        text, "o.json", ".", {R"(objects=[{"type": "sphere", "center": [1, 1, 1], "radius": 7}])"});
+    ASSERT_EQ(spheres(replaced).size(), 1u);
+    EXPECT_EQ(spheres(replaced)[0].radius, 7.0);
+    EXPECT_EQ(loadError(text, {"objects.9.radius=1"}),
+              "j.json: --set \"objects.9.radius=1\": \"9\" is not an index of that array (size 2)");
+    EXPECT_EQ(loadError(text, {"objects.1.radius=-5"}),
+              "j.json (--set objects.1.radius=-5): /objects/1/radius: expected a number > 0, got -5");
+}
+
+TEST(JsonReader, HostileFilesGetPositionedErrors) {
+    EXPECT_EQ(loadError(std::string(100000, '[') + std::string(100000, ']')), "j.json:1:65: nesting deeper than 64 levels");
+    EXPECT_EQ(loadError(R"({"film": {"width": 64, "width": 32}})"), "j.json:1:24: duplicate key \"width\"");
+    EXPECT_EQ(loadError("{\"output\": {\"path\": \"a\xff.exr\"}}").rfind("j.json:1:", 0), 0u);
+    EXPECT_NE(loadError("{\"output\": {\"path\": \"a\xff.exr\"}}").find("Invalid encoding"), std::string::npos);
+    EXPECT_EQ(loadError("{\"camera\": {\"vfov\": 1e999}}"), "j.json:1:21: number out of range (not a finite double)");
+    EXPECT_EQ(loadError(""), "j.json:1:1: syntax error: The document is empty");
+    EXPECT_EQ(loadError("{} {}"), "j.json:1:4: syntax error: The document root must not be followed by other values");
+    EXPECT_EQ(loadError("[1, 2]"), "j.json:1:1: /: expected an object {...}, got [1,2]");
+}
+
+TEST(JsonReader, NumbersAreTheDoublesStrtodGives) {
+    // Literals where a fast, not correctly rounded conversion goes wrong (long mantissas,
+    // halfway cases, the edges of the float range); each must become float(strtod(literal)).
+    for (const std::string literal :
+         {"0.1", "1e-7", "9007199254740993", "0.30000000000000004441", "1.00000005960464477539062500001",
+          "3.4028234663852886e38", "1.1754943508222875e-38", "123456789012345678901234567890",
+          "0.000000000000000000000000000000000001", "2.5000000000000000000000000000000000000000000001"}) {
+        const LoadedScene s = loadSceneFromText("{\"render\": {\"throughput_cutoff\": " + literal + "}}", "n.json", ".");
+        EXPECT_EQ(s.render.throughputCutoff, float(std::strtod(literal.c_str(), nullptr))) << literal;
+    }
+    // A float denormal, or a double that is no float at all (2.2e-308 would become 0), is refused.
+    EXPECT_NE(loadError(R"({"camera": {"position": [7.0064923216240854e-46, 5, 5]}})").find("/camera/position/0: "
+                                                                                               "7.0064923216240854e-46 is too close to 0"),
+              std::string::npos);
+    EXPECT_NE(loadError(R"({"camera": {"vfov": 2.2250738585072011e-308}})").find("too close to 0"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace penumbra
