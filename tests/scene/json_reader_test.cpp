@@ -89,8 +89,8 @@ TEST(JsonReader, NumbersAreTheDoublesStrtodGives) {
         EXPECT_EQ(s.render.throughputCutoff, float(std::strtod(literal.c_str(), nullptr))) << literal;
     }
     // A float denormal, or a double that is no float at all (2.2e-308 would become 0), is refused.
-    EXPECT_NE(loadError(R"({"camera": {"position": [7.0064923216240854e-46, 5, 5]}})").find("/camera/position/0: "
-                                                                                               "7.0064923216240854e-46 is too close to 0"),
+    EXPECT_NE(loadError(R"({"camera": {"position": [7.0064923216240854e-46, 5, 5]}})")
+                  .find("/camera/position/0: 7.006492321624085e-46 is too close to 0"),
               std::string::npos);
     EXPECT_NE(loadError(R"({"camera": {"vfov": 2.2250738585072011e-308}})").find("too close to 0"), std::string::npos);
 }
