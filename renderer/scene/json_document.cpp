@@ -6,6 +6,7 @@
 
 #define RAPIDJSON_SSE2
 #include <rapidjson/error/en.h>
+#include <rapidjson/memorystream.h>
 #include <rapidjson/reader.h>
 
 #include <charconv>
@@ -24,20 +25,8 @@ namespace {
 constexpr unsigned kFlags = rapidjson::kParseCommentsFlag | rapidjson::kParseIterativeFlag |
                             rapidjson::kParseValidateEncodingFlag | rapidjson::kParseNumbersAsStringsFlag;
 
-// Sets parent, index and tree on every node below `node` whose tree is not set yet (nodes copied
-// from an override keep theirs, so their errors name the override).
-void finish(JsonNode& node, const JsonTree* tree) {
-    if (!node.tree) node.tree = tree;
-    for (size_t i = 0; i < node.items.size(); ++i) {
-        JsonNode& child = node.items[i];
-        child.parent = &node;
-        child.index = i;
-        finish(child, tree);
-    }
-}
-
 // "file:line:column" of byte `offset` of `text`.
-std::string position(const std::string& file, const std::string& text, size_t offset) {
+std::string position(const std::string& file, std::string_view text, size_t offset) {
     size_t line = 1, lineStart = 0;
     for (size_t i = 0; i < offset && i < text.size(); ++i)
         if (text[i] == '\n') {
@@ -68,56 +57,96 @@ bool setNumber(const char* s, size_t n, JsonNode& node) {
     return true;
 }
 
-// Builds trees from the reader's events. Offsets are `base` plus the stream's position, which
-// the iterative reader leaves at a bracket, a number's or a string's first character when it
-// reports them, and just past a null or a boolean (hence their lengths below).
+// Builds a tree from the reader's events; offsets are `base` plus the stream's position, which
+// the iterative reader leaves at a bracket when it reports a container and just past a scalar
+// (hence the lengths below; a string's start is found back from its closing quote). Reused from
+// tree to tree: its lists keep their memory.
 class TreeBuilder {
   public:
-    TreeBuilder(const rapidjson::StringStream& stream, size_t base) : stream_(stream), base_(base) {}
+    TreeBuilder(const rapidjson::MemoryStream& stream, size_t base) : stream_(stream), base_(base) {}
 
-    // The next value read becomes `root`.
-    void start(JsonNode& root) {
-        root_ = &root;
-        stack_.clear();
+    // The next value read becomes the root of `tree` (cleared).
+    void start(JsonTree& tree) {
+        tree_ = &tree;
+        tree.clear();
+        depth_ = 0;
     }
     const std::string& problem() const { return problem_; }
     size_t problemOffset() const { return problemOffset_; }
-
     size_t here() const { return base_ + stream_.Tell(); }
+    // Where the string (or key) just read starts: its opening quote, the first quote before
+    // the closing one that no backslash escapes.
+    size_t stringStart() const {
+        const char* begin = stream_.begin_;
+        const char* p = begin + stream_.Tell() - 1;  // the closing quote
+        while (p > begin) {
+            --p;
+            if (*p != '"') continue;
+            size_t backslashes = 0;
+            for (const char* q = p; q > begin && q[-1] == '\\'; --q) ++backslashes;
+            if (backslashes % 2 == 0) break;
+        }
+        return base_ + size_t(p - begin);
+    }
 
     // A new value at the current place: the root, an array element, or the member of the pending key.
-    JsonNode* value(JsonNode::Kind kind, size_t offset) {
-        JsonNode* n;
-        if (stack_.empty()) {
-            n = root_;
-        } else {
-            JsonNode& parent = *stack_.back();
-            parent.items.emplace_back();
-            n = &parent.items.back();
-            if (parent.kind == JsonNode::Kind::Object) n->key = std::move(key_);
+    JsonNode& value(JsonNode::Kind kind, size_t offset) {
+        const uint32_t i = uint32_t(tree_->nodes.size());
+        JsonNode& n = tree_->nodes.emplace_back();
+        n.kind = kind;
+        n.offset = offset;
+        if (depth_ > 0) {
+            const uint32_t parent = open_[depth_ - 1];
+            std::vector<uint32_t>& siblings = lists_[depth_ - 1];
+            n.parent = parent;
+            n.index = uint32_t(siblings.size());
+            if (tree_->nodes[parent].kind == JsonNode::Kind::Object) {
+                n.keyBegin = keyBegin_;
+                n.keyLength = keyLength_;
+            }
+            siblings.push_back(i);
         }
-        n->kind = kind;
-        n->offset = offset;
         return n;
     }
-    bool scalar(JsonNode::Kind kind, size_t length, JsonNode** out = nullptr) {
-        JsonNode* n = value(kind, here() - length);
-        if (out) *out = n;
-        return true;
-    }
     bool open(JsonNode::Kind kind) {
-        if (int(stack_.size()) >= kMaxJsonDepth) return fail("nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
-        stack_.push_back(value(kind, here()));
-        return true;
-    }
-    bool key(const char* s, rapidjson::SizeType n) {
-        key_.assign(s, n);
-        for (const JsonNode& m : stack_.back()->items)
-            if (m.key == key_) return fail("duplicate key \"" + excerpt(key_) + "\"");
+        if (depth_ >= kMaxJsonDepth) return fail("nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+        value(kind, here());
+        if (open_.size() <= size_t(depth_)) {
+            open_.resize(depth_ + 1);
+            lists_.resize(depth_ + 1);
+        }
+        open_[depth_] = uint32_t(tree_->nodes.size() - 1);
+        lists_[depth_].clear();
+        ++depth_;
         return true;
     }
     bool close() {
-        stack_.pop_back();
+        --depth_;
+        JsonNode& n = tree_->nodes[open_[depth_]];
+        const std::vector<uint32_t>& list = lists_[depth_];
+        n.firstChild = uint32_t(tree_->children.size());
+        n.childCount = uint32_t(list.size());
+        tree_->children.insert(tree_->children.end(), list.begin(), list.end());
+        return true;
+    }
+    // Writes the child lists of the containers still open into the tree, as close() would: for a
+    // tree handed over while its root is open (the top object, when "objects" begins).
+    void publishOpen() {
+        for (int d = 0; d < depth_; ++d) {
+            JsonNode& n = tree_->nodes[open_[d]];
+            n.firstChild = uint32_t(tree_->children.size());
+            n.childCount = uint32_t(lists_[d].size());
+            tree_->children.insert(tree_->children.end(), lists_[d].begin(), lists_[d].end());
+        }
+    }
+    bool key(const char* s, rapidjson::SizeType n) {
+        const std::string_view k(s, n);
+        for (const uint32_t sibling : lists_[depth_ - 1])
+            if (tree_->key(tree_->nodes[sibling]) == k)
+                return failAt("duplicate key \"" + excerpt(std::string(k)) + "\"", stringStart());
+        keyBegin_ = uint32_t(tree_->chars.size());
+        keyLength_ = n;
+        tree_->chars.append(s, n);
         return true;
     }
     bool fail(const std::string& problem) { return failAt(problem, here()); }
@@ -128,24 +157,25 @@ class TreeBuilder {
     }
 
     // The reader's handler interface.
-    bool Null() { return scalar(JsonNode::Kind::Null, 4); }
+    bool Null() {
+        value(JsonNode::Kind::Null, here() - 4);
+        return true;
+    }
     bool Bool(bool b) {
-        JsonNode* n;
-        scalar(JsonNode::Kind::Boolean, b ? 4 : 5, &n);
-        n->flag = b;
+        value(JsonNode::Kind::Boolean, here() - (b ? 4 : 5)).flag = b;
         return true;
     }
     bool RawNumber(const char* s, rapidjson::SizeType n, bool) {
-        JsonNode* node;
-        scalar(JsonNode::Kind::Number, 0, &node);
-        if (!setNumber(s, n, *node))
-            return failAt("number out of range (not a finite double): " + excerpt(std::string(s, n)), node->offset);
+        JsonNode& node = value(JsonNode::Kind::Number, here() - n);
+        if (!setNumber(s, n, node))
+            return failAt("number out of range (not a finite double): " + excerpt(std::string(s, n)), node.offset);
         return true;
     }
     bool String(const char* s, rapidjson::SizeType n, bool) {
-        JsonNode* node;
-        scalar(JsonNode::Kind::String, 0, &node);
-        node->text.assign(s, n);
+        JsonNode& node = value(JsonNode::Kind::String, stringStart());
+        node.textBegin = uint32_t(tree_->chars.size());
+        node.textLength = n;
+        tree_->chars.append(s, n);
         return true;
     }
     bool StartObject() { return open(JsonNode::Kind::Object); }
@@ -161,16 +191,18 @@ class TreeBuilder {
     bool Double(double) { return true; }
 
   private:
-    const rapidjson::StringStream& stream_;
+    const rapidjson::MemoryStream& stream_;
     size_t base_;
-    JsonNode* root_ = nullptr;
-    std::vector<JsonNode*> stack_;
-    std::string key_;
+    JsonTree* tree_ = nullptr;
+    int depth_ = 0;
+    std::vector<uint32_t> open_;               // the open containers, outermost first
+    std::vector<std::vector<uint32_t>> lists_;  // their children so far
+    uint32_t keyBegin_ = 0, keyLength_ = 0;     // the pending key
     std::string problem_;
     size_t problemOffset_ = 0;
 };
 
-[[noreturn]] void throwSyntaxError(const std::string& file, const std::string& text, const rapidjson::ParseResult& r,
+[[noreturn]] void throwSyntaxError(const std::string& file, std::string_view text, const rapidjson::ParseResult& r,
                                    const TreeBuilder& builder) {
     if (r.Code() == rapidjson::kParseErrorTermination)
         throw SceneError(position(file, text, builder.problemOffset()), builder.problem());
@@ -182,16 +214,15 @@ class TreeBuilder {
     throw SceneError(position(file, text, r.Offset()), what);
 }
 
-// One value parsed on its own: an override's value, or an element of "objects" read again.
-// Returns the offset just past it.
-size_t parseValue(const std::string& text, size_t begin, const std::string& file, JsonTree& tree) {
-    rapidjson::StringStream stream(text.c_str() + begin);
+// One value parsed on its own into `tree`: an override's value, or an element of "objects" read
+// again from where it starts. Returns the offset just past it.
+size_t parseValue(std::string_view text, size_t begin, const std::string& file, JsonTree& tree) {
+    rapidjson::MemoryStream stream(text.data() + begin, text.size() - begin);
     TreeBuilder builder(stream, begin);
-    builder.start(tree.root);
+    builder.start(tree);
     rapidjson::Reader reader;
     const rapidjson::ParseResult r = reader.Parse<kFlags | rapidjson::kParseStopWhenDoneFlag>(stream, builder);
     if (!r) throwSyntaxError(file, text, r, builder);
-    finish(tree.root, &tree);
     return builder.here();
 }
 
@@ -199,6 +230,7 @@ size_t parseValue(const std::string& text, size_t begin, const std::string& file
 struct Override {
     std::string assignment;
     std::vector<std::string> path;
+    std::string valueText;
     JsonTree value;
 };
 
@@ -214,19 +246,22 @@ std::vector<std::unique_ptr<Override>> parseOverrides(const std::vector<std::str
             if (key.empty()) throw SceneError(file, "--set \"" + excerpt(a) + "\": empty key in the path");
             o->path.push_back(key);
         }
-        const std::string text = a.substr(eq + 1);
+        o->valueText = a.substr(eq + 1);
         o->value.file = &file;
-        o->value.origin = "--set " + a;
+        bool json = true;
         try {
-            const size_t end = parseValue(text, 0, file, o->value);
-            // The whole text must be the value ("1 2" is not JSON): anything after it makes it a string.
-            if (text.find_first_not_of(" \t\r\n", end) != std::string::npos) throw SceneError(file, "");
+            const size_t end = parseValue(o->valueText, 0, file, o->value);
+            // The whole text must be the value ("1 2" is not JSON).
+            json = o->valueText.find_first_not_of(" \t\r\n", end) == std::string::npos;
         } catch (const SceneError&) {
-            o->value.root = JsonNode();
-            o->value.root.kind = JsonNode::Kind::String;  // not JSON: a plain string such as a file name
-            o->value.root.text = text;
-            o->value.root.tree = nullptr;
-            finish(o->value.root, &o->value);
+            json = false;
+        }
+        if (!json) {  // not JSON: a plain string such as a file name
+            o->value.clear();
+            JsonNode& n = o->value.nodes.emplace_back();
+            n.kind = JsonNode::Kind::String;
+            n.textLength = uint32_t(o->valueText.size());
+            o->value.chars = o->valueText;
         }
         out.push_back(std::move(o));
     }
@@ -235,38 +270,78 @@ std::vector<std::unique_ptr<Override>> parseOverrides(const std::vector<std::str
 
 bool isIndex(const std::string& key) { return !key.empty() && key.size() <= 18 && key.find_first_not_of("0123456789") == std::string::npos; }
 
-// Applies path[from…] = value below `node`, as --set promises: array elements by index, missing
-// object keys created, a non-object on the way replaced by an object.
-void applyOverride(JsonNode& start, const Override& o, size_t from, const std::string& file) {
-    JsonNode* n = &start;
+// Gives node `n` of `tree` a new child list: its old children plus `extra` (appended, so the
+// others' lists stay where they are).
+void relink(JsonTree& tree, uint32_t n, const std::vector<uint32_t>& extra) {
+    std::vector<uint32_t> list(tree.children.begin() + tree.nodes[n].firstChild,
+                               tree.children.begin() + tree.nodes[n].firstChild + tree.nodes[n].childCount);
+    list.insert(list.end(), extra.begin(), extra.end());
+    tree.nodes[n].firstChild = uint32_t(tree.children.size());
+    tree.nodes[n].childCount = uint32_t(list.size());
+    tree.children.insert(tree.children.end(), list.begin(), list.end());
+}
+
+// Copies `from`'s nodes into `tree` as the value of node `at` (keeping at's key and place);
+// the copies remember the override as their source.
+void graft(JsonTree& tree, uint32_t at, const JsonTree& from, const std::string& origin) {
+    tree.origins.push_back(origin);
+    const uint32_t source = uint32_t(tree.origins.size());
+    const uint32_t nodeBase = uint32_t(tree.nodes.size()), childBase = uint32_t(tree.children.size());
+    const uint32_t charBase = uint32_t(tree.chars.size());
+    tree.chars += from.chars;
+    for (uint32_t c : from.children) tree.children.push_back(c + nodeBase);
+    for (size_t i = 0; i < from.nodes.size(); ++i) {
+        JsonNode n = from.nodes[i];
+        n.source = source;
+        n.keyBegin += charBase;
+        n.textBegin += charBase;
+        n.firstChild += childBase;
+        n.parent = i == 0 ? tree.nodes[at].parent : n.parent + nodeBase;
+        tree.nodes.push_back(n);
+    }
+    // The root of the copy replaces node `at` in place; its children point back to it.
+    JsonNode root = tree.nodes[nodeBase];
+    root.keyBegin = tree.nodes[at].keyBegin;
+    root.keyLength = tree.nodes[at].keyLength;
+    root.index = tree.nodes[at].index;
+    root.offset = tree.nodes[at].offset;
+    tree.nodes[at] = root;
+    for (uint32_t i = 0; i < root.childCount; ++i) tree.nodes[tree.children[root.firstChild + i]].parent = at;
+}
+
+// Applies path[from…] = value below node `start` of `tree`, as --set promises: array elements
+// by index, missing object keys created, a non-object on the way replaced by an object.
+void applyOverride(JsonTree& tree, uint32_t start, const Override& o, size_t from, const std::string& file) {
+    uint32_t n = start;
     for (size_t i = from; i < o.path.size(); ++i) {
         const std::string& key = o.path[i];
-        if (n->kind == JsonNode::Kind::Array) {
-            if (!isIndex(key) || std::stoull(key) >= n->items.size())
+        if (tree.nodes[n].kind == JsonNode::Kind::Array) {
+            if (!isIndex(key) || std::stoull(key) >= tree.nodes[n].childCount)
                 throw SceneError(file, "--set \"" + excerpt(o.assignment) + "\": \"" + excerpt(key) +
-                                           "\" is not an index of that array (size " + std::to_string(n->items.size()) + ")");
-            n = &n->items[std::stoull(key)];
+                                           "\" is not an index of that array (size " +
+                                           std::to_string(tree.nodes[n].childCount) + ")");
+            n = tree.child(tree.nodes[n], std::stoull(key));
             continue;
         }
-        if (n->kind != JsonNode::Kind::Object) {
-            const std::string keep = n->key;
-            *n = JsonNode();
-            n->key = keep;
-            n->kind = JsonNode::Kind::Object;
+        if (tree.nodes[n].kind != JsonNode::Kind::Object) {
+            tree.nodes[n].kind = JsonNode::Kind::Object;
+            tree.nodes[n].childCount = 0;
         }
-        JsonNode* member = nullptr;
-        for (JsonNode& m : n->items)
-            if (m.key == key) member = &m;
-        if (!member) {
-            n->items.emplace_back();
-            member = &n->items.back();
-            member->key = key;
+        uint32_t member = tree.member(tree.nodes[n], key);
+        if (member == JsonNode::kNone) {
+            member = uint32_t(tree.nodes.size());
+            JsonNode& m = tree.nodes.emplace_back();
+            m.parent = n;
+            m.index = tree.nodes[n].childCount;
+            m.offset = tree.nodes[n].offset;
+            m.keyBegin = uint32_t(tree.chars.size());
+            m.keyLength = uint32_t(key.size());
+            tree.chars += key;
+            relink(tree, n, {member});
         }
         n = member;
     }
-    const std::string keep = n->key;
-    *n = o.value.root;
-    n->key = keep;
+    graft(tree, n, o.value, "--set " + o.assignment);
 }
 
 // The top-level reader, the reader's handler: routes events to the builder of the top object
@@ -274,13 +349,15 @@ void applyOverride(JsonNode& start, const Override& o, size_t from, const std::s
 // handed over (streamed), or remembered by where it starts in the text (buffered).
 class SceneReader {
   public:
-    SceneReader(const std::string& text, const std::string& file, const std::vector<std::unique_ptr<Override>>& overrides,
+    SceneReader(std::string_view text, const std::string& file, const std::vector<std::unique_ptr<Override>>& overrides,
                 bool buffered, SceneJsonHandler& handler)
-        : text_(text), file_(file), overrides_(overrides), buffered_(buffered), handler_(handler), stream_(text.c_str()),
-          top_(stream_, 0), element_(stream_, 0) {
-        topTree_.file = elementTree_.file = &file;
-        topTree_.text = elementTree_.text = &text;
-        top_.start(topTree_.root);
+        : text_(text), file_(file), overrides_(overrides), buffered_(buffered), handler_(handler),
+          stream_(text.data(), text.size()), top_(stream_, 0), element_(stream_, 0) {
+        top_.start(topTree_);
+        for (JsonTree* t : {&topTree_, &elementTree_}) {
+            t->file = &file;
+            t->fileText = text;
+        }
     }
 
     void read() {
@@ -291,13 +368,14 @@ class SceneReader {
         if (deferred_) std::rethrow_exception(deferred_);
         if (!sectionsDelivered_) deliverSections();
         for (Pending& p : pending_) {
-            if (!p.tree) {
-                elementTree_.root = JsonNode();
-                elementTree_.rootPath = "/objects/" + std::to_string(p.index);
+            if (!p.own) {
+                elementTree_.clear();
                 parseValue(text_, p.span, file_, elementTree_);
-                p.tree = &elementTree_;
+                elementTree_.rootPath = "/objects/" + std::to_string(p.index);
+                deliverElement(elementTree_, p.index);
+            } else {
+                deliverElement(*p.own, p.index);
             }
-            deliverElement(*p.tree, p.index);
         }
         deliverTopLevelObjects();
         if (split_ && !replacedObjects_)
@@ -343,10 +421,10 @@ class SceneReader {
     bool Double(double) { return true; }
 
   private:
+    // An element of the buffered read: where it starts, or (a scalar, too small to find again) itself.
     struct Pending {
         size_t index;
-        size_t span = 0;           // where an element to be read again starts
-        JsonTree* tree = nullptr;  // or the element, built already (a scalar)
+        size_t span = 0;
         std::unique_ptr<JsonTree> own;
     };
 
@@ -365,8 +443,7 @@ class SceneReader {
     bool fail(TreeBuilder& b, const std::string& problem) { return check(b, b.fail(problem)); }
 
     bool open(JsonNode::Kind kind) {
-        const bool element = inObjects_ && depth_ == 2;
-        if (element) startElement(false);
+        if (inObjects_ && depth_ == 2) startElement(false);
         ++depth_;
         TreeBuilder* b = target();
         return !b || check(*b, b->open(kind));
@@ -393,30 +470,33 @@ class SceneReader {
         inObjects_ = true;
         top_.value(JsonNode::Kind::Array, top_.here());  // the placeholder: elements are not kept
         depth_ = 2;
-        if (!buffered_) deliverSections();
+        if (!buffered_) {
+            top_.publishOpen();  // the top object is complete but for keys after "objects", which abandon this read
+            deliverSections();
+        }
         return true;
     }
     void startElement(bool isScalar) {
         const size_t index = count_++;
         if (buffered_) {
             Pending p{index};
-            if (isScalar) {  // too small to find again: built now
-                p.own = std::make_unique<JsonTree>(JsonTree{JsonNode(), "/objects/" + std::to_string(index), &file_, &text_, ""});
-                p.tree = p.own.get();
-                element_.start(p.tree->root);
-                buildingElement_ = true;
+            if (isScalar) {
+                p.own = std::make_unique<JsonTree>();
+                p.own->file = &file_;
+                p.own->fileText = text_;
+                p.own->rootPath = "/objects/" + std::to_string(index);
+                element_.start(*p.own);
             } else {
                 p.span = element_.here();
-                buildingElement_ = false;
             }
+            buildingElement_ = isScalar;
             pending_.push_back(std::move(p));
             return;
         }
         buildingElement_ = !deferred_ && !replacedObjects_;
         if (!buildingElement_) return;
-        elementTree_.root = JsonNode();
+        element_.start(elementTree_);
         elementTree_.rootPath = "/objects/" + std::to_string(index);
-        element_.start(elementTree_.root);
     }
     void endElement() {
         if (buffered_ || !buildingElement_) return;
@@ -428,13 +508,10 @@ class SceneReader {
         }
     }
     void deliverElement(JsonTree& tree, size_t index) {
-        finish(tree.root, &tree);
         for (const auto& o : overrides_)
-            if (o->path.size() >= 2 && o->path[0] == "objects" && std::stoull(o->path[1]) == index) {
-                applyOverride(tree.root, *o, 2, file_);
-                finish(tree.root, &tree);
-            }
-        handler_.object(JsonValue(tree.root));
+            if (o->path.size() >= 2 && o->path[0] == "objects" && std::stoull(o->path[1]) == index)
+                applyOverride(tree, 0, *o, 2, file_);
+        handler_.object(JsonValue(tree, 0));
     }
     void deliverSections() {
         sectionsDelivered_ = true;
@@ -446,11 +523,10 @@ class SceneReader {
                 continue;
             }
             if (o->path.size() == 1 && o->path[0] == "objects") replacedObjects_ = true;
-            applyOverride(topTree_.root, *o, 0, file_);
+            applyOverride(topTree_, 0, *o, 0, file_);
         }
-        finish(topTree_.root, &topTree_);
         try {
-            handler_.sections(JsonValue(topTree_.root));
+            handler_.sections(JsonValue(topTree_, 0));
         } catch (const SceneError&) {
             if (buffered_ || !split_) throw;
             deferred_ = std::current_exception();
@@ -459,17 +535,18 @@ class SceneReader {
     // The elements of a top-level "objects" that is not the file's split array (an override's).
     void deliverTopLevelObjects() {
         if (split_ && !replacedObjects_) return;
-        const JsonNode* objects = topTree_.root.member("objects");
-        if (!objects || objects->kind != JsonNode::Kind::Array) return;
-        for (const JsonNode& e : objects->items) handler_.object(JsonValue(e));
+        const uint32_t objects = topTree_.nodes.empty() ? JsonNode::kNone : topTree_.member(topTree_.nodes[0], "objects");
+        if (objects == JsonNode::kNone || topTree_.nodes[objects].kind != JsonNode::Kind::Array) return;
+        for (uint32_t i = 0; i < topTree_.nodes[objects].childCount; ++i)
+            handler_.object(JsonValue(topTree_, topTree_.child(topTree_.nodes[objects], i)));
     }
 
-    const std::string& text_;
+    std::string_view text_;
     const std::string& file_;
     const std::vector<std::unique_ptr<Override>>& overrides_;
     bool buffered_;
     SceneJsonHandler& handler_;
-    rapidjson::StringStream stream_;
+    rapidjson::MemoryStream stream_;
     TreeBuilder top_, element_;
     const TreeBuilder* failed_ = nullptr;
     JsonTree topTree_, elementTree_;
@@ -483,7 +560,7 @@ class SceneReader {
 
 }  // namespace
 
-void readSceneJson(const std::string& text, const std::string& file, const std::vector<std::string>& overrides,
+void readSceneJson(std::string_view text, const std::string& file, const std::vector<std::string>& overrides,
                    bool buffered, SceneJsonHandler& handler) {
     const auto parsed = parseOverrides(overrides, file);
     SceneReader reader(text, file, parsed, buffered, handler);

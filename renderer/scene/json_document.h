@@ -15,6 +15,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scene/json_reader.h"
@@ -35,7 +36,8 @@ struct ReadBuffered {};
 
 constexpr int kMaxJsonDepth = 64;
 
-void readSceneJson(const std::string& text, const std::string& file, const std::vector<std::string>& overrides,
+// `text` must stay alive and unchanged while the handler runs (errors quote positions in it).
+void readSceneJson(std::string_view text, const std::string& file, const std::vector<std::string>& overrides,
                    bool buffered, SceneJsonHandler& handler);
 
 }  // namespace penumbra

@@ -1,53 +1,68 @@
-// JsonNode: one parsed JSON value of a scene file, as json_document.cpp builds it from the
-// parser's events. Immutable once its tree is finished. Each node knows its parent and its place
-// in it (so a key path is computed only when an error needs it) and its byte offset in the file
-// (so an error can name the line and column). Numbers keep the double
-// strtod would give and, when written as a whole number that fits, the exact integer. Internal
-// to scene/: parsers see JsonValue (json_reader.h).
+// The parsed JSON of a scene file, as json_document.cpp builds it from the parser's events: a
+// flat tree, every node in one array and every string in one buffer, so that building and
+// dropping the tree of one element of "objects" — a million times for a large file — reuses
+// the same memory and allocates nothing. Immutable once finished. Each node knows its parent
+// and its place in it (so a key path is computed only when an error needs it), its byte offset
+// in the file (so an error can name the line and column), and where it came from (the file, or
+// a --set override). Numbers keep the double strtod gives and, when written as a whole number
+// that fits, the exact integer. Internal to scene/: parsers see JsonValue (json_reader.h).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace penumbra {
 
-struct JsonTree;
-
 struct JsonNode {
     enum class Kind : uint8_t { Null, Boolean, Number, String, Array, Object };
     enum class Integer : uint8_t { None, Signed, Unsigned };  // how a whole number fits
+    static constexpr uint32_t kNone = ~0u;
 
     Kind kind = Kind::Null;
     Integer integer = Integer::None;
-    bool flag = false;       // Boolean
-    double number = 0;       // Number
-    int64_t signedValue = 0;     // Integer::Signed
-    uint64_t unsignedValue = 0;  // Integer::Unsigned
-    std::string text;            // String
-    std::string key;             // this node's key in its parent Object
-    std::vector<JsonNode> items; // Array elements, Object members in file order
-    const JsonNode* parent = nullptr;
-    const JsonTree* tree = nullptr;  // set on every node once the tree is finished
-    size_t index = 0;                // position in the parent
-    size_t offset = 0;               // byte offset in the file where the value starts
-
-    const JsonNode* member(const std::string& name) const {
-        for (const JsonNode& m : items)
-            if (m.key == name) return &m;
-        return nullptr;
-    }
+    bool flag = false;   // Boolean
+    uint32_t source = 0; // 0: the file; k: the tree's origins[k - 1] (an override)
+    double number = 0;   // Number
+    int64_t signedValue = 0;
+    uint64_t unsignedValue = 0;
+    uint32_t keyBegin = 0, keyLength = 0;    // in the tree's chars: this node's key in its parent Object
+    uint32_t textBegin = 0, textLength = 0;  // String
+    uint32_t parent = kNone;
+    uint32_t index = 0;                      // position in the parent
+    uint32_t firstChild = 0, childCount = 0; // in the tree's children (Array elements, Object members)
+    size_t offset = 0;                       // byte offset in the file where the value starts
 };
 
-// A tree of nodes and where it sits: its root's key path in the file ("" for the whole file,
-// "/objects/7" for an element parsed on its own), the file's name and its text (for line:column).
 struct JsonTree {
-    JsonNode root;
-    std::string rootPath;
+    std::vector<JsonNode> nodes;     // nodes[0] is the root
+    std::vector<uint32_t> children;  // node indices; each container's are contiguous
+    std::string chars;               // keys and strings
+    std::string rootPath;            // the root's key path in the file ("", or "/objects/7")
     const std::string* file = nullptr;
-    const std::string* text = nullptr;  // null when the tree did not come from the file (--set)
-    std::string origin;                 // what to name instead of a line, e.g. "--set render.spp=0"
+    std::string_view fileText;       // the file's text, for line:column
+    std::vector<std::string> origins;  // what produced nodes with source > 0 ("--set render.spp=0")
+
+    void clear() {
+        nodes.clear();
+        children.clear();
+        chars.clear();
+        origins.clear();
+    }
+    const JsonNode& node(uint32_t i) const { return nodes[i]; }
+    std::string_view key(const JsonNode& n) const { return {chars.data() + n.keyBegin, n.keyLength}; }
+    std::string_view string(const JsonNode& n) const { return {chars.data() + n.textBegin, n.textLength}; }
+    uint32_t child(const JsonNode& n, size_t i) const { return children[n.firstChild + i]; }
+    // The member `name` of an Object node, or kNone.
+    uint32_t member(const JsonNode& n, std::string_view name) const {
+        for (uint32_t i = 0; i < n.childCount; ++i) {
+            const uint32_t c = children[n.firstChild + i];
+            if (key(nodes[c]) == name) return c;
+        }
+        return JsonNode::kNone;
+    }
 };
 
 }  // namespace penumbra

@@ -1,4 +1,4 @@
-// JsonValue and JsonObject over the nodes json_document.cpp builds.
+// JsonValue and JsonObject over the trees json_document.cpp builds.
 #include "scene/json_reader.h"
 
 #include <algorithm>
@@ -35,7 +35,7 @@ size_t editDistance(const std::string& a, const std::string& b, size_t limit) {
 }
 
 // JSON pointer escaping (RFC 6901): "~" → "~0", "/" → "~1".
-std::string pointerToken(const std::string& key) {
+std::string pointerToken(std::string_view key) {
     std::string out;
     for (char c : key) out += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
     return out;
@@ -47,7 +47,7 @@ std::string numberText(double v) {
 }
 
 // Compact JSON of a node, stopping once `out` is longer than `limit`.
-void dump(const JsonNode& n, std::string& out, size_t limit) {
+void dump(const JsonTree& t, const JsonNode& n, std::string& out, size_t limit) {
     if (out.size() > limit) return;
     switch (n.kind) {
         case JsonNode::Kind::Null: out += "null"; break;
@@ -57,15 +57,16 @@ void dump(const JsonNode& n, std::string& out, size_t limit) {
                    : n.integer == JsonNode::Integer::Unsigned ? std::to_string(n.unsignedValue)
                                                               : numberText(n.number);
             break;
-        case JsonNode::Kind::String: out += "\"" + n.text.substr(0, limit) + "\""; break;
+        case JsonNode::Kind::String: out += "\"" + std::string(t.string(n).substr(0, limit)) + "\""; break;
         case JsonNode::Kind::Array:
         case JsonNode::Kind::Object: {
             const bool object = n.kind == JsonNode::Kind::Object;
             out += object ? '{' : '[';
-            for (size_t i = 0; i < n.items.size() && out.size() <= limit; ++i) {
+            for (size_t i = 0; i < n.childCount && out.size() <= limit; ++i) {
+                const JsonNode& c = t.node(t.child(n, i));
                 if (i) out += ',';
-                if (object) out += "\"" + n.items[i].key.substr(0, limit) + "\":";
-                dump(n.items[i], out, limit);
+                if (object) out += "\"" + std::string(t.key(c).substr(0, limit)) + "\":";
+                dump(t, c, out, limit);
             }
             out += object ? '}' : ']';
             break;
@@ -89,29 +90,33 @@ std::string didYouMean(const std::string& key, const std::vector<std::string>& k
     return meant.empty() ? "" : " (did you mean \"" + meant + "\"?)";
 }
 
+const JsonNode& JsonValue::node() const { return tree_->nodes[node_]; }
+
 std::string JsonValue::path() const {
-    std::vector<const JsonNode*> chain;
-    const JsonNode* root = node_;
-    for (; root->parent; root = root->parent) chain.push_back(root);
-    std::string out = root->tree->rootPath;  // a node from an override sits in a tree of the file
+    std::vector<uint32_t> chain;
+    for (uint32_t n = node_; tree_->nodes[n].parent != JsonNode::kNone; n = tree_->nodes[n].parent) chain.push_back(n);
+    std::string out = tree_->rootPath;
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-        const JsonNode* n = *it;
-        out += "/" + (n->parent->kind == JsonNode::Kind::Object ? pointerToken(n->key) : std::to_string(n->index));
+        const JsonNode& n = tree_->nodes[*it];
+        const bool member = tree_->nodes[n.parent].kind == JsonNode::Kind::Object;
+        out += "/" + (member ? pointerToken(tree_->key(n)) : std::to_string(n.index));
     }
     return out.empty() ? "/" : out;
 }
 
-const std::string& JsonValue::file() const { return *node_->tree->file; }
+const std::string& JsonValue::file() const { return *tree_->file; }
 
 std::string JsonValue::where() const {
-    const JsonTree& tree = *node_->tree;
-    const std::string file = excerpt(*tree.file, 200);
-    if (!tree.text) return file + " (" + excerpt(tree.origin, 80) + ")";
+    const std::string file = excerpt(*tree_->file, 200);
+    const JsonNode& n = node();
+    if (n.source > 0 || tree_->fileText.empty()) {
+        const std::string origin = n.source > 0 ? tree_->origins[n.source - 1] : "its defaults";
+        return file + " (" + excerpt(origin, 80) + ")";
+    }
     size_t line = 1, lineStart = 0;
-    const std::string& text = *tree.text;
-    const size_t end = std::min(node_->offset, text.size());
+    const size_t end = std::min(n.offset, tree_->fileText.size());
     for (size_t i = 0; i < end; ++i)
-        if (text[i] == '\n') {
+        if (tree_->fileText[i] == '\n') {
             ++line;
             lineStart = i + 1;
         }
@@ -120,61 +125,63 @@ std::string JsonValue::where() const {
 
 void JsonValue::fail(const std::string& what) const { throw SceneError(where() + ": " + excerpt(path(), 120), what); }
 
-bool JsonValue::isString() const { return node_->kind == JsonNode::Kind::String; }
-bool JsonValue::isNumber() const { return node_->kind == JsonNode::Kind::Number; }
-bool JsonValue::isBoolean() const { return node_->kind == JsonNode::Kind::Boolean; }
-bool JsonValue::isArray() const { return node_->kind == JsonNode::Kind::Array; }
-bool JsonValue::isObject() const { return node_->kind == JsonNode::Kind::Object; }
-bool JsonValue::isNull() const { return node_->kind == JsonNode::Kind::Null; }
+bool JsonValue::isString() const { return node().kind == JsonNode::Kind::String; }
+bool JsonValue::isNumber() const { return node().kind == JsonNode::Kind::Number; }
+bool JsonValue::isBoolean() const { return node().kind == JsonNode::Kind::Boolean; }
+bool JsonValue::isArray() const { return node().kind == JsonNode::Kind::Array; }
+bool JsonValue::isObject() const { return node().kind == JsonNode::Kind::Object; }
+bool JsonValue::isNull() const { return node().kind == JsonNode::Kind::Null; }
 
 std::string JsonValue::brief() const {
     std::string text;
-    dump(*node_, text, 40);
+    dump(*tree_, node(), text, 40);
     if (text.size() > 40) text = excerpt(text, 40);
     return text;
 }
 
 double JsonValue::number() const {
     if (!isNumber()) fail("expected a number, got " + brief());
-    return node_->number;  // finite: the parser refuses numbers out of a double's range
+    return node().number;  // finite: the parser refuses numbers out of a double's range
 }
 
 bool JsonValue::boolean() const {
     if (!isBoolean()) fail("expected true or false, got " + brief());
-    return node_->flag;
+    return node().flag;
 }
 
 std::string JsonValue::string() const {
     if (!isString()) fail("expected a string, got " + brief());
-    return node_->text;
+    return std::string(tree_->string(node()));
 }
 
 size_t JsonValue::size() const {
     if (!isArray()) fail("expected an array, got " + brief());
-    return node_->items.size();
+    return node().childCount;
 }
 
-JsonValue JsonValue::at(size_t index) const { return JsonValue(node_->items[index]); }
+JsonValue JsonValue::at(size_t index) const { return {*tree_, tree_->child(node(), index)}; }
 
 bool JsonValue::integer(long long& out) const {
-    if (node_->integer == JsonNode::Integer::Signed) {
-        out = node_->signedValue;
+    const JsonNode& n = node();
+    if (n.integer == JsonNode::Integer::Signed) {
+        out = n.signedValue;
         return true;
     }
-    if (node_->integer == JsonNode::Integer::Unsigned && node_->unsignedValue <= uint64_t(std::numeric_limits<long long>::max())) {
-        out = (long long)node_->unsignedValue;
+    if (n.integer == JsonNode::Integer::Unsigned && n.unsignedValue <= uint64_t(std::numeric_limits<long long>::max())) {
+        out = (long long)n.unsignedValue;
         return true;
     }
     return false;
 }
 
 bool JsonValue::unsignedInteger(uint64_t& out) const {
-    if (node_->integer == JsonNode::Integer::Unsigned) {
-        out = node_->unsignedValue;
+    const JsonNode& n = node();
+    if (n.integer == JsonNode::Integer::Unsigned) {
+        out = n.unsignedValue;
         return true;
     }
-    if (node_->integer == JsonNode::Integer::Signed && node_->signedValue >= 0) {
-        out = uint64_t(node_->signedValue);
+    if (n.integer == JsonNode::Integer::Signed && n.signedValue >= 0) {
+        out = uint64_t(n.signedValue);
         return true;
     }
     return false;
@@ -182,13 +189,19 @@ bool JsonValue::unsignedInteger(uint64_t& out) const {
 
 std::vector<std::string> JsonValue::keys() const {
     std::vector<std::string> out;
-    for (const JsonNode& m : node_->items) out.push_back(m.key);
+    for (size_t i = 0; i < memberCount(); ++i) out.emplace_back(keyAt(i));
     return out;
 }
 
+size_t JsonValue::memberCount() const { return node().kind == JsonNode::Kind::Object ? node().childCount : 0; }
+
+std::string JsonValue::keyAt(size_t i) const { return std::string(tree_->key(tree_->node(tree_->child(node(), i)))); }
+
 std::optional<JsonValue> JsonValue::member(const std::string& key) const {
-    if (const JsonNode* m = node_->member(key)) return JsonValue(*m);
-    return std::nullopt;
+    if (node().kind != JsonNode::Kind::Object) return std::nullopt;
+    const uint32_t m = tree_->member(node(), key);
+    if (m == JsonNode::kNone) return std::nullopt;
+    return JsonValue(*tree_, m);
 }
 
 JsonObject::JsonObject(const JsonValue& value) : value_(value) {
@@ -199,20 +212,24 @@ JsonValue JsonObject::required(const std::string& key) const {
     std::optional<JsonValue> v = optional(key);
     if (!v) {
         // A typo of the key is the likelier mistake than leaving it out: name both.
-        for (const std::string& k : value_.keys())
+        for (size_t i = 0; i < value_.memberCount(); ++i) {
+            const std::string k = value_.keyAt(i);
             if (!didYouMean(k, {key}).empty())
                 value_.member(k)->fail("unknown key \"" + excerpt(k) + "\"" + didYouMean(k, {key}) + " (\"" + key +
                                        "\" is required here)");
+        }
         value_.fail("missing required key \"" + key + "\"");
     }
     return *v;
 }
 
 void JsonObject::finish(const std::vector<std::string>& allowed) const {
-    for (const std::string& key : value_.keys())
+    for (size_t i = 0; i < value_.memberCount(); ++i) {
+        const std::string key = value_.keyAt(i);
         if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
             value_.member(key)->fail("unknown key \"" + excerpt(key) + "\"" + didYouMean(key, allowed) +
                                      "; allowed here: " + joinQuoted(allowed));
+    }
 }
 
 }  // namespace penumbra

@@ -13,10 +13,11 @@
 namespace penumbra {
 
 struct JsonNode;
+struct JsonTree;
 
 class JsonValue {
   public:
-    explicit JsonValue(const JsonNode& node) : node_(&node) {}
+    JsonValue(const JsonTree& tree, uint32_t node) : tree_(&tree), node_(node) {}
 
     [[noreturn]] void fail(const std::string& what) const;
     // "/objects/3/radius" ("/" for the whole file); "file:line:column" (or the file and the
@@ -41,15 +42,20 @@ class JsonValue {
     // A whole number written as one (no fraction or exponent) that fits; false otherwise.
     bool integer(long long& out) const;
     bool unsignedInteger(uint64_t& out) const;
-    // Keys of an object, in the file's order.
+    // Keys of an object, in the file's order (and one at a time, without a list).
     std::vector<std::string> keys() const;
+    size_t memberCount() const;
+    std::string keyAt(size_t i) const;
     std::optional<JsonValue> member(const std::string& key) const;
 
     // The value as compact JSON, cut to about 40 characters, for messages.
     std::string brief() const;
 
   private:
-    const JsonNode* node_;
+    const JsonNode& node() const;
+
+    const JsonTree* tree_;
+    uint32_t node_;
 };
 
 class JsonObject {

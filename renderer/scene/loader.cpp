@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/file.h"
 #include "scene/json_document.h"
 #include "scene/json_node.h"
 #include "scene/registry.h"
@@ -83,15 +84,13 @@ class SceneLoader final : public SceneJsonHandler {
     template <typename Parse>
     void section(const char* key, const TypeSpec& spec, Parse parse) {
         std::optional<JsonValue> v = top_->value(key);
-        if (!v) {
+        if (!v) {  // an empty object, which names itself as "its defaults" in messages
             defaults_.push_back(std::make_unique<JsonTree>());
             JsonTree& tree = *defaults_.back();
-            tree.root.kind = JsonNode::Kind::Object;
-            tree.root.tree = &tree;
+            tree.nodes.emplace_back().kind = JsonNode::Kind::Object;
             tree.rootPath = std::string("/") + key;
             tree.file = &file_;
-            tree.origin = "its defaults";
-            v = JsonValue(tree.root);
+            v = JsonValue(tree, 0);
         }
         Params params(*v, {&spec});
         parse(params);
@@ -114,7 +113,7 @@ class SceneLoader final : public SceneJsonHandler {
 
 }  // namespace
 
-LoadedScene loadSceneFromText(const std::string& text, const std::string& file, const std::string& baseDir,
+LoadedScene loadSceneFromText(std::string_view text, const std::string& file, const std::string& baseDir,
                               const std::vector<std::string>& overrides) {
     auto read = [&](bool buffered) {
         LoadedScene out;
@@ -131,12 +130,22 @@ LoadedScene loadSceneFromText(const std::string& text, const std::string& file, 
 }
 
 LoadedScene loadScene(const std::string& path, const std::vector<std::string>& overrides) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SceneError(path, "cannot open the scene file");
-    std::stringstream buffer;
-    buffer << in.rdbuf();
+    // Mapped, not read: the text is parsed where the page cache has it, with no copy.
+    const std::string where = excerpt(path, 200);
+    std::optional<MappedFile> mapped;
+    std::string piped;  // "-": standard input
+    try {
+        if (path == "-")
+            piped = readInputFile(path, "scene file");
+        else
+            mapped.emplace(path, "scene file");
+    } catch (const Error& e) {
+        throw SceneError(where, std::string(e.what()).substr(where.size() + 2));
+    }
+    const std::string_view text =
+        mapped ? std::string_view(reinterpret_cast<const char*>(mapped->data()), mapped->size()) : std::string_view(piped);
     const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-    return loadSceneFromText(buffer.str(), path, dir.empty() ? "." : dir.string(), overrides);
+    return loadSceneFromText(text, path, dir.empty() ? "." : dir.string(), overrides);
 }
 
 }  // namespace penumbra

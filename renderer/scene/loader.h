@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "camera/camera.h"
@@ -43,7 +44,7 @@ struct LoadedScene {
 LoadedScene loadScene(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // The same from JSON text; `file` names it in messages, `baseDir` resolves relative paths.
-LoadedScene loadSceneFromText(const std::string& text, const std::string& file, const std::string& baseDir,
+LoadedScene loadSceneFromText(std::string_view text, const std::string& file, const std::string& baseDir,
                               const std::vector<std::string>& overrides = {});
 
 }  // namespace penumbra

@@ -20,7 +20,7 @@ std::string expected(const Param& p) {
 
 }  // namespace
 
-float checkedFloat(const JsonValue& v, double x, const std::string& expected) {
+float checkedFloat(const JsonValue& v, double x, const char* expected) {
     const float f = float(x);
     if (!std::isfinite(f))
         v.fail(v.brief() + " is too large for the float it is used as (at most ±3.4e38); expected " + expected);
@@ -29,6 +29,15 @@ float checkedFloat(const JsonValue& v, double x, const std::string& expected) {
                expected);
     return f;
 }
+
+namespace {
+// checkedFloat for a value of parameter p; the message, only when needed, says what p allows.
+float checkedFloat(const JsonValue& v, double x, const Param& p) {
+    const float f = float(x);
+    if (std::isfinite(f) && (x == 0 || std::abs(f) >= FLT_MIN)) return f;
+    return checkedFloat(v, x, expected(p).c_str());
+}
+}  // namespace
 
 Params::Params(const JsonValue& value, std::initializer_list<const TypeSpec*> tables, std::vector<std::string> excluded)
     : object_(value), tables_(tables), excluded_(std::move(excluded)) {}
@@ -44,11 +53,12 @@ const Param& Params::row(const std::string& key) const {
     checkFailed(__FILE__, __LINE__, "the key \"" + key + "\" is read but in no parameter table");
 }
 
-std::optional<JsonValue> Params::value(const std::string& key) {
-    const Param& p = row(key);
-    std::optional<JsonValue> v = object_.optional(key);
+std::optional<JsonValue> Params::value(const std::string& key) { return value(row(key)); }
+
+std::optional<JsonValue> Params::value(const Param& p) {
+    std::optional<JsonValue> v = object_.optional(p.key);
     if (v && v->isNull()) v.reset();
-    if (!v && p.isRequired) object_.required(key);  // fails, with a did-you-mean for a typo
+    if (!v && p.isRequired) object_.required(p.key);  // fails, with a did-you-mean for a typo
     return v;
 }
 
@@ -58,7 +68,7 @@ float Params::number(const JsonValue& v, const Param& p) {
     if (!v.isNumber()) v.fail("expected " + expected(p) + ", got " + v.brief());
     const double x = v.number();
     if (!p.range.contains(x)) v.fail("expected " + expected(p) + ", got " + v.brief());
-    return checkedFloat(v, x, expected(p));
+    return checkedFloat(v, x, p);
 }
 
 long long Params::integer(const JsonValue& v, const Param& p) {
@@ -81,12 +91,12 @@ Vec3 Params::vector(const JsonValue& v) {
 Color Params::color(const JsonValue& v, const Param& p) {
     Color c;
     if (v.isNumber()) {
-        c = Color(checkedFloat(v, v.number(), expected(p)));
+        c = Color(checkedFloat(v, v.number(), p));
     } else {
         if (!v.isArray() || v.size() != 3)
             v.fail("expected a colour ([r, g, b] or one number), channels" + p.range.describe(false) + ", got " + v.brief());
-        c = {checkedFloat(v.at(0), v.at(0).number(), expected(p)), checkedFloat(v.at(1), v.at(1).number(), expected(p)),
-             checkedFloat(v.at(2), v.at(2).number(), expected(p))};
+        c = {checkedFloat(v.at(0), v.at(0).number(), p), checkedFloat(v.at(1), v.at(1).number(), p),
+             checkedFloat(v.at(2), v.at(2).number(), p)};
     }
     for (int k = 0; k < 3; ++k)
         if (!p.range.contains(c[k])) v.fail("colour channels must be" + p.range.describe(false) + ", got " + v.brief());
@@ -96,7 +106,7 @@ Color Params::color(const JsonValue& v, const Param& p) {
 float Params::number(const std::string& key) {
     const Param& p = row(key);
     CHECK(p.kind == ParamKind::Number);
-    const std::optional<JsonValue> v = value(key);
+    const std::optional<JsonValue> v = value(p);
     if (!v) {
         CHECK(p.hasDefault);
         return float(p.defaultNumber);
@@ -107,7 +117,7 @@ float Params::number(const std::string& key) {
 long long Params::integer(const std::string& key) {
     const Param& p = row(key);
     CHECK(p.kind == ParamKind::Integer);
-    const std::optional<JsonValue> v = value(key);
+    const std::optional<JsonValue> v = value(p);
     if (!v) {
         CHECK(p.hasDefault);
         return (long long)p.defaultNumber;
@@ -118,7 +128,7 @@ long long Params::integer(const std::string& key) {
 uint64_t Params::unsignedInteger(const std::string& key) {
     const Param& p = row(key);
     CHECK(p.kind == ParamKind::Integer);
-    const std::optional<JsonValue> v = value(key);
+    const std::optional<JsonValue> v = value(p);
     if (!v) {
         CHECK(p.hasDefault);
         return uint64_t(p.defaultNumber);
@@ -131,7 +141,7 @@ uint64_t Params::unsignedInteger(const std::string& key) {
 bool Params::boolean(const std::string& key) {
     const Param& p = row(key);
     CHECK(p.kind == ParamKind::Boolean);
-    const std::optional<JsonValue> v = value(key);
+    const std::optional<JsonValue> v = value(p);
     if (!v) {
         CHECK(p.hasDefault);
         return p.defaultFlag;
@@ -142,7 +152,7 @@ bool Params::boolean(const std::string& key) {
 std::string Params::string(const std::string& key) {
     const Param& p = row(key);
     CHECK(p.kind == ParamKind::String);
-    const std::optional<JsonValue> v = value(key);
+    const std::optional<JsonValue> v = value(p);
     if (!v) {
         CHECK(p.hasDefault);
         return p.defaultText;
@@ -153,7 +163,7 @@ std::string Params::string(const std::string& key) {
 std::string Params::choice(const std::string& key) {
     const Param& p = row(key);
     CHECK(p.kind == ParamKind::Choice);
-    const std::optional<JsonValue> v = value(key);
+    const std::optional<JsonValue> v = value(p);
     if (!v) {
         CHECK(p.hasDefault);
         return p.defaultText;
@@ -167,7 +177,7 @@ std::string Params::choice(const std::string& key) {
 Vec3 Params::vector(const std::string& key) {
     const Param& p = row(key);
     CHECK(p.kind == ParamKind::Vector);
-    const std::optional<JsonValue> v = value(key);
+    const std::optional<JsonValue> v = value(p);
     if (!v) {
         CHECK(p.hasDefault);
         return p.defaultVector;
@@ -178,7 +188,7 @@ Vec3 Params::vector(const std::string& key) {
 Color Params::color(const std::string& key) {
     const Param& p = row(key);
     CHECK(p.kind == ParamKind::Color);
-    const std::optional<JsonValue> v = value(key);
+    const std::optional<JsonValue> v = value(p);
     if (!v) {
         CHECK(p.hasDefault);
         return Color(p.defaultVector.x, p.defaultVector.y, p.defaultVector.z);
@@ -187,11 +197,21 @@ Color Params::color(const std::string& key) {
 }
 
 void Params::finish() const {
-    std::vector<std::string> allowed;
-    for (const TypeSpec* t : tables_)
-        for (const Param& p : t->params)
-            if (std::find(excluded_.begin(), excluded_.end(), p.key) == excluded_.end()) allowed.push_back(p.key);
-    object_.finish(allowed);
+    auto allowedKey = [&](const std::string& key) {
+        if (std::find(excluded_.begin(), excluded_.end(), key) != excluded_.end()) return false;
+        for (const TypeSpec* t : tables_)
+            if (t->find(key)) return true;
+        return false;
+    };
+    for (size_t i = 0; i < self().memberCount(); ++i)
+        if (!allowedKey(self().keyAt(i))) {
+            // Only now, for the message, the list of what is allowed here.
+            std::vector<std::string> allowed;
+            for (const TypeSpec* t : tables_)
+                for (const Param& p : t->params)
+                    if (std::find(excluded_.begin(), excluded_.end(), p.key) == excluded_.end()) allowed.push_back(p.key);
+            object_.finish(allowed);
+        }
 }
 
 }  // namespace penumbra

@@ -54,6 +54,8 @@ class Params {
     static Color color(const JsonValue& v, const Param& p);
 
   private:
+    std::optional<JsonValue> value(const Param& p);
+
     JsonObject object_;
     std::vector<const TypeSpec*> tables_;
     std::vector<std::string> excluded_;
@@ -61,6 +63,6 @@ class Params {
 
 // A float from a JSON number, or a failure at `v` saying what `expected` allows: non-finite as
 // a float, or denormal.
-float checkedFloat(const JsonValue& v, double x, const std::string& expected);
+float checkedFloat(const JsonValue& v, double x, const char* expected);
 
 }  // namespace penumbra
