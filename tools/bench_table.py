@@ -33,7 +33,7 @@ def main():
 
     def order(key):
         shape, geometry = key
-        return (shape, 0 if geometry == "analytic" else int(geometry.split(":")[1]))
+        return (shape, {"analytic": 0, "compact": 0.5}.get(geometry) or int(geometry.split(":")[1]))
 
     header = ["shape", "geometry", "silhouette error (of r)", "bytes/shape", "bytes/triangle"]
     header += [f"{q} {r} ns/ray" for q, r in QUERIES]
@@ -44,7 +44,8 @@ def main():
         cells = rows[key]
         any_run = next(iter(cells.values()))
         triangles = any_run["triangles"]
-        row = [shape, "analytic" if geometry == "analytic" else f"{int(triangles)} triangles",
+        row = [shape, {"analytic": "analytic, expanded", "compact": "analytic, compact"}.get(geometry)
+               or f"{int(triangles)} triangles",
                f"{any_run['silhouette_error']:.2e}" if triangles else "0 (exact)",
                f"{any_run['bytes_per_shape']:.0f}",
                f"{any_run['bytes_per_shape'] / triangles:.1f}" if triangles else "–"]

@@ -43,6 +43,13 @@ struct Cone {
 
     // Expects validateCone(base, top, baseRadius, topRadius) to have passed.
     static Cone make(const Vec3& base, const Vec3& top, float baseRadius, float topRadius, bool caps);
+    // The cone as the scene gave it (36 bytes, against the 160 of a Cone).
+    struct Compact {
+        Vec3 base, top;
+        float baseRadius, topRadius;
+        bool caps;
+        Cone expand() const { return make(base, top, baseRadius, topRadius, caps); }
+    };
 
     Bounds3 bounds() const { return frustumBounds(local, halfHeight, baseRadius, topRadius); }
     bool intersect(const Ray& ray, ShapeHit& hit) const;

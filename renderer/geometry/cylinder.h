@@ -36,6 +36,13 @@ struct Cylinder {
 
     // Expects validateCylinder(base, top, radius) to have passed.
     static Cylinder make(const Vec3& base, const Vec3& top, float radius, bool caps);
+    // The cylinder as the scene gave it (32 bytes, against the 120 of a Cylinder).
+    struct Compact {
+        Vec3 base, top;
+        float radius;
+        bool caps;
+        Cylinder expand() const { return make(base, top, radius, caps); }
+    };
 
     Bounds3 bounds() const { return frustumBounds(local, halfHeight, radius, radius); }
     // Closest hit with ray.tMin < t < ray.tMax; fills `hit` only on a hit.

@@ -24,6 +24,12 @@ struct Disk {
 
     // Expects validateDisk(centre, normal, radius) to have passed; `normal` need not be unit.
     static Disk make(const Vec3& centre, const Vec3& normal, float radius);
+    // The disk as the scene gave it (28 bytes, against the 104 of a Disk).
+    struct Compact {
+        Vec3 centre, normal;
+        float radius;
+        Disk expand() const { return make(centre, normal, radius); }
+    };
 
     Bounds3 bounds() const;
     bool intersect(const Ray& ray, ShapeHit& hit) const;

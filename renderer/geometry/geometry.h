@@ -33,6 +33,13 @@ struct HitRecord {
 
 enum class Representation : uint8_t { Triangles, Quads, Analytic };
 
+// How analytic sets keep their primitives once a scene is loaded (render.shape_storage): as the
+// scene gave them (Compact: a cone's two float points and radii, 36 bytes, with the solver's
+// double-precision frame rebuilt per test) or expanded (that frame stored: 160 bytes, no rebuild).
+// Auto expands sets of up to kExpandedShapesLimit primitives, where memory does not matter.
+enum class ShapeStorage : uint8_t { Auto, Compact, Expanded };
+constexpr size_t kExpandedShapesLimit = 1 << 16;
+
 // Vertex and index buffers of a native kind, read by the tracer: `indices` holds 3 (Triangles)
 // or 4 (Quads, in Embree's order v0..v3) vertex numbers per primitive.
 struct IndexedBuffers {
@@ -53,6 +60,10 @@ class Geometry {
     // Emitters (the quad lights' quads) are seen by camera and reflection rays, not by shadow
     // rays: a light never shadows itself or another light.
     virtual bool isEmitter() const { return false; }
+    // Called once the scene is loaded, before the tracer sees the geometry.
+    virtual void prepare(ShapeStorage storage) {}
+    // Bytes of this set's own records (not the tracer's), for the memory figures.
+    virtual size_t recordBytes() const = 0;
 
     // The shading record of a hit on primitive rec.primID. `hit` arrives with t, u, v and wo
     // set; the kind fills p, pError, ng (unit, on the side its winding calls outside), ns

@@ -23,6 +23,10 @@ class QuadSet final : public NativeGeometry {
     const char* kind() const override { return emitters_ ? "light quads" : "quads"; }
     size_t primitiveCount() const override { return shapes_.size(); }
     Representation representation() const override { return Representation::Quads; }
+    size_t recordBytes() const override {
+        return shapes_.size() * (sizeof(Parallelogram) + sizeof(uint32_t)) + vertices_.size() * sizeof(Vec3) +
+               indices_.size() * sizeof(uint32_t);
+    }
     bool isEmitter() const override { return emitters_; }
     IndexedBuffers buffers() const override {
         return {vertices_.data(), vertices_.size(), indices_.data(), shapes_.size()};

@@ -27,6 +27,12 @@ struct Sphere {
 
     // Expects validateSphere(centre, radius) to have passed.
     static Sphere make(const Vec3& centre, float radius);
+    // The sphere as the scene gave it (16 bytes, against the 104 of a Sphere).
+    struct Compact {
+        Vec3 centre;
+        float radius;
+        Sphere expand() const { return make(centre, radius); }
+    };
 
     Bounds3 bounds() const;
     bool intersect(const Ray& ray, ShapeHit& hit) const;

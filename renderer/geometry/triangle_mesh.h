@@ -26,6 +26,9 @@ class TriangleMesh final : public NativeGeometry {
     const char* kind() const override { return "triangles"; }
     size_t primitiveCount() const override { return triangleCount(); }
     Representation representation() const override { return Representation::Triangles; }
+    size_t recordBytes() const override {
+        return positions.size() * sizeof(Vec3) + normals.size() * sizeof(Vec3) + indices.size() * sizeof(uint32_t);
+    }
     IndexedBuffers buffers() const override {
         return {positions.data(), positions.size(), indices.data(), triangleCount()};
     }

@@ -122,11 +122,14 @@ LoadedScene loadSceneFromText(std::string_view text, const std::string& file, co
         readSceneJson(text, file, overrides, buffered, loader);
         return out;
     };
+    LoadedScene scene;
     try {
-        return read(false);
+        scene = read(false);
     } catch (const ReadBuffered&) {
-        return read(true);  // a key follows "objects": read again, building the elements after the file
+        scene = read(true);  // a key follows "objects": read again, building the elements after the file
     }
+    for (const std::unique_ptr<Geometry>& g : scene.scene.geometries) g->prepare(scene.render.shapeStorage);
+    return scene;
 }
 
 LoadedScene loadScene(const std::string& path, const std::vector<std::string>& overrides) {

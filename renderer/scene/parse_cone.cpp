@@ -20,7 +20,7 @@ void parseConeObject(Params& object, SceneBuilder& builder) {
         object.value("top_radius")->fail("base_radius and top_radius cannot both be 0");
     const bool caps = object.boolean("caps");
     checkShape(object, validateCone(axis.base, axis.top, baseRadius, topRadius));
-    builder.shapes<Cone>().add(Cone::make(axis.base, axis.top, baseRadius, topRadius, caps), builder.material(object));
+    builder.shapes<Cone>().add({axis.base, axis.top, baseRadius, topRadius, caps}, builder.material(object));
 }
 
 }  // namespace penumbra

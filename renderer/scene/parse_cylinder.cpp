@@ -16,7 +16,7 @@ void parseCylinderObject(Params& object, SceneBuilder& builder) {
     const float radius = object.number("radius");
     const bool caps = object.boolean("caps");
     checkShape(object, validateCylinder(axis.base, axis.top, radius));
-    builder.shapes<Cylinder>().add(Cylinder::make(axis.base, axis.top, radius, caps), builder.material(object));
+    builder.shapes<Cylinder>().add({axis.base, axis.top, radius, caps}, builder.material(object));
 }
 
 }  // namespace penumbra

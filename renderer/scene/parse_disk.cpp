@@ -15,7 +15,7 @@ void parseDiskObject(Params& object, SceneBuilder& builder) {
     if (!(length(normal) > 0)) object.value("normal")->fail("the normal must not be zero");
     const float radius = object.number("radius");
     checkShape(object, validateDisk(centre, normal, radius));
-    builder.shapes<Disk>().add(Disk::make(centre, normal, radius), builder.material(object));
+    builder.shapes<Disk>().add({centre, normal, radius}, builder.material(object));
 }
 
 }  // namespace penumbra

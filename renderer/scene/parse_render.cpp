@@ -33,7 +33,12 @@ const TypeSpec kRenderSpec{
      Param::choice("camera_sampling", {"stratified", "sobol"})
          .byDefault("stratified")
          .means("camera-sample pattern inside the pixel: jittered strata, or Owen-scrambled Sobol′ points"),
-     Param::object("adaptive", "render.adaptive").defaultIs("off").means("adaptive anti-aliasing, below")}};
+     Param::object("adaptive", "render.adaptive").defaultIs("off").means("adaptive anti-aliasing, below"),
+     Param::choice("shape_storage", {"auto", "compact", "expanded"})
+         .byDefault("auto")
+         .means("how analytic shapes are kept: as given (a cone in 36 bytes, its double-precision frame rebuilt "
+                "for every ray test), expanded (160 bytes, nothing rebuilt), or `auto`: expanded for up to 65536 "
+                "shapes of a type, compact above; the image is the same either way")}};
 
 const TypeSpec kAdaptiveSpec{
     "section", "render.adaptive", "adaptive anti-aliasing",
@@ -92,6 +97,8 @@ void parseRender(Params& render, RenderSettings& r) {
     r.shadow.ratioEstimator = render.choice("estimator") == "ratio";
     r.cameraSampling = render.choice("camera_sampling") == "sobol" ? CameraSampling::Sobol : CameraSampling::Stratified;
     if (const auto v = render.value("adaptive")) parseAdaptive(*v, r.adaptive);
+    const std::string storage = render.choice("shape_storage");
+    r.shapeStorage = storage == "compact" ? ShapeStorage::Compact : storage == "expanded" ? ShapeStorage::Expanded : ShapeStorage::Auto;
     if (const auto v = render.value("shadow_samples")) parseShadowSamples(*v, r.shadow);
 }
 

@@ -12,7 +12,7 @@ void parseSphereObject(Params& object, SceneBuilder& builder) {
     const Vec3 centre = object.vector("center");
     const float radius = object.number("radius");
     checkShape(object, validateSphere(centre, radius));
-    builder.shapes<Sphere>().add(Sphere::make(centre, radius), builder.material(object));
+    builder.shapes<Sphere>().add({centre, radius}, builder.material(object));
 }
 
 }  // namespace penumbra

@@ -48,6 +48,7 @@ struct RenderSettings {
     LightSampling lightSampling = LightSampling::Area;
     CameraSampling cameraSampling = CameraSampling::Stratified;
     AdaptiveSampling adaptive;
+    ShapeStorage shapeStorage = ShapeStorage::Auto;
 };
 
 struct RenderScene {

@@ -102,3 +102,24 @@ TEST(Determinism, SeedChangesTheNoiseOnly) {
 
 }  // namespace
 }  // namespace penumbra
+
+namespace penumbra {
+namespace {
+
+TEST(Determinism, CompactAndExpandedShapesAreBitIdentical) {
+    // render.shape_storage keeps analytic shapes as the scene gave them or expanded; expand() is
+    // make()'s own computation, so every hit, and every pixel, is the same.
+    for (const char* scene : {"/scenes/cones.json", "/scenes/seed.json"}) {
+        const std::string text = readFile(std::string(PENUMBRA_SOURCE_DIR) + scene);
+        const std::vector<std::string> small = {"film.width=64", "film.height=48", "render.spp=4",
+                                                "output.aovs=[\"depth\",\"normal\",\"albedo\"]"};
+        const Rendered compact = renderText(text, with(small, {"render.shape_storage=\"compact\""}));
+        const Rendered expanded = renderText(text, with(small, {"render.shape_storage=\"expanded\""}));
+        expectSamePixels(*compact.film, *expanded.film, compact.film->dataWindow());
+        EXPECT_TRUE(sameBytes(compact.film->depthBuffer(), expanded.film->depthBuffer())) << scene;
+        EXPECT_TRUE(sameBytes(compact.film->normalBuffer(), expanded.film->normalBuffer())) << scene;
+    }
+}
+
+}  // namespace
+}  // namespace penumbra

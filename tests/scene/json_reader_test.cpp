@@ -24,11 +24,12 @@ std::string loadError(const std::string& text, const std::vector<std::string>& o
     return "(no error)";
 }
 
-const std::vector<Sphere>& spheres(const LoadedScene& s) {
+std::vector<Sphere> spheres(const LoadedScene& s) {
+    std::vector<Sphere> out;
     for (const auto& g : s.scene.geometries)
-        if (const auto* set = dynamic_cast<const AnalyticShapes<Sphere>*>(g.get())) return set->shapes();
-    static const std::vector<Sphere> none;
-    return none;
+        if (const auto* set = dynamic_cast<const AnalyticShapes<Sphere>*>(g.get()))
+            for (uint32_t i = 0; i < set->primitiveCount(); ++i) out.push_back(set->shape(i));
+    return out;
 }
 
 const char* kMaterials = R"("materials": {"red": {"type": "matte", "color": [1, 0, 0]}})";

@@ -65,6 +65,7 @@ TEST(Parser, TablesAndStructsAgreeOnDefaults) {
     EXPECT_EQ(s.render.lightSampling, r.lightSampling);
     EXPECT_EQ(s.render.cameraSampling, r.cameraSampling);
     EXPECT_EQ(s.render.adaptive.enabled, r.adaptive.enabled);
+    EXPECT_EQ(s.render.shapeStorage, r.shapeStorage);
     const LoadedScene a = loadSceneFromText(R"({"render": {"adaptive": {}}})", "a.json", ".");
     EXPECT_EQ(a.render.adaptive.maxSpp, r.adaptive.maxSpp);
     EXPECT_EQ(a.render.adaptive.targetError, r.adaptive.targetError);

@@ -1,4 +1,5 @@
-// Cost of the analytic shapes (Embree user geometry, accel/shape_geometry.h) against the same
+// Cost of the analytic shapes (Embree user geometry, accel/analytic_adapter.h), expanded and
+// compact (geometry/analytic_shapes.h), against the same
 // shapes tessellated (geometry/tessellate.h) into native Embree triangles: ns per ray through
 // Accel::intersect and Accel::occluded, and Embree's bytes per shape, BVH included.
 //
@@ -12,7 +13,8 @@
 // The tessellated scenes trace the same rays.
 //
 // Counters: ns_per_ray; silhouette_error, the tessellation's maxError relative to the shape's
-// largest radius (0 for the analytic shape); bytes_per_shape, Accel::embreeBytes() / kShapes;
+// largest radius (0 for the analytic shape); bytes_per_shape, (Accel::embreeBytes() + the
+// geometry's own records) / kShapes;
 // triangles, per shape. Single-threaded (one benchmark thread; Embree's build threads are not
 // timed).
 #include <benchmark/benchmark.h>
@@ -79,18 +81,21 @@ std::vector<ShapeSpec> randomShapes(Kind kind) {
     return specs;
 }
 
-RenderScene analyticScene(Kind kind, const std::vector<ShapeSpec>& specs) {
+RenderScene analyticScene(Kind kind, const std::vector<ShapeSpec>& specs, ShapeStorage storage = ShapeStorage::Expanded) {
     RenderScene scene;
     auto cones = std::make_unique<AnalyticShapes<Cone>>();
     auto cylinders = std::make_unique<AnalyticShapes<Cylinder>>();
     auto spheres = std::make_unique<AnalyticShapes<Sphere>>();
     for (const ShapeSpec& s : specs) {
         switch (kind) {
-            case Kind::Cone: cones->add(Cone::make(s.base, s.top, s.baseRadius, s.topRadius, true), 0); break;
-            case Kind::Cylinder: cylinders->add(Cylinder::make(s.base, s.top, s.baseRadius, true), 0); break;
-            case Kind::Sphere: spheres->add(Sphere::make(s.base, s.baseRadius), 0); break;
+            case Kind::Cone: cones->add({s.base, s.top, s.baseRadius, s.topRadius, true}, 0); break;
+            case Kind::Cylinder: cylinders->add({s.base, s.top, s.baseRadius, true}, 0); break;
+            case Kind::Sphere: spheres->add({s.base, s.baseRadius}, 0); break;
         }
     }
+    cones->prepare(storage);
+    cylinders->prepare(storage);
+    spheres->prepare(storage);
     scene.geometries.push_back(std::move(cones));
     scene.geometries.push_back(std::move(cylinders));
     scene.geometries.push_back(std::move(spheres));
@@ -187,7 +192,7 @@ const Bench& bench(Kind kind, int triangles) {
         current = std::make_unique<Bench>();
         current->kind = kind;
         current->triangles = triangles;
-        current->scene = triangles == 0 ? analyticScene(kind, f.specs)
+        current->scene = triangles <= 0 ? analyticScene(kind, f.specs, triangles == 0 ? ShapeStorage::Expanded : ShapeStorage::Compact)
                                         : tessellatedScene(kind, f.specs, triangles, current->relativeError);
         current->accel = std::make_unique<Accel>(current->scene.geometries);
     }
@@ -214,21 +219,25 @@ void traceRays(benchmark::State& state, Kind kind, int triangles, bool occlusion
                                                       benchmark::Counter::kIsIterationInvariantRate |
                                                           benchmark::Counter::kInvert);
     state.counters["silhouette_error"] = b.relativeError;
-    state.counters["bytes_per_shape"] = double(b.accel->embreeBytes()) / kShapes;
-    state.counters["triangles"] = triangles;
+    size_t recordBytes = 0;
+    for (const auto& g : b.scene.geometries) recordBytes += g->recordBytes();
+    state.counters["bytes_per_shape"] = double(b.accel->embreeBytes() + recordBytes) / kShapes;
+    state.counters["triangles"] = std::max(triangles, 0);
 }
 
-// Names: <query>/<shape>/<hit|miss>/<analytic|tri:N>, grouped by scene.
+// Names: <query>/<shape>/<hit|miss>/<analytic|compact|tri:N>, grouped by scene ("analytic" keeps
+// the shapes expanded, "compact" as the scene gave them: ShapeStorage).
 const bool kRegistered = [] {
     for (Kind kind : {Kind::Cone, Kind::Cylinder, Kind::Sphere}) {
-        std::vector<int> variants = {0};
+        std::vector<int> variants = {0, -1};
         variants.insert(variants.end(), std::begin(kTessellations), std::end(kTessellations));
         for (int triangles : variants)
             for (bool occlusion : {false, true})
                 for (bool hits : {true, false}) {
                     const std::string name = std::string(occlusion ? "occluded/" : "intersect/") + kindName(kind) +
                                              (hits ? "/hit/" : "/miss/") +
-                                             (triangles ? "tri:" + std::to_string(triangles) : std::string("analytic"));
+                                             (triangles > 0 ? "tri:" + std::to_string(triangles)
+                                                            : std::string(triangles == 0 ? "analytic" : "compact"));
                     benchmark::RegisterBenchmark(name.c_str(), traceRays, kind, triangles, occlusion, hits);
                 }
     }
