@@ -17,13 +17,17 @@
 
 #include "core/error.h"
 #include "scene/json_node.h"
+#include "scene/json_number.h"
 
 namespace penumbra {
 
 namespace {
 
-constexpr unsigned kFlags = rapidjson::kParseCommentsFlag | rapidjson::kParseIterativeFlag |
-                            rapidjson::kParseValidateEncodingFlag | rapidjson::kParseNumbersAsStringsFlag;
+// The recursive reader (a third faster than the iterative one here) recurses once per nesting
+// level only after our handler accepted the level, and the handler refuses past kMaxJsonDepth:
+// so no file, however deep, can overflow the stack.
+constexpr unsigned kFlags =
+    rapidjson::kParseCommentsFlag | rapidjson::kParseValidateEncodingFlag | rapidjson::kParseNumbersAsStringsFlag;
 
 // "file:line:column" of byte `offset` of `text`.
 std::string position(const std::string& file, std::string_view text, size_t offset) {
@@ -36,31 +40,21 @@ std::string position(const std::string& file, std::string_view text, size_t offs
     return excerpt(file, 200) + ":" + std::to_string(line) + ":" + std::to_string(offset - lineStart + 1);
 }
 
-// A JSON number literal as a node's value: the double strtod gives, and the exact integer when
-// the literal is a whole number that fits. False when it is beyond a double's range.
+// A number literal as a node's value (json_number.h). False when it is beyond a double's range.
 bool setNumber(const char* s, size_t n, JsonNode& node) {
     node.kind = JsonNode::Kind::Number;
-    const char* end = s + n;
-    if (std::from_chars(s, end, node.number).ec != std::errc()) {
-        const std::string literal(s, n);  // out of range: strtod tells overflow from underflow
-        node.number = std::strtod(literal.c_str(), nullptr);
-        if (!std::isfinite(node.number)) return false;
-    }
-    bool integral = true;
-    for (const char* p = s; p != end; ++p) integral = integral && *p != '.' && *p != 'e' && *p != 'E';
-    if (!integral) return true;
-    if (*s == '-') {
-        if (std::from_chars(s, end, node.signedValue).ec == std::errc()) node.integer = JsonNode::Integer::Signed;
-    } else if (std::from_chars(s, end, node.unsignedValue).ec == std::errc()) {
-        node.integer = JsonNode::Integer::Unsigned;
-    }
+    JsonNumber number;
+    if (!parseJsonNumber(std::string_view(s, n), number)) return false;
+    node.number = number.value;
+    node.integer = number.isSigned ? JsonNode::Integer::Signed : number.isUnsigned ? JsonNode::Integer::Unsigned : JsonNode::Integer::None;
+    node.signedValue = number.signedValue;
+    node.unsignedValue = number.unsignedValue;
     return true;
 }
 
 // Builds a tree from the reader's events; offsets are `base` plus the stream's position, which
-// the iterative reader leaves at a bracket when it reports a container and just past a scalar
-// (hence the lengths below; a string's start is found back from its closing quote). Reused from
-// tree to tree: its lists keep their memory.
+// the reader leaves just past what it reports (hence the lengths below; a string's start is
+// found back from its closing quote). Reused from tree to tree: its lists keep their memory.
 class TreeBuilder {
   public:
     TreeBuilder(const rapidjson::MemoryStream& stream, size_t base) : stream_(stream), base_(base) {}
@@ -109,8 +103,9 @@ class TreeBuilder {
         return n;
     }
     bool open(JsonNode::Kind kind) {
-        if (depth_ >= kMaxJsonDepth) return fail("nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
-        value(kind, here());
+        if (depth_ >= kMaxJsonDepth)
+            return failAt("nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels", here() - 1);
+        value(kind, here() - 1);
         if (open_.size() <= size_t(depth_)) {
             open_.resize(depth_ + 1);
             lists_.resize(depth_ + 1);
@@ -468,7 +463,7 @@ class SceneReader {
     bool beginObjects() {
         split_ = true;
         inObjects_ = true;
-        top_.value(JsonNode::Kind::Array, top_.here());  // the placeholder: elements are not kept
+        top_.value(JsonNode::Kind::Array, top_.here() - 1);  // the placeholder: elements are not kept
         depth_ = 2;
         if (!buffered_) {
             top_.publishOpen();  // the top object is complete but for keys after "objects", which abandon this read
@@ -487,7 +482,7 @@ class SceneReader {
                 p.own->rootPath = "/objects/" + std::to_string(index);
                 element_.start(*p.own);
             } else {
-                p.span = element_.here();
+                p.span = element_.here() - 1;
             }
             buildingElement_ = isScalar;
             pending_.push_back(std::move(p));

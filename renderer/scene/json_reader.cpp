@@ -195,7 +195,8 @@ std::vector<std::string> JsonValue::keys() const {
 
 size_t JsonValue::memberCount() const { return node().kind == JsonNode::Kind::Object ? node().childCount : 0; }
 
-std::string JsonValue::keyAt(size_t i) const { return std::string(tree_->key(tree_->node(tree_->child(node(), i)))); }
+std::string_view JsonValue::keyAt(size_t i) const { return tree_->key(tree_->node(tree_->child(node(), i))); }
+JsonValue JsonValue::memberAt(size_t i) const { return {*tree_, tree_->child(node(), i)}; }
 
 std::optional<JsonValue> JsonValue::member(const std::string& key) const {
     if (node().kind != JsonNode::Kind::Object) return std::nullopt;
@@ -213,7 +214,7 @@ JsonValue JsonObject::required(const std::string& key) const {
     if (!v) {
         // A typo of the key is the likelier mistake than leaving it out: name both.
         for (size_t i = 0; i < value_.memberCount(); ++i) {
-            const std::string k = value_.keyAt(i);
+            const std::string k(value_.keyAt(i));
             if (!didYouMean(k, {key}).empty())
                 value_.member(k)->fail("unknown key \"" + excerpt(k) + "\"" + didYouMean(k, {key}) + " (\"" + key +
                                        "\" is required here)");
@@ -225,7 +226,7 @@ JsonValue JsonObject::required(const std::string& key) const {
 
 void JsonObject::finish(const std::vector<std::string>& allowed) const {
     for (size_t i = 0; i < value_.memberCount(); ++i) {
-        const std::string key = value_.keyAt(i);
+        const std::string key(value_.keyAt(i));
         if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
             value_.member(key)->fail("unknown key \"" + excerpt(key) + "\"" + didYouMean(key, allowed) +
                                      "; allowed here: " + joinQuoted(allowed));

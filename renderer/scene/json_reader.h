@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace penumbra {
@@ -45,7 +46,8 @@ class JsonValue {
     // Keys of an object, in the file's order (and one at a time, without a list).
     std::vector<std::string> keys() const;
     size_t memberCount() const;
-    std::string keyAt(size_t i) const;
+    std::string_view keyAt(size_t i) const;
+    JsonValue memberAt(size_t i) const;
     std::optional<JsonValue> member(const std::string& key) const;
 
     // The value as compact JSON, cut to about 40 characters, for messages.

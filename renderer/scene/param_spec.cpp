@@ -97,7 +97,7 @@ std::string Param::valueDescription() const {
     return plain.typeDescription();
 }
 
-const Param* TypeSpec::find(const std::string& key) const {
+const Param* TypeSpec::find(std::string_view key) const {
     for (const Param& p : params)
         if (p.key == key) return &p;
     return nullptr;

@@ -15,6 +15,7 @@
 #include <initializer_list>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "math/vec3.h"
@@ -186,7 +187,7 @@ struct TypeSpec {
     std::vector<Param> params;
     std::string notes;
 
-    const Param* find(const std::string& key) const;
+    const Param* find(std::string_view key) const;
 };
 
 // The keys of several groups in one list, in order (shared keys: an axis, a parallelogram).

@@ -40,13 +40,35 @@ float checkedFloat(const JsonValue& v, double x, const Param& p) {
 }  // namespace
 
 Params::Params(const JsonValue& value, std::initializer_list<const TypeSpec*> tables, std::vector<std::string> excluded)
-    : object_(value), tables_(tables), excluded_(std::move(excluded)) {}
+    : object_(value), excluded_(std::move(excluded)) {
+    CHECK_LE(tables.size(), kMaxTables);
+    for (const TypeSpec* t : tables) tableList_[tableCount_++] = t;
+    const size_t n = value.memberCount();
+    const Param** rows = inlineRows_;
+    if (n > kInlineMembers) {
+        moreRows_.resize(n);
+        rows = moreRows_.data();
+    }
+    for (size_t i = 0; i < n; ++i) {
+        rows[i] = tableRow(value.keyAt(i));
+        unknownKey_ = unknownKey_ || !rows[i];
+    }
+    rows_ = rows;
+}
+
+const Param* Params::tableRow(std::string_view key) const {
+    for (const std::string& e : excluded_)
+        if (e == key) return nullptr;
+    for (const TypeSpec* const* t = tablesBegin(); t != tablesEnd(); ++t)
+        if (const Param* p = (*t)->find(key)) return p;
+    return nullptr;
+}
 
 const Param& Params::row(const std::string& key) const {
     // A key a parser reads but its tables do not list would be undocumented: a bug, not input.
     const bool applies = std::find(excluded_.begin(), excluded_.end(), key) == excluded_.end();
-    for (const TypeSpec* t : tables_)
-        if (const Param* p = t->find(key)) {
+    for (const TypeSpec* const* t = tablesBegin(); t != tablesEnd(); ++t)
+        if (const Param* p = (*t)->find(key)) {
             CHECK(applies);
             return *p;
         }
@@ -56,7 +78,12 @@ const Param& Params::row(const std::string& key) const {
 std::optional<JsonValue> Params::value(const std::string& key) { return value(row(key)); }
 
 std::optional<JsonValue> Params::value(const Param& p) {
-    std::optional<JsonValue> v = object_.optional(p.key);
+    std::optional<JsonValue> v;
+    for (size_t i = 0, n = self().memberCount(); i < n; ++i)
+        if (rows_[i] == &p) {
+            v = self().memberAt(i);
+            break;
+        }
     if (v && v->isNull()) v.reset();
     if (!v && p.isRequired) object_.required(p.key);  // fails, with a did-you-mean for a typo
     return v;
@@ -197,21 +224,13 @@ Color Params::color(const std::string& key) {
 }
 
 void Params::finish() const {
-    auto allowedKey = [&](const std::string& key) {
-        if (std::find(excluded_.begin(), excluded_.end(), key) != excluded_.end()) return false;
-        for (const TypeSpec* t : tables_)
-            if (t->find(key)) return true;
-        return false;
-    };
-    for (size_t i = 0; i < self().memberCount(); ++i)
-        if (!allowedKey(self().keyAt(i))) {
-            // Only now, for the message, the list of what is allowed here.
-            std::vector<std::string> allowed;
-            for (const TypeSpec* t : tables_)
-                for (const Param& p : t->params)
-                    if (std::find(excluded_.begin(), excluded_.end(), p.key) == excluded_.end()) allowed.push_back(p.key);
-            object_.finish(allowed);
-        }
+    if (!unknownKey_) return;
+    // Only now, for the message, the list of what is allowed here.
+    std::vector<std::string> allowed;
+    for (const TypeSpec* const* t = tablesBegin(); t != tablesEnd(); ++t)
+        for (const Param& p : (*t)->params)
+            if (std::find(excluded_.begin(), excluded_.end(), p.key) == excluded_.end()) allowed.push_back(p.key);
+    object_.finish(allowed);
 }
 
 }  // namespace penumbra

@@ -26,6 +26,8 @@ class Params {
     // do not apply here (e.g. a texture's "colors" where a number is textured).
     Params(const JsonValue& value, std::initializer_list<const TypeSpec*> tables,
            std::vector<std::string> excluded = {});
+    Params(const Params&) = delete;  // rows_ may point into the object itself
+    Params& operator=(const Params&) = delete;
 
     bool has(const std::string& key);
     // The value of `key` when given; fails at the object when a required key is missing.
@@ -55,9 +57,21 @@ class Params {
 
   private:
     std::optional<JsonValue> value(const Param& p);
+    const Param* tableRow(std::string_view key) const;  // null when no table (or an exclusion) has it
 
     JsonObject object_;
-    std::vector<const TypeSpec*> tables_;
+    // Each member's table row, found once (nullptr: a key the tables do not allow), so a parser's
+    // reads compare pointers rather than strings. Inline for the usual handful of keys.
+    static constexpr size_t kInlineMembers = 16;
+    const Param* inlineRows_[kInlineMembers];
+    std::vector<const Param*> moreRows_;
+    const Param* const* rows_ = nullptr;
+    bool unknownKey_ = false;
+    static constexpr size_t kMaxTables = 4;
+    const TypeSpec* tableList_[kMaxTables];
+    size_t tableCount_ = 0;
+    const TypeSpec* const* tablesBegin() const { return tableList_; }
+    const TypeSpec* const* tablesEnd() const { return tableList_ + tableCount_; }
     std::vector<std::string> excluded_;
 };
 

@@ -137,7 +137,7 @@ TEST(Parser, UnknownKeyNamesPathAndAllowedKeys) {
     const std::string e = loadError(R"({"render": {"sppp": 4}})");
     EXPECT_EQ(e, "test.json: /render/sppp: unknown key \"sppp\" (did you mean \"spp\"?); allowed here: \"spp\", "
                  "\"max_depth\", \"throughput_cutoff\", \"seed\", \"tile_size\", \"shadow_samples\", \"light_sampling\", "
-                 "\"estimator\", \"camera_sampling\", \"adaptive\"");
+                 "\"estimator\", \"camera_sampling\", \"adaptive\", \"shape_storage\"");
 }
 
 TEST(Parser, UnknownTopLevelKey) {
