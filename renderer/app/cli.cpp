@@ -58,6 +58,7 @@ Options parseCommandLine(int argc, char** argv) {
     app.add_flag("--stats", o.stats, "Write statistics as JSON to stdout, or to FILE with --stats=FILE");
     app.add_option("--stats-file", o.statsFile)->group("");  // target of --stats=FILE
     app.add_flag("-q,--quiet", o.quiet, "No progress and no summary");
+    app.add_flag("--check", o.check, "Load and check each scene (keys, meshes, bulk files) and render nothing");
 
     // `--stats=FILE` names a file; a bare `--stats` must not swallow the next scene path.
     std::vector<std::string> args;

@@ -42,8 +42,8 @@ int main(int argc, char** argv) {
     std::vector<std::string> stats;
     for (const std::string& scene : options.scenes) {
         try {
-            const JobStats job = renderSceneFile(scene, options);
-            if (!options.quiet) printSummary(job);
+            const JobStats job = options.check ? checkSceneFile(scene, options) : renderSceneFile(scene, options);
+            if (!options.quiet) (options.check ? printCheckSummary : printSummary)(job);
             stats.push_back(statsJson(job));
         } catch (const Error& e) {
             fmt::print(stderr, "penumbra: error: {}\n", e.what());

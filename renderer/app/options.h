@@ -15,6 +15,7 @@ struct Options {
     std::string ocioConfig;              // --ocio; empty: $OCIO, else the built-in config
     int threads = 0;                     // 0: all hardware threads
     bool quiet = false;
+    bool check = false;                  // --check: load and check each scene, render nothing
     bool stats = false;                  // --stats: write the stats JSON
     std::string statsFile;               // "-" or empty: stdout
     bool describeRequested = false;      // --describe [TYPE]: print the format's tables, render nothing

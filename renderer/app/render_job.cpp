@@ -31,25 +31,42 @@ void JobStats::addPrimitives(const std::string& kind, size_t count) {
     primitives.emplace_back(kind, count);
 }
 
-JobStats renderSceneFile(const std::string& scenePath, const Options& options) {
-    JobStats stats;
+namespace {
+
+// Loads the scene into `stats`'s scene figures.
+LoadedScene load(const std::string& scenePath, const Options& options, JobStats& stats) {
     stats.scene = scenePath;
     stats.threads = options.threads > 0 ? options.threads : hardwareThreads();
-
-    auto start = std::chrono::steady_clock::now();
-    const LoadedScene loaded = loadScene(scenePath, options.overrides);
+    const auto start = std::chrono::steady_clock::now();
+    LoadedScene loaded = loadScene(scenePath, options.overrides);
     stats.loadSeconds = secondsSince(start);
+    for (const std::unique_ptr<Geometry>& g : loaded.scene.geometries) stats.addPrimitives(g->kind(), g->primitiveCount());
+    stats.lights = loaded.scene.lights.size();
+    stats.width = loaded.film.width;
+    stats.height = loaded.film.height;
+    return loaded;
+}
+
+}  // namespace
+
+JobStats checkSceneFile(const std::string& scenePath, const Options& options) {
+    JobStats stats;
+    load(scenePath, options, stats);
+    stats.peakBytes = peakResidentBytes();
+    return stats;
+}
+
+JobStats renderSceneFile(const std::string& scenePath, const Options& options) {
+    JobStats stats;
+    const LoadedScene loaded = load(scenePath, options, stats);
     const RenderScene& scene = loaded.scene;
-    for (const std::unique_ptr<Geometry>& g : scene.geometries) stats.addPrimitives(g->kind(), g->primitiveCount());
-    stats.lights = scene.lights.size();
+    auto start = std::chrono::steady_clock::now();
 
     const Accel accel(scene.geometries);
     stats.buildSeconds = accel.buildSeconds();
     stats.embreeBytes = accel.embreeBytes();
 
     const FilmSettings& filmSettings = loaded.film;
-    stats.width = filmSettings.width;
-    stats.height = filmSettings.height;
     stats.cropX0 = filmSettings.window.x0;
     stats.cropX1 = filmSettings.window.x1;
     stats.cropY0 = filmSettings.window.y0;

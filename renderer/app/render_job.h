@@ -33,5 +33,7 @@ struct JobStats {
 };
 
 JobStats renderSceneFile(const std::string& scenePath, const Options& options);
+// --check: load and check the scene (every key, every mesh and bulk file), render nothing.
+JobStats checkSceneFile(const std::string& scenePath, const Options& options);
 
 }  // namespace penumbra

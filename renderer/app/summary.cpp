@@ -18,6 +18,13 @@ std::string millions(uint64_t n) { return fmt::format("{:.2f}M", double(n) / 1e6
 
 }  // namespace
 
+void printCheckSummary(const JobStats& s) {
+    std::string sizes;
+    for (const auto& [kind, count] : s.primitives) sizes += fmt::format("{} {}, ", kind, count);
+    fmt::print(stderr, "{}: ok ({}lights {}; {}x{}); loaded in {:.3f} s, peak {:.1f} MiB\n", s.scene, sizes, s.lights,
+               s.width, s.height, s.loadSeconds, double(s.peakBytes) / kMiB);
+}
+
 void printSummary(const JobStats& s) {
     fmt::print(stderr, "Penumbra {}: {}\n", kVersion, s.scene);
     fmt::print(stderr, "  image      {}x{}, pixels [{},{})x[{},{}), {} spp (mean {:.1f}), {} threads\n", s.width, s.height,

@@ -9,6 +9,8 @@
 namespace penumbra {
 
 void printSummary(const JobStats& stats);
+// One line for a scene that --check loaded.
+void printCheckSummary(const JobStats& stats);
 std::string statsJson(const JobStats& stats);
 
 }  // namespace penumbra

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/utf8.h"
 #include "scene/json_node.h"
 #include "scene/json_number.h"
 
@@ -25,19 +26,13 @@ namespace {
 
 // The recursive reader (a third faster than the iterative one here) recurses once per nesting
 // level only after our handler accepted the level, and the handler refuses past kMaxJsonDepth:
-// so no file, however deep, can overflow the stack.
-constexpr unsigned kFlags =
-    rapidjson::kParseCommentsFlag | rapidjson::kParseValidateEncodingFlag | rapidjson::kParseNumbersAsStringsFlag;
+// so no file, however deep, can overflow the stack. UTF-8 is checked before, for the whole text
+// (core/utf8.h), faster than the reader's per-character check.
+constexpr unsigned kFlags = rapidjson::kParseCommentsFlag | rapidjson::kParseNumbersAsStringsFlag;
 
 // "file:line:column" of byte `offset` of `text`.
 std::string position(const std::string& file, std::string_view text, size_t offset) {
-    size_t line = 1, lineStart = 0;
-    for (size_t i = 0; i < offset && i < text.size(); ++i)
-        if (text[i] == '\n') {
-            ++line;
-            lineStart = i + 1;
-        }
-    return excerpt(file, 200) + ":" + std::to_string(line) + ":" + std::to_string(offset - lineStart + 1);
+    return excerpt(file, 200) + ":" + lineAndColumn(text, offset);
 }
 
 // A number literal as a node's value (json_number.h). False when it is beyond a double's range.
@@ -242,6 +237,8 @@ std::vector<std::unique_ptr<Override>> parseOverrides(const std::vector<std::str
             o->path.push_back(key);
         }
         o->valueText = a.substr(eq + 1);
+        if (firstInvalidUtf8(o->valueText) != std::string_view::npos)
+            throw SceneError(file, "--set \"" + excerpt(a) + "\": the value is not UTF-8 text");
         o->value.file = &file;
         bool json = true;
         try {
@@ -557,6 +554,8 @@ class SceneReader {
 
 void readSceneJson(std::string_view text, const std::string& file, const std::vector<std::string>& overrides,
                    bool buffered, SceneJsonHandler& handler) {
+    if (const size_t bad = firstInvalidUtf8(text); bad != std::string_view::npos)
+        throw SceneError(position(file, text, bad), "not UTF-8 text (an invalid byte sequence here)");
     const auto parsed = parseOverrides(overrides, file);
     SceneReader reader(text, file, parsed, buffered, handler);
     reader.read();

@@ -113,14 +113,20 @@ std::string JsonValue::where() const {
         const std::string origin = n.source > 0 ? tree_->origins[n.source - 1] : "its defaults";
         return file + " (" + excerpt(origin, 80) + ")";
     }
-    size_t line = 1, lineStart = 0;
-    const size_t end = std::min(n.offset, tree_->fileText.size());
-    for (size_t i = 0; i < end; ++i)
-        if (tree_->fileText[i] == '\n') {
+    return file + ":" + lineAndColumn(tree_->fileText, n.offset);
+}
+
+std::string lineAndColumn(std::string_view text, size_t offset) {
+    size_t line = 1, column = 1;
+    for (size_t i = 0; i < offset && i < text.size(); ++i) {
+        if (text[i] == '\n') {
             ++line;
-            lineStart = i + 1;
+            column = 1;
+        } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
+            ++column;  // columns count characters, not the bytes of multi-byte ones
         }
-    return file + ":" + std::to_string(line) + ":" + std::to_string(end - lineStart + 1);
+    }
+    return std::to_string(line) + ":" + std::to_string(column);
 }
 
 void JsonValue::fail(const std::string& what) const { throw SceneError(where() + ": " + excerpt(path(), 120), what); }

@@ -74,6 +74,9 @@ class JsonObject {
     JsonValue value_;
 };
 
+// "line:column" (1-based; columns count characters) of byte `offset` of `text`.
+std::string lineAndColumn(std::string_view text, size_t offset);
+
 // " (did you mean "radius"?)" for a key one or two edits from one of `known`, else "".
 std::string didYouMean(const std::string& key, const std::vector<std::string>& known);
 

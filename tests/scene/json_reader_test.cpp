@@ -71,8 +71,9 @@ TEST(JsonReader, OverridesReachTheElements) {
 TEST(JsonReader, HostileFilesGetPositionedErrors) {
     EXPECT_EQ(loadError(std::string(100000, '[') + std::string(100000, ']')), "j.json:1:65: nesting deeper than 64 levels");
     EXPECT_EQ(loadError(R"({"film": {"width": 64, "width": 32}})"), "j.json:1:24: duplicate key \"width\"");
-    EXPECT_EQ(loadError("{\"output\": {\"path\": \"a\xff.exr\"}}").rfind("j.json:1:", 0), 0u);
-    EXPECT_NE(loadError("{\"output\": {\"path\": \"a\xff.exr\"}}").find("Invalid encoding"), std::string::npos);
+    EXPECT_EQ(loadError("{\"output\": {\"path\": \"a\xff.exr\"}}"), "j.json:1:23: not UTF-8 text (an invalid byte sequence here)");
+    EXPECT_EQ(loadError("{// \xc3\xa9t\xc3\xa9 is fine, \xed\xa0\x80 (a surrogate) is not\n}"),
+              "j.json:1:18: not UTF-8 text (an invalid byte sequence here)");
     EXPECT_EQ(loadError("{\"camera\": {\"vfov\": 1e999}}"), "j.json:1:21: number out of range (not a finite double)");
     EXPECT_EQ(loadError(""), "j.json:1:1: syntax error: The document is empty");
     EXPECT_EQ(loadError("{} {}"), "j.json:1:4: syntax error: The document root must not be followed by other values");
