@@ -9,16 +9,22 @@
 #include <rapidjson/memorystream.h>
 #include <rapidjson/reader.h>
 
+#include <atomic>
 #include <charconv>
 #include <cmath>
+#include <condition_variable>
 #include <cstdlib>
+#include <deque>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/utf8.h"
 #include "scene/json_node.h"
-#include "scene/json_number.h"
 
 namespace penumbra {
 
@@ -33,18 +39,6 @@ constexpr unsigned kFlags = rapidjson::kParseCommentsFlag | rapidjson::kParseNum
 // "file:line:column" of byte `offset` of `text`.
 std::string position(const std::string& file, std::string_view text, size_t offset) {
     return excerpt(file, 200) + ":" + lineAndColumn(text, offset);
-}
-
-// A number literal as a node's value (json_number.h). False when it is beyond a double's range.
-bool setNumber(const char* s, size_t n, JsonNode& node) {
-    node.kind = JsonNode::Kind::Number;
-    JsonNumber number;
-    if (!parseJsonNumber(std::string_view(s, n), number)) return false;
-    node.number = number.value;
-    node.integer = number.isSigned ? JsonNode::Integer::Signed : number.isUnsigned ? JsonNode::Integer::Unsigned : JsonNode::Integer::None;
-    node.signedValue = number.signedValue;
-    node.unsignedValue = number.unsignedValue;
-    return true;
 }
 
 // Builds a tree from the reader's events; offsets are `base` plus the stream's position, which
@@ -156,9 +150,11 @@ class TreeBuilder {
         return true;
     }
     bool RawNumber(const char* s, rapidjson::SizeType n, bool) {
+        // Kept as written; converted on use. RapidJSON has refused exponents beyond a double's range.
         JsonNode& node = value(JsonNode::Kind::Number, here() - n);
-        if (!setNumber(s, n, node))
-            return failAt("number out of range (not a finite double): " + excerpt(std::string(s, n)), node.offset);
+        node.textBegin = uint32_t(tree_->chars.size());
+        node.textLength = n;
+        tree_->chars.append(s, n);
         return true;
     }
     bool String(const char* s, rapidjson::SizeType n, bool) {
@@ -336,6 +332,124 @@ void applyOverride(JsonTree& tree, uint32_t start, const Override& o, size_t fro
     graft(tree, n, o.value, "--set " + o.assignment);
 }
 
+// Hands the elements of "objects" to the handler in order while the reader goes on parsing: on a
+// second thread when the thread limit allows one, in batches of kBatch trees in a ring of
+// kBatches, so the two threads meet once per batch (and the trees keep their memory); else at
+// once, on the reader's thread. Either way the handler runs on one thread only. The consumer's
+// first SceneError is deferred (a key after "objects" may yet make the read buffered); once one
+// happened no further element is delivered.
+class ElementPipeline {
+  public:
+    using Deliver = std::function<void(JsonTree& tree, size_t index)>;
+
+    ElementPipeline(Deliver deliver, const std::string& file, std::string_view text)
+        : deliver_(std::move(deliver)), threaded_(activeThreadLimit() >= 2) {
+        batches_.resize(threaded_ ? kBatches : 1);
+        for (Batch& b : batches_) {
+            b.trees.resize(threaded_ ? kBatch : 1);
+            b.indices.resize(b.trees.size());
+            for (JsonTree& t : b.trees) {
+                t.file = &file;
+                t.fileText = text;
+            }
+        }
+        for (size_t i = 1; i < batches_.size(); ++i) free_.push_back(i);
+    }
+    ~ElementPipeline() { stop(); }
+
+    bool failed() const { return failed_.load(std::memory_order_relaxed); }
+
+    // The tree for element `index`, to be filled and then commit()ed.
+    JsonTree& next(size_t index) {
+        Batch& b = batches_[current_];
+        b.indices[b.count] = index;
+        JsonTree& tree = b.trees[b.count];
+        tree.rootPath = "/objects/" + std::to_string(index);
+        return tree;
+    }
+    void commit() {
+        Batch& b = batches_[current_];
+        if (!threaded_) {
+            run(b.trees[0], b.indices[0]);
+            return;
+        }
+        if (++b.count == kBatch) publish();
+    }
+    // After the parse: every element delivered; rethrows what is not a SceneError.
+    void finish() {
+        if (threaded_ && batches_[current_].count > 0) publish();
+        stop();
+        if (fatal_) std::rethrow_exception(fatal_);
+    }
+    std::exception_ptr deferred() const { return deferred_; }
+
+  private:
+    static constexpr size_t kBatch = 256, kBatches = 4;
+    struct Batch {
+        std::vector<JsonTree> trees;
+        std::vector<size_t> indices;
+        size_t count = 0;
+    };
+
+    void run(JsonTree& tree, size_t index) {
+        if (failed()) return;
+        try {
+            deliver_(tree, index);
+        } catch (const SceneError&) {
+            deferred_ = std::current_exception();
+            failed_ = true;
+        } catch (...) {
+            fatal_ = std::current_exception();
+            failed_ = true;
+        }
+    }
+    void publish() {
+        std::unique_lock<std::mutex> lock(mutex_);
+        ready_.push_back(current_);
+        if (!consumer_.joinable()) consumer_ = std::thread([this] { consume(); });
+        changed_.notify_all();
+        changed_.wait(lock, [&] { return !free_.empty(); });
+        current_ = free_.front();
+        free_.pop_front();
+    }
+    void consume() {
+        std::unique_lock<std::mutex> lock(mutex_);
+        for (;;) {
+            changed_.wait(lock, [&] { return !ready_.empty() || done_; });
+            if (ready_.empty()) return;
+            const size_t i = ready_.front();
+            ready_.pop_front();
+            lock.unlock();
+            Batch& b = batches_[i];
+            for (size_t k = 0; k < b.count; ++k) run(b.trees[k], b.indices[k]);
+            b.count = 0;
+            lock.lock();
+            free_.push_back(i);
+            changed_.notify_all();
+        }
+    }
+    void stop() {
+        if (!consumer_.joinable()) return;  // publish() starts the consumer: nothing is waiting
+        {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            done_ = true;
+        }
+        changed_.notify_all();
+        consumer_.join();
+    }
+    Deliver deliver_;
+    bool threaded_;
+    std::vector<Batch> batches_;
+    size_t current_ = 0;
+    std::deque<size_t> ready_, free_;
+    std::mutex mutex_;
+    std::condition_variable changed_;
+    std::thread consumer_;
+    bool done_ = false;
+    std::atomic<bool> failed_{false};
+    std::exception_ptr deferred_, fatal_;
+};
+
 // The top-level reader, the reader's handler: routes events to the builder of the top object
 // or to that of the current element of its "objects" array, which is built on its own and
 // handed over (streamed), or remembered by where it starts in the text (buffered).
@@ -344,7 +458,8 @@ class SceneReader {
     SceneReader(std::string_view text, const std::string& file, const std::vector<std::unique_ptr<Override>>& overrides,
                 bool buffered, SceneJsonHandler& handler)
         : text_(text), file_(file), overrides_(overrides), buffered_(buffered), handler_(handler),
-          stream_(text.data(), text.size()), top_(stream_, 0), element_(stream_, 0) {
+          stream_(text.data(), text.size()), top_(stream_, 0), element_(stream_, 0),
+          pipeline_([this](JsonTree& tree, size_t index) { deliverElement(tree, index); }, file, text) {
         top_.start(topTree_);
         for (JsonTree* t : {&topTree_, &elementTree_}) {
             t->file = &file;
@@ -356,8 +471,10 @@ class SceneReader {
         rapidjson::Reader reader;
         const rapidjson::ParseResult r = reader.Parse<kFlags>(stream_, *this);
         if (!r) throwSyntaxError(file_, text_, r, failed_ ? *failed_ : top_);
+        pipeline_.finish();
         if (lateKey_ && !buffered_) throw ReadBuffered();
         if (deferred_) std::rethrow_exception(deferred_);
+        if (pipeline_.deferred()) std::rethrow_exception(pipeline_.deferred());
         if (!sectionsDelivered_) deliverSections();
         for (Pending& p : pending_) {
             if (!p.own) {
@@ -485,19 +602,13 @@ class SceneReader {
             pending_.push_back(std::move(p));
             return;
         }
-        buildingElement_ = !deferred_ && !replacedObjects_;
-        if (!buildingElement_) return;
-        element_.start(elementTree_);
-        elementTree_.rootPath = "/objects/" + std::to_string(index);
+        buildingElement_ = !deferred_ && !replacedObjects_ && !pipeline_.failed();
+        if (buildingElement_) element_.start(pipeline_.next(index));
     }
     void endElement() {
         if (buffered_ || !buildingElement_) return;
         buildingElement_ = false;
-        try {
-            deliverElement(elementTree_, count_ - 1);
-        } catch (const SceneError&) {
-            deferred_ = std::current_exception();  // real unless a later key makes the read buffered
-        }
+        pipeline_.commit();
     }
     void deliverElement(JsonTree& tree, size_t index) {
         for (const auto& o : overrides_)
@@ -548,6 +659,7 @@ class SceneReader {
     size_t count_ = 0;
     std::vector<Pending> pending_;
     std::exception_ptr deferred_;
+    ElementPipeline pipeline_;  // last: destroyed (its thread joined) before what it delivers to
 };
 
 }  // namespace

@@ -4,8 +4,9 @@
 // the same memory and allocates nothing. Immutable once finished. Each node knows its parent
 // and its place in it (so a key path is computed only when an error needs it), its byte offset
 // in the file (so an error can name the line and column), and where it came from (the file, or
-// a --set override). Numbers keep the double strtod gives and, when written as a whole number
-// that fits, the exact integer. Internal to scene/: parsers see JsonValue (json_reader.h).
+// a --set override). A number keeps its literal, converted when a parser asks for it (json_number.h:
+// exactly as strtod), so the reader's thread only copies it. Internal to scene/: parsers see
+// JsonValue (json_reader.h).
 #pragma once
 
 #include <cstddef>
@@ -18,18 +19,13 @@ namespace penumbra {
 
 struct JsonNode {
     enum class Kind : uint8_t { Null, Boolean, Number, String, Array, Object };
-    enum class Integer : uint8_t { None, Signed, Unsigned };  // how a whole number fits
     static constexpr uint32_t kNone = ~0u;
 
     Kind kind = Kind::Null;
-    Integer integer = Integer::None;
     bool flag = false;   // Boolean
     uint32_t source = 0; // 0: the file; k: the tree's origins[k - 1] (an override)
-    double number = 0;   // Number
-    int64_t signedValue = 0;
-    uint64_t unsignedValue = 0;
     uint32_t keyBegin = 0, keyLength = 0;    // in the tree's chars: this node's key in its parent Object
-    uint32_t textBegin = 0, textLength = 0;  // String
+    uint32_t textBegin = 0, textLength = 0;  // in the tree's chars: a String's text, a Number's literal
     uint32_t parent = kNone;
     uint32_t index = 0;                      // position in the parent
     uint32_t firstChild = 0, childCount = 0; // in the tree's children (Array elements, Object members)

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "scene/json_node.h"
+#include "scene/json_number.h"
 
 namespace penumbra {
 
@@ -41,22 +42,13 @@ std::string pointerToken(std::string_view key) {
     return out;
 }
 
-std::string numberText(double v) {
-    char buffer[32];
-    return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);
-}
-
 // Compact JSON of a node, stopping once `out` is longer than `limit`.
 void dump(const JsonTree& t, const JsonNode& n, std::string& out, size_t limit) {
     if (out.size() > limit) return;
     switch (n.kind) {
         case JsonNode::Kind::Null: out += "null"; break;
         case JsonNode::Kind::Boolean: out += n.flag ? "true" : "false"; break;
-        case JsonNode::Kind::Number:
-            out += n.integer == JsonNode::Integer::Signed     ? std::to_string(n.signedValue)
-                   : n.integer == JsonNode::Integer::Unsigned ? std::to_string(n.unsignedValue)
-                                                              : numberText(n.number);
-            break;
+        case JsonNode::Kind::Number: out += std::string(t.string(n)); break;  // as written
         case JsonNode::Kind::String: out += "\"" + std::string(t.string(n).substr(0, limit)) + "\""; break;
         case JsonNode::Kind::Array:
         case JsonNode::Kind::Object: {
@@ -145,9 +137,15 @@ std::string JsonValue::brief() const {
     return text;
 }
 
+JsonNumber JsonValue::numberValue() const {
+    JsonNumber n;
+    if (!parseJsonNumber(tree_->string(node()), n)) fail("number out of range (not a finite double): " + brief());
+    return n;
+}
+
 double JsonValue::number() const {
     if (!isNumber()) fail("expected a number, got " + brief());
-    return node().number;  // finite: the parser refuses numbers out of a double's range
+    return numberValue().value;
 }
 
 bool JsonValue::boolean() const {
@@ -168,12 +166,13 @@ size_t JsonValue::size() const {
 JsonValue JsonValue::at(size_t index) const { return {*tree_, tree_->child(node(), index)}; }
 
 bool JsonValue::integer(long long& out) const {
-    const JsonNode& n = node();
-    if (n.integer == JsonNode::Integer::Signed) {
+    if (!isNumber()) return false;
+    const JsonNumber n = numberValue();
+    if (n.isSigned) {
         out = n.signedValue;
         return true;
     }
-    if (n.integer == JsonNode::Integer::Unsigned && n.unsignedValue <= uint64_t(std::numeric_limits<long long>::max())) {
+    if (n.isUnsigned && n.unsignedValue <= uint64_t(std::numeric_limits<long long>::max())) {
         out = (long long)n.unsignedValue;
         return true;
     }
@@ -181,12 +180,13 @@ bool JsonValue::integer(long long& out) const {
 }
 
 bool JsonValue::unsignedInteger(uint64_t& out) const {
-    const JsonNode& n = node();
-    if (n.integer == JsonNode::Integer::Unsigned) {
+    if (!isNumber()) return false;
+    const JsonNumber n = numberValue();
+    if (n.isUnsigned) {
         out = n.unsignedValue;
         return true;
     }
-    if (n.integer == JsonNode::Integer::Signed && n.signedValue >= 0) {
+    if (n.isSigned && n.signedValue >= 0) {
         out = uint64_t(n.signedValue);
         return true;
     }

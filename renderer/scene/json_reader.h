@@ -14,6 +14,7 @@
 namespace penumbra {
 
 struct JsonNode;
+struct JsonNumber;
 struct JsonTree;
 
 class JsonValue {
@@ -55,6 +56,7 @@ class JsonValue {
 
   private:
     const JsonNode& node() const;
+    JsonNumber numberValue() const;
 
     const JsonTree* tree_;
     uint32_t node_;

@@ -59,7 +59,9 @@ TEST_F(Cli, BatchReportsTheFailedSceneAndRendersTheRest) {
     write("bad.json", R"({"output": {"path": ")" + path("bad.exr") + R"("}, "render": {"spp": -1}})");
     const CliResult r = invoke(path("bad.json") + " " + path("good.json"));
     EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.err.find("bad.json:1:118: /render/spp: expected an integer 1…1048576, got -1"), std::string::npos) << r.err;
+    // The column depends on the temporary folder's name, which holds the process id.
+    EXPECT_NE(r.err.find("bad.json:1:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(": /render/spp: expected an integer 1…1048576, got -1"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("1 of 2 scenes failed"), std::string::npos) << r.err;
     EXPECT_TRUE(fs::exists(path("good.exr")));
     EXPECT_FALSE(fs::exists(path("bad.exr")));

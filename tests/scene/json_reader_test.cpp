@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "geometry/analytic_shapes.h"
 #include "geometry/sphere.h"
+#include "core/parallel.h"
 #include "scene/loader.h"
 
 namespace penumbra {
@@ -92,9 +93,44 @@ TEST(JsonReader, NumbersAreTheDoublesStrtodGives) {
     }
     // A float denormal, or a double that is no float at all (2.2e-308 would become 0), is refused.
     EXPECT_NE(loadError(R"({"camera": {"position": [7.0064923216240854e-46, 5, 5]}})")
-                  .find("/camera/position/0: 7.006492321624085e-46 is too close to 0"),
+                  .find("/camera/position/0: 7.0064923216240854e-46 is too close to 0"),
               std::string::npos);
     EXPECT_NE(loadError(R"({"camera": {"vfov": 2.2250738585072011e-308}})").find("too close to 0"), std::string::npos);
+}
+
+// Many elements: handed to the loader on a second thread in batches (or on one thread under a
+// thread limit of 1). The result, and the first error, must not depend on which.
+std::string manySpheres(size_t count, size_t bad) {
+    std::string objects;
+    for (size_t i = 0; i < count; ++i)
+        objects += std::string(i ? ",\n" : "") + R"({"type": "sphere", "center": [)" + std::to_string(i) + R"(, 0, 0], "radius": )" +
+                   (i == bad ? "-1" : "0.5") + ", \"material\": \"red\"}";
+    return objects;
+}
+
+TEST(JsonReader, ManyObjectsLoadTheSameOnOneThreadOrTwo) {
+    const std::string text = std::string("{") + kMaterials + ", \"objects\": [" + manySpheres(5000, 5000) + "]}";
+    std::vector<Sphere> one, two;
+    {
+        const ThreadLimit limit(1);
+        one = spheres(loadSceneFromText(text, "m.json", "."));
+    }
+    {
+        const ThreadLimit limit(2);
+        two = spheres(loadSceneFromText(text, "m.json", "."));
+    }
+    ASSERT_EQ(one.size(), 5000u);
+    ASSERT_EQ(two.size(), 5000u);
+    for (size_t i = 0; i < one.size(); ++i) ASSERT_EQ(one[i].local.centre, two[i].local.centre) << i;
+    EXPECT_EQ(two[4321].local.centre.x, 4321.0);
+    // The first bad element is the error, on either thread count, streamed or buffered.
+    const std::string bad = std::string("{") + kMaterials + ", \"objects\": [" + manySpheres(5000, 3333) + "]}";
+    const std::string badFirst = std::string("{\"objects\": [") + manySpheres(5000, 3333) + "], " + kMaterials + "}";
+    for (int threads : {1, 2}) {
+        const ThreadLimit limit(threads);
+        EXPECT_EQ(loadError(bad), "j.json:3334:54: /objects/3333/radius: expected a number > 0, got -1") << threads;
+        EXPECT_EQ(loadError(badFirst), "j.json:3334:54: /objects/3333/radius: expected a number > 0, got -1") << threads;
+    }
 }
 
 }  // namespace

@@ -102,11 +102,11 @@ TEST(Parser, NullMeansTheDefault) {
 }
 
 TEST(Parser, NumbersMustFitTheFloatTheyBecome) {
-    EXPECT_NE(loadError(R"({"camera": {"position": [0, 1e39, 0]}})").find("/camera/position/1: 1e+39 is too large"),
+    EXPECT_NE(loadError(R"({"camera": {"position": [0, 1e39, 0]}})").find("/camera/position/1: 1e39 is too large"),
               std::string::npos);
     EXPECT_NE(loadError(R"({"camera": {"vfov": 1e-45}})").find("/camera/vfov: 1e-45 is too close to 0"), std::string::npos);
     EXPECT_NE(loadError(R"({"lights": [{"type": "point", "position": [0,1,0], "intensity": 1e308}]})")
-                  .find("/lights/0/intensity: 1e+308 is too large"),
+                  .find("/lights/0/intensity: 1e308 is too large"),
               std::string::npos);
 }
 
