@@ -27,11 +27,15 @@ TypeTable<LightParser>& lightTypes() {
 TypeTable<ObjectParser>& objectTypes() {
     static TypeTable<ObjectParser> table = {
         {"cone", {&kConeSpec, parseConeObject}},
+        {"cone_set", {&kConeSetSpec, parseConeSetObject}},
         {"cylinder", {&kCylinderSpec, parseCylinderObject}},
+        {"cylinder_set", {&kCylinderSetSpec, parseCylinderSetObject}},
         {"disk", {&kDiskSpec, parseDiskObject}},
+        {"disk_set", {&kDiskSetSpec, parseDiskSetObject}},
         {"mesh", {&kMeshSpec, parseMeshObject}},
         {"quad", {&kQuadSpec, parseQuadObject}},
         {"sphere", {&kSphereSpec, parseSphereObject}},
+        {"sphere_set", {&kSphereSetSpec, parseSphereSetObject}},
     };
     return table;
 }
@@ -105,7 +109,11 @@ uint32_t SceneBuilder::material(Params& object) {
         }
         return uint32_t(defaultMaterial_);
     }
-    const std::string name = key->string();
+    return materialNamed(*key);
+}
+
+uint32_t SceneBuilder::materialNamed(const JsonValue& nameValue) {
+    const std::string name = nameValue.string();
     for (size_t i = 0; i < scene_.materialNames.size(); ++i)
         if (scene_.materialNames[i] == name) return uint32_t(i);
     std::vector<std::string> defined;
@@ -113,10 +121,11 @@ uint32_t SceneBuilder::material(Params& object) {
     for (const std::string& n : scene_.materialNames)
         if (n != "(default)") {
             defined.push_back(n);
-            known += (known.empty() ? "\"" : ", \"") + n + "\"";
+            if (defined.size() <= 12) known += (known.empty() ? "\"" : ", \"") + excerpt(n, 40) + "\"";
         }
-    key->fail("unknown material \"" + excerpt(name) + "\"" + didYouMean(name, defined) + "; defined in \"materials\": " +
-              (known.empty() ? "none" : known));
+    if (defined.size() > 12) known += ", … (" + std::to_string(defined.size()) + " in all)";
+    nameValue.fail("unknown material \"" + excerpt(name) + "\"" + didYouMean(name, defined) + "; defined in \"materials\": " +
+                   (known.empty() ? "none" : known));
 }
 
 }  // namespace penumbra

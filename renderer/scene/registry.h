@@ -39,6 +39,8 @@ class SceneBuilder {
     std::filesystem::path resolve(const std::string& path) const;
     // The optional "material" key (materialParam()): a name from "materials", or the default grey matte.
     uint32_t material(Params& object);
+    // The scene material a name (a JSON string) refers to.
+    uint32_t materialNamed(const JsonValue& name);
     void addMaterial(const std::string& name, std::unique_ptr<Material> material);
 
     // A geometry set of its own (a mesh), registered in the order parsers add them.
@@ -120,6 +122,11 @@ void parseCylinderObject(Params& object, SceneBuilder& builder);
 void parseConeObject(Params& object, SceneBuilder& builder);
 void parseSphereObject(Params& object, SceneBuilder& builder);
 void parseDiskObject(Params& object, SceneBuilder& builder);
+extern const TypeSpec kConeSetSpec, kCylinderSetSpec, kSphereSetSpec, kDiskSetSpec;
+void parseConeSetObject(Params& object, SceneBuilder& builder);
+void parseCylinderSetObject(Params& object, SceneBuilder& builder);
+void parseSphereSetObject(Params& object, SceneBuilder& builder);
+void parseDiskSetObject(Params& object, SceneBuilder& builder);
 extern const TypeSpec kNoiseSpec, kTurbulenceSpec, kMarbleSpec, kWoodSpec, kCheckerSpec;
 ParsedPattern parseNoisePattern(Params& texture);
 ParsedPattern parseTurbulencePattern(Params& texture);
