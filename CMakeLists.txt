@@ -140,6 +140,11 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME SceneDocs.ManualsMatchTheParserTables
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/scene_docs.py --check --penumbra $<TARGET_FILE:penumbra>)
 
+# Bulk sets (.npy columns) render bit-identically to the same shapes as JSON objects.
+add_test(NAME BulkSets.RenderAsTheirObjects
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bulk_sets.sh --penumbra $<TARGET_FILE:penumbra>)
+set_tests_properties(BulkSets.RenderAsTheirObjects PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # Agreement with an independent renderer (Mitsuba 3's direct integrator) on diffuse scenes;
 # the script installs Mitsuba from PyPI into .venv-tools/ and exits 77 (skipped) where it cannot.
 add_test(NAME MitsubaAgreement
