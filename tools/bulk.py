@@ -110,8 +110,9 @@ def from_json(scene_path, out):
             raise SystemExit(f"{scene_path}: {shape} objects with and without a material cannot share a set")
         else:
             material = {"materials": names, "material_index": [names.index(o["material"]) for o in objs]}
-        sets.append(write_set(out / "columns", shape, prefix=f"{shape}_{'caps' if caps else 'open'}",
-                              caps=None if shape not in ("cone", "cylinder") else caps, **material, **columns))
+        capped = shape in ("cone", "cylinder")
+        prefix = f"{shape}_{'caps' if caps else 'open'}" if capped else shape
+        sets.append(write_set(out / "columns", shape, prefix=prefix, caps=caps if capped else None, **material, **columns))
     scene["objects"] = kept + sets
     (out / "scene.json").write_text(json.dumps(scene, indent=1))
     return out / "scene.json"
