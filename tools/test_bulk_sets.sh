@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ctest BulkSets.RenderAsTheirObjects: every shipped scene with analytic shapes, rewritten by
+# ctest BulkSets.RenderAsTheirObjects: every shipped scene with analytic shapes or instances, rewritten by
 # tools/bulk.py with its shapes as .npy bulk sets, renders bit-identically (tools/image_hashes.py)
 # to the scene itself. Sets up numpy and OpenEXR in .venv-tools/ if missing; exits 77 (skipped)
 # where they cannot be installed.   tools/test_bulk_sets.sh --penumbra build/penumbra
@@ -17,7 +17,7 @@ fi
 OUT="$(mktemp -d)"
 trap 'rm -rf "$OUT"' EXIT
 status=0
-for scene in cones seed compare_cones compare_cylinders; do
+for scene in cones seed compare_cones compare_cylinders forest; do
   "$VENV/bin/python" "$ROOT/tools/bulk.py" from-json "$ROOT/scenes/$scene.json" "$OUT/$scene" >/dev/null
   for variant in "$ROOT/scenes/$scene.json" "$OUT/$scene/scene.json"; do
     tag=$([ "$variant" = "$ROOT/scenes/$scene.json" ] && echo objects || echo sets)

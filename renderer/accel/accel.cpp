@@ -6,32 +6,20 @@
 #include <atomic>
 #include <chrono>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include "accel/analytic_adapter.h"
+#include "accel/embree_ray.h"
+#include "accel/instance_adapter.h"
 #include "core/check.h"
 #include "core/error.h"
 
 namespace penumbra {
 
 namespace {
-
-void fillRay(const Ray& ray, unsigned mask, RTCRay& r) {
-    r.org_x = ray.o.x;
-    r.org_y = ray.o.y;
-    r.org_z = ray.o.z;
-    r.dir_x = ray.d.x;
-    r.dir_y = ray.d.y;
-    r.dir_z = ray.d.z;
-    r.tnear = ray.tMin;
-    r.tfar = ray.tMax;
-    r.time = 0;
-    r.mask = mask;
-    r.id = 0;
-    r.flags = 0;
-}
 
 // The first error Embree reported on any thread. Embree calls the error function on the thread
 // whose call failed, so it is written under a lock; `any` lets the hot path look without one.
@@ -59,12 +47,16 @@ class EmbreeErrors {
 struct Accel::Impl {
     RTCDevice device = nullptr;
     RTCScene rtcScene = nullptr;
-    std::vector<const Geometry*> geometries;  // by Embree geometry id
+    std::vector<const Geometry*> geometries;  // by Embree geometry id: the index in the list
+    std::map<const Prototype*, RTCScene> prototypes;  // each instanced prototype's scene, built once
+    std::vector<std::unique_ptr<InstanceBinding>> bindings;  // in instance-number order
+    uint64_t instanceCount = 0;
     std::atomic<int64_t> bytes{0};
     EmbreeErrors errors;
 
     ~Impl() {
         if (rtcScene) rtcReleaseScene(rtcScene);
+        for (const auto& [prototype, scene] : prototypes) rtcReleaseScene(scene);
         if (device) rtcReleaseDevice(device);
     }
 
@@ -74,6 +66,15 @@ struct Accel::Impl {
     static bool onMemory(void* user, ssize_t delta, bool) {
         static_cast<Impl*>(user)->bytes.fetch_add(int64_t(delta), std::memory_order_relaxed);
         return true;  // never refuse an allocation; the number is for reporting
+    }
+
+    RTCScene newScene() {
+        RTCScene scene = rtcNewScene(device);
+        // ROBUST: watertight triangle and quad tests, so rays through shared edges and the light
+        // quad's diagonal never slip through.
+        rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+        errors.check("creating a scene");
+        return scene;
     }
 
     // Copies a native kind's buffers into Embree's own (4-byte padded, as Embree reads vertices
@@ -92,18 +93,44 @@ struct Accel::Impl {
         return geom;
     }
 
-    RTCGeometry analyticGeometry(const AnalyticGeometry& g) {
+    // A user geometry of `count` primitives whose callbacks are Adapter's, with `user` as data.
+    template <typename Adapter>
+    RTCGeometry userGeometry(size_t count, void* user) {
         RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
         errors.check("creating a geometry");
-        rtcSetGeometryUserPrimitiveCount(geom, unsigned(g.primitiveCount()));
-        rtcSetGeometryUserData(geom, const_cast<AnalyticGeometry*>(&g));
-        rtcSetGeometryBoundsFunction(geom, &AnalyticAdapter::bounds, nullptr);
-        rtcSetGeometryIntersectFunction(geom, &AnalyticAdapter::intersect);
-        rtcSetGeometryOccludedFunction(geom, &AnalyticAdapter::occluded);
+        rtcSetGeometryUserPrimitiveCount(geom, unsigned(count));
+        rtcSetGeometryUserData(geom, user);
+        rtcSetGeometryBoundsFunction(geom, &Adapter::bounds, nullptr);
+        rtcSetGeometryIntersectFunction(geom, &Adapter::intersect);
+        rtcSetGeometryOccludedFunction(geom, &Adapter::occluded);
         return geom;
     }
 
-    void add(const Geometry& g) {
+    // The prototype's scene, built on first use (a prototype no instance uses costs nothing).
+    RTCScene prototypeScene(const Prototype& prototype) {
+        RTCScene& scene = prototypes[&prototype];
+        if (scene) return scene;
+        scene = newScene();
+        for (size_t i = 0; i < prototype.geometries.size(); ++i) add(scene, *prototype.geometries[i], unsigned(i));
+        rtcCommitScene(scene);
+        errors.check("building a prototype's BVH");
+        return scene;
+    }
+
+    RTCGeometry instances(const InstanceSet& set) {
+        if (instanceCount + set.primitiveCount() >= RTC_INVALID_GEOMETRY_ID)
+            throw Error("more than " + std::to_string(RTC_INVALID_GEOMETRY_ID - 1) + " instances in one scene");
+        auto binding = std::make_unique<InstanceBinding>();
+        binding->set = &set;
+        binding->prototype = prototypeScene(set.prototype());
+        binding->firstNumber = uint32_t(instanceCount);
+        instanceCount += set.primitiveCount();
+        bindings.push_back(std::move(binding));
+        return userGeometry<InstanceAdapter>(set.primitiveCount(), bindings.back().get());
+    }
+
+    // Registers g in `scene` under geometry id `id` (its index in its list).
+    void add(RTCScene scene, const Geometry& g, unsigned id) {
         if (g.primitiveCount() == 0) return;
         RTCGeometry geom = nullptr;
         switch (g.representation()) {
@@ -113,15 +140,29 @@ struct Accel::Impl {
             case Representation::Quads:
                 geom = nativeGeometry(static_cast<const NativeGeometry&>(g), RTC_GEOMETRY_TYPE_QUAD, RTC_FORMAT_UINT4, 4);
                 break;
-            case Representation::Analytic: geom = analyticGeometry(static_cast<const AnalyticGeometry&>(g)); break;
+            case Representation::Analytic:
+                geom = userGeometry<AnalyticAdapter>(g.primitiveCount(), const_cast<Geometry*>(&g));
+                break;
+            case Representation::Instances: {
+                const auto& set = static_cast<const InstanceSet&>(g);
+                if (set.prototype().primitiveCount() == 0) return;  // nothing to see
+                geom = instances(set);
+                break;
+            }
         }
         rtcSetGeometryMask(geom, g.isEmitter() ? kEmitterMask : kSurfaceMask);
         rtcCommitGeometry(geom);
-        const unsigned id = rtcAttachGeometry(rtcScene, geom);
+        rtcAttachGeometryByID(scene, geom, id);
         rtcReleaseGeometry(geom);
         errors.check("adding geometry");
-        if (geometries.size() <= id) geometries.resize(id + 1);
-        geometries[id] = &g;
+    }
+
+    // The binding of the instance numbered `number`.
+    const InstanceBinding& bindingOf(uint32_t number) const {
+        const auto after = std::upper_bound(bindings.begin(), bindings.end(), number,
+                                            [](uint32_t n, const auto& b) { return n < b->firstNumber; });
+        DCHECK(after != bindings.begin());
+        return **(after - 1);
     }
 };
 
@@ -132,12 +173,12 @@ Accel::Accel(const GeometryList& geometries) : impl_(std::make_unique<Impl>()) {
     if (!s.device) throw Error("cannot create the Embree device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
     rtcSetDeviceErrorFunction(s.device, &Impl::onError, &s);
     rtcSetDeviceMemoryMonitorFunction(s.device, &Impl::onMemory, &s);
-    s.rtcScene = rtcNewScene(s.device);
-    // ROBUST: watertight triangle and quad tests, so rays through shared edges and the light
-    // quad's diagonal never slip through.
-    rtcSetSceneFlags(s.rtcScene, RTC_SCENE_FLAG_ROBUST);
-    s.errors.check("creating the scene");
-    for (const std::unique_ptr<Geometry>& g : geometries) s.add(*g);
+    s.rtcScene = s.newScene();
+    s.geometries.reserve(geometries.size());
+    for (size_t i = 0; i < geometries.size(); ++i) {
+        s.geometries.push_back(geometries[i].get());
+        s.add(s.rtcScene, *geometries[i], unsigned(i));
+    }
     rtcCommitScene(s.rtcScene);
     s.errors.check("building the BVH");
     buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -168,6 +209,7 @@ bool Accel::intersect(const Ray& ray, HitRecord& hit) const {
     hit.ng = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};
     hit.geomID = rh.hit.geomID;
     hit.primID = rh.hit.primID;
+    hit.instID = rh.hit.instID[0];
     return true;
 }
 
@@ -238,13 +280,20 @@ void Accel::occluded(const Ray* rays, int count, uint8_t* blocked) const {
 }
 
 SurfaceHit Accel::surfaceHit(const Ray& ray, const HitRecord& rec) const {
-    DCHECK_LT(rec.geomID, impl_->geometries.size());
     SurfaceHit hit;
     hit.t = rec.t;
     hit.u = rec.u;
     hit.v = rec.v;
     hit.wo = -normalize(ray.d);
-    geometry(rec.geomID).surfaceHit(ray, rec, hit);
+    if (rec.instID == RTC_INVALID_GEOMETRY_ID) {
+        DCHECK_LT(rec.geomID, impl_->geometries.size());
+        geometry(rec.geomID).surfaceHit(ray, rec, hit);
+    } else {
+        const InstanceBinding& b = impl_->bindingOf(rec.instID);
+        HitRecord inSet = rec;
+        inSet.instID = rec.instID - b.firstNumber;
+        b.set->surfaceHit(ray, inSet, hit);
+    }
     orientTowardViewer(hit);
     DCHECK_GE(dot(hit.ng, hit.wo), 0.0f);
     return hit;

@@ -1,6 +1,8 @@
 // Accel: the Embree 3 device and scene for one RenderScene — the only code that sees Embree.
 // It registers each of the scene's geometry sets (geometry/geometry.h) by its representation —
-// native triangles, native quads or analytic user geometry — and knows no kind of geometry.
+// native triangles, native quads, analytic user geometry, or instances of a prototype, whose
+// own scene it builds once (a two-level BVH) — and knows no kind of geometry. Geometry ids are
+// the sets' indices in their list (the scene's, or the prototype's for a hit in an instance).
 // Intersection is two-phase: intersect() returns the cheap HitRecord Embree fills (t, ids,
 // u, v); surfaceHit() has the hit's geometry build the full shading record once, for the
 // closest hit. Emitter geometry (the quad lights' quads) is visible to camera and

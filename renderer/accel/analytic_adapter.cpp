@@ -2,31 +2,18 @@
 
 #include <limits>
 
+#include "accel/embree_ray.h"
+
 namespace penumbra {
 
 namespace {
 
 const AnalyticGeometry& geometryOf(void* user) { return *static_cast<const AnalyticGeometry*>(user); }
 
-Ray rayOf(RTCRayN* rays, unsigned N, unsigned i) {
-    Ray ray;
-    ray.o = {RTCRayN_org_x(rays, N, i), RTCRayN_org_y(rays, N, i), RTCRayN_org_z(rays, N, i)};
-    ray.d = {RTCRayN_dir_x(rays, N, i), RTCRayN_dir_y(rays, N, i), RTCRayN_dir_z(rays, N, i)};
-    ray.tMin = RTCRayN_tnear(rays, N, i);
-    ray.tMax = RTCRayN_tfar(rays, N, i);
-    return ray;
-}
-
 }  // namespace
 
 void AnalyticAdapter::bounds(const RTCBoundsFunctionArguments* args) {
-    const Bounds3 box = geometryOf(args->geometryUserPtr).bounds(args->primID);
-    args->bounds_o->lower_x = box.lo.x;
-    args->bounds_o->lower_y = box.lo.y;
-    args->bounds_o->lower_z = box.lo.z;
-    args->bounds_o->upper_x = box.hi.x;
-    args->bounds_o->upper_y = box.hi.y;
-    args->bounds_o->upper_z = box.hi.z;
+    writeBounds(geometryOf(args->geometryUserPtr).bounds(args->primID), *args->bounds_o);
 }
 
 void AnalyticAdapter::intersect(const RTCIntersectFunctionNArguments* args) {

@@ -40,7 +40,16 @@ LoadedScene load(const std::string& scenePath, const Options& options, JobStats&
     const auto start = std::chrono::steady_clock::now();
     LoadedScene loaded = loadScene(scenePath, options.overrides);
     stats.loadSeconds = secondsSince(start);
-    for (const std::unique_ptr<Geometry>& g : loaded.scene.geometries) stats.addPrimitives(g->kind(), g->primitiveCount());
+    for (const std::unique_ptr<Geometry>& g : loaded.scene.geometries) {
+        stats.addPrimitives(g->kind(), g->primitiveCount());
+        if (g->representation() == Representation::Instances) {
+            const auto& set = static_cast<const InstanceSet&>(*g);
+            stats.addPrimitives("instanced primitives", set.primitiveCount() * set.prototype().primitiveCount());
+        }
+    }
+    for (const std::unique_ptr<Prototype>& p : loaded.scene.prototypes)
+        for (const std::unique_ptr<Geometry>& g : p->geometries)
+            stats.addPrimitives(std::string("prototype ") + g->kind(), g->primitiveCount());
     stats.lights = loaded.scene.lights.size();
     stats.width = loaded.film.width;
     stats.height = loaded.film.height;

@@ -31,7 +31,9 @@ const std::vector<StatsField>& statsFields() {
               [](const JobStats& s) { return s.meanSpp; }),
         field("threads", "", "worker threads", [](const JobStats& s) { return s.threads; }),
         {"scene_size", "", "primitives of each kind present (`triangles`, `quads`, `light_quads`, `cylinders`, "
-                           "`cones`, `spheres`, `disks`), and `lights`",
+                           "`cones`, `spheres`, `disks`, `instances`), `instanced_primitives` (seen through "
+                           "instances: each instance counts its prototype's), `prototype_<kind>` (stored once in "
+                           "prototypes), and `lights`",
          [](JsonWriter& w, const JobStats& s) {
              w.beginObject();
              for (const auto& [kind, count] : s.primitives) {

@@ -29,9 +29,12 @@ struct HitRecord {
     Vec3 ng;  // the tracer's geometric normal (not normalised); analytic shapes need theirs back
     uint32_t geomID = ~0u;
     uint32_t primID = ~0u;
+    // The instance hit (geometry/instance_set.h): the tracer's number for it, which it turns into
+    // the index within its InstanceSet before that set sees the record; ~0u for geometry placed directly.
+    uint32_t instID = ~0u;
 };
 
-enum class Representation : uint8_t { Triangles, Quads, Analytic };
+enum class Representation : uint8_t { Triangles, Quads, Analytic, Instances };
 
 // How analytic sets keep their primitives once a scene is loaded (render.shape_storage): as the
 // scene gave them (Compact: a cone's two float points and radii, 36 bytes, with the solver's
@@ -64,6 +67,8 @@ class Geometry {
     virtual void prepare(ShapeStorage storage) {}
     // Bytes of this set's own records (not the tracer's), for the memory figures.
     virtual size_t recordBytes() const = 0;
+    // A box containing every primitive (empty for an empty set).
+    virtual Bounds3 bounds() const = 0;
 
     // The shading record of a hit on primitive rec.primID. `hit` arrives with t, u, v and wo
     // set; the kind fills p, pError, ng (unit, on the side its winding calls outside), ns
@@ -76,6 +81,7 @@ class Geometry {
 class NativeGeometry : public Geometry {
   public:
     virtual IndexedBuffers buffers() const = 0;
+    Bounds3 bounds() const override;
 };
 
 // A kind the tracer intersects through the kind's own maths, one primitive at a time. The
@@ -84,6 +90,7 @@ class NativeGeometry : public Geometry {
 class AnalyticGeometry : public Geometry {
   public:
     Representation representation() const final { return Representation::Analytic; }
+    Bounds3 bounds() const override;
     virtual Bounds3 bounds(uint32_t prim) const = 0;
     virtual bool intersect(uint32_t prim, const Ray& ray, ShapeHit& hit) const = 0;
     virtual bool occluded(uint32_t prim, const Ray& ray) const = 0;

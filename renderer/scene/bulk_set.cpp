@@ -21,7 +21,8 @@ Param BulkSet::column(const std::string& key, const std::string& shape, const st
     return Param::custom(key, ".npy, " + shape + " numbers").required().means(meaning);
 }
 
-BulkSet::BulkSet(Params& object, SceneBuilder& builder, const std::vector<std::pair<std::string, size_t>>& columns)
+BulkSet::BulkSet(Params& object, SceneBuilder& builder, const std::vector<std::pair<std::string, size_t>>& columns,
+                 Materials materials)
     : object_(object) {
     auto open = [&](const std::string& key) {
         const JsonValue path = *object.value(key);
@@ -47,6 +48,7 @@ BulkSet::BulkSet(Params& object, SceneBuilder& builder, const std::vector<std::p
         first = false;
         columns_.emplace_back(key, std::move(a));
     }
+    if (materials == Materials::None) return;
     const std::optional<JsonValue> names = object.value("materials");
     const std::optional<JsonValue> index = object.value("material_index");
     if (names.has_value() != index.has_value())

@@ -23,9 +23,13 @@ class BulkSet {
     // A column row: `shape` "N", "N×3" or "N×12" (what the manual says a row holds).
     static Param column(const std::string& key, const std::string& shape, const std::string& meaning);
 
+    // Whether the set reads the material keys (instance sets have their prototype's).
+    enum class Materials { Read, None };
+
     // Opens every column (key, numbers per row; all required) and checks that each has that
     // shape — (N,) or (N, 1) for one number, (N, width) for more — and that all have the same N.
-    BulkSet(Params& object, SceneBuilder& builder, const std::vector<std::pair<std::string, size_t>>& columns);
+    BulkSet(Params& object, SceneBuilder& builder, const std::vector<std::pair<std::string, size_t>>& columns,
+            Materials materials = Materials::Read);
 
     size_t size() const { return rows_; }
     // Row i of a column, as floats checked finite and normal (as a scene file's numbers are).

@@ -22,7 +22,14 @@ const TypeSpec kSceneSpec{
      Param::object("output", "output").defaultIs("see below").means("files written"),
      Param::custom("materials", "object: name → material").defaultIs("`{}`").means("named materials objects refer to"),
      Param::custom("lights", "array of lights").defaultIs("`[]`").means("emitters"),
+     Param::custom("prototypes", "object: name → prototype").defaultIs("`{}`").means("named groups of objects that `instance` and `instance_set` place"),
      Param::custom("objects", "array of objects").defaultIs("`[]`").means("geometry")}};
+
+const TypeSpec kPrototypeSpec{
+    "section", "prototype", "a named group of objects in an object space of its own, placed by instances",
+    {Param::custom("objects", "array of objects").required().means("the prototype's geometry: any objects but instances")},
+    "A prototype by itself renders nothing; each instance places a copy, and every copy shares one set of "
+    "primitives and one BVH. A prototype no instance uses costs nothing."};
 
 namespace {
 
@@ -72,12 +79,16 @@ class SceneLoader final : public SceneJsonHandler {
             }
         }
         if (const auto lights = top.value("lights"))
-            for (size_t i = 0; i < lights->size(); ++i) entry(lights->at(i), lightTypes());
+            for (size_t i = 0; i < lights->size(); ++i) entry(lights->at(i), lightTypes(), builder_);
+        if (const auto prototypes = top.value("prototypes")) {
+            JsonObject table(*prototypes);
+            for (const std::string& name : prototypes->keys()) prototype(name, table.required(name));
+        }
         if (const auto objects = top.value("objects")) objects->size();  // must be an array; its elements come one by one
         top.finish();
     }
 
-    void object(const JsonValue& element) override { entry(element, objectTypes()); }
+    void object(const JsonValue& element) override { entry(element, objectTypes(), builder_); }
 
   private:
     // A section's Params: its value in the file, or an empty object when the file has none.
@@ -97,11 +108,26 @@ class SceneLoader final : public SceneJsonHandler {
         params.finish();
     }
     template <typename Parser>
-    void entry(const JsonValue& item, const TypeTable<Parser>& table) {
+    void entry(const JsonValue& item, const TypeTable<Parser>& table, SceneBuilder& builder) {
         const TypeEntry<Parser>& e = lookupType(item, table);
         Params params(item, {&kTypeKeySpec, e.spec});
-        e.parse(params, builder_);
+        e.parse(params, builder);
         params.finish();
+    }
+    // One entry of "prototypes", complete (prepared, bounded) before any object can place it.
+    void prototype(const std::string& name, const JsonValue& value) {
+        Params params(value, {&kPrototypeSpec});
+        auto made = std::make_unique<Prototype>();
+        made->name = name;
+        SceneBuilder inside(builder_, *made);
+        const JsonValue objects = *params.value("objects");
+        for (size_t i = 0; i < objects.size(); ++i) entry(objects.at(i), objectTypes(), inside);
+        params.finish();
+        for (const std::unique_ptr<Geometry>& g : made->geometries) {
+            g->prepare(out_.render.shapeStorage);
+            made->bounds = unite(made->bounds, g->bounds());
+        }
+        out_.scene.prototypes.push_back(std::move(made));
     }
 
     LoadedScene& out_;

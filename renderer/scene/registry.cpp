@@ -32,6 +32,8 @@ TypeTable<ObjectParser>& objectTypes() {
         {"cylinder_set", {&kCylinderSetSpec, parseCylinderSetObject}},
         {"disk", {&kDiskSpec, parseDiskObject}},
         {"disk_set", {&kDiskSetSpec, parseDiskSetObject}},
+        {"instance", {&kInstanceSpec, parseInstanceObject}},
+        {"instance_set", {&kInstanceSetSpec, parseInstanceSetObject}},
         {"mesh", {&kMeshSpec, parseMeshObject}},
         {"quad", {&kQuadSpec, parseQuadObject}},
         {"sphere", {&kSphereSpec, parseSphereObject}},
@@ -53,7 +55,7 @@ TypeTable<PatternParser>& patternTypes() {
 
 std::vector<const TypeSpec*> allTypeSpecs() {
     std::vector<const TypeSpec*> all = {&kSceneSpec,   &kFilmSpec,   &kCameraSpec,    &kRenderSpec, &kAdaptiveSpec,
-                                        &kShadowSamplesSpec, &kOutputSpec, &kTransformSpec, &kRotateSpec};
+                                        &kShadowSamplesSpec, &kOutputSpec, &kTransformSpec, &kRotateSpec, &kPrototypeSpec};
     auto append = [&](const auto& table) {
         for (const auto& entry : table) all.push_back(entry.second.spec);
     };
@@ -95,17 +97,22 @@ std::filesystem::path SceneBuilder::resolve(const std::string& path) const {
 }
 
 void SceneBuilder::addMaterial(const std::string& name, std::unique_ptr<Material> material) {
+    if (&root_ != this) return root_.addMaterial(name, std::move(material));
+    materialIndex_.emplace(name, uint32_t(scene_.materials.size()));
     scene_.materials.push_back(std::move(material));
     scene_.materialNames.push_back(name);
 }
 
 uint32_t SceneBuilder::material(Params& object) {
+    if (&root_ != this) return root_.material(object);
     const std::optional<JsonValue> key = object.value("material");
     if (!key) {
         if (defaultMaterial_ < 0) {
             // pbrt's and Mitsuba's default surface: a 50% grey diffuse reflector.
+            // Not in materialIndex_: no name in the file refers to it.
             defaultMaterial_ = int(scene_.materials.size());
-            addMaterial("(default)", std::make_unique<MatteMaterial>(TexturedColor(Color(0.5f))));
+            scene_.materials.push_back(std::make_unique<MatteMaterial>(TexturedColor(Color(0.5f))));
+            scene_.materialNames.push_back("(default)");
         }
         return uint32_t(defaultMaterial_);
     }
@@ -113,9 +120,9 @@ uint32_t SceneBuilder::material(Params& object) {
 }
 
 uint32_t SceneBuilder::materialNamed(const JsonValue& nameValue) {
+    if (&root_ != this) return root_.materialNamed(nameValue);
     const std::string name = nameValue.string();
-    for (size_t i = 0; i < scene_.materialNames.size(); ++i)
-        if (scene_.materialNames[i] == name) return uint32_t(i);
+    if (const auto it = materialIndex_.find(name); it != materialIndex_.end()) return it->second;
     std::vector<std::string> defined;
     std::string known;
     for (const std::string& n : scene_.materialNames)
@@ -125,6 +132,20 @@ uint32_t SceneBuilder::materialNamed(const JsonValue& nameValue) {
         }
     if (defined.size() > 12) known += ", … (" + std::to_string(defined.size()) + " in all)";
     nameValue.fail("unknown material \"" + excerpt(name) + "\"" + didYouMean(name, defined) + "; defined in \"materials\": " +
+                   (known.empty() ? "none" : known));
+}
+
+const Prototype& SceneBuilder::prototypeNamed(const JsonValue& nameValue) {
+    const std::string name = nameValue.string();
+    std::vector<std::string> defined;
+    std::string known;
+    for (const std::unique_ptr<Prototype>& p : scene_.prototypes) {
+        if (p->name == name) return *p;
+        defined.push_back(p->name);
+        if (defined.size() <= 12) known += (known.empty() ? "\"" : ", \"") + excerpt(p->name, 40) + "\"";
+    }
+    if (defined.size() > 12) known += ", … (" + std::to_string(defined.size()) + " in all)";
+    nameValue.fail("unknown prototype \"" + excerpt(name) + "\"" + didYouMean(name, defined) + "; defined in \"prototypes\": " +
                    (known.empty() ? "none" : known));
 }
 

@@ -10,9 +10,11 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "geometry/analytic_shapes.h"
+#include "geometry/instance_set.h"
 #include "geometry/parallelogram.h"
 #include "math/transform.h"
 #include "scene/param_spec.h"
@@ -26,11 +28,18 @@
 
 namespace penumbra {
 
-// What parsers may touch while the scene is built.
+// What parsers may touch while the scene is built: the scene's materials and prototypes, and
+// the geometry list objects go to — the scene's, or a prototype's while "prototypes" is read.
 class SceneBuilder {
   public:
     SceneBuilder(RenderScene& scene, const RenderSettings& settings, std::filesystem::path baseDir)
-        : scene_(scene), settings_(settings), baseDir_(std::move(baseDir)) {}
+        : scene_(scene), settings_(settings), baseDir_(std::move(baseDir)), root_(*this), geometries_(scene.geometries) {}
+    // The builder of one prototype's objects: the scene's materials, the prototype's geometry.
+    SceneBuilder(SceneBuilder& root, Prototype& prototype)
+        : scene_(root.scene_), settings_(root.settings_), baseDir_(root.baseDir_), root_(root),
+          geometries_(prototype.geometries), prototype_(&prototype) {}
+    SceneBuilder(const SceneBuilder&) = delete;
+    SceneBuilder& operator=(const SceneBuilder&) = delete;
 
     RenderScene& scene() { return scene_; }
     // The "render" section, parsed before any light or object.
@@ -43,9 +52,14 @@ class SceneBuilder {
     uint32_t materialNamed(const JsonValue& name);
     void addMaterial(const std::string& name, std::unique_ptr<Material> material);
 
+    // The prototype being built, or null at the top level.
+    const Prototype* prototype() const { return prototype_; }
+    // The scene prototype a name (a JSON string) refers to.
+    const Prototype& prototypeNamed(const JsonValue& name);
+
     // A geometry set of its own (a mesh), registered in the order parsers add them.
-    void addGeometry(std::unique_ptr<Geometry> geometry) { scene_.geometries.push_back(std::move(geometry)); }
-    // The scene's one set named `key` (e.g. every cone), made from `args` on first use.
+    void addGeometry(std::unique_ptr<Geometry> geometry) { geometries_.push_back(std::move(geometry)); }
+    // The one set named `key` (e.g. every cone) of the list being built, made from `args` on first use.
     template <typename G, typename... Args>
     G& sharedGeometry(const std::string& key, Args&&... args) {
         Geometry*& set = sharedGeometries_[key];
@@ -66,7 +80,11 @@ class SceneBuilder {
     RenderScene& scene_;
     const RenderSettings& settings_;
     std::filesystem::path baseDir_;
+    SceneBuilder& root_;  // owner of the material and prototype lookups (itself at the top level)
+    GeometryList& geometries_;
+    Prototype* prototype_ = nullptr;
     int defaultMaterial_ = -1;
+    std::unordered_map<std::string, uint32_t> materialIndex_;
     std::map<std::string, Geometry*> sharedGeometries_;
 };
 
@@ -122,6 +140,14 @@ void parseCylinderObject(Params& object, SceneBuilder& builder);
 void parseConeObject(Params& object, SceneBuilder& builder);
 void parseSphereObject(Params& object, SceneBuilder& builder);
 void parseDiskObject(Params& object, SceneBuilder& builder);
+extern const TypeSpec kInstanceSpec, kInstanceSetSpec, kPrototypeSpec;
+void parseInstanceObject(Params& object, SceneBuilder& builder);
+void parseInstanceSetObject(Params& object, SceneBuilder& builder);
+// The set of `builder`'s instances of the prototype that `object`'s "prototype" key names;
+// fails inside a prototype (instances are one level deep).
+InstanceSet& instancesOf(Params& object, SceneBuilder& builder);
+// Adds the placement `rows` (M | t) to `set`; returns why it cannot (empty when added).
+std::string addPlacement(InstanceSet& set, const std::array<float, 12>& rows);
 extern const TypeSpec kConeSetSpec, kCylinderSetSpec, kSphereSetSpec, kDiskSetSpec;
 void parseConeSetObject(Params& object, SceneBuilder& builder);
 void parseCylinderSetObject(Params& object, SceneBuilder& builder);

@@ -2,7 +2,8 @@
 // loader from a scene file. World space, scene units. Geometry is grouped by primitive kind
 // (geometry/geometry.h: one set per analytic shape type, one per mesh, one for the quads and
 // one for the quad lights' faces), so the tracer builds one Embree geometry per set, never one
-// per primitive. Materials and lights are referenced by index.
+// per primitive. Prototypes hold geometry in object spaces of their own, placed by the
+// scene's instance sets. Materials and lights are referenced by index.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "geometry/geometry.h"
+#include "geometry/instance_set.h"
 #include "lights/light.h"
 #include "lights/quad_light.h"
 #include "materials/material.h"
@@ -55,6 +57,8 @@ struct RenderScene {
     std::vector<std::unique_ptr<Material>> materials;
     std::vector<std::string> materialNames;
     std::vector<std::unique_ptr<Light>> lights;
+    // Before `geometries`, which may hold instances of them (so they are destroyed after).
+    std::vector<std::unique_ptr<Prototype>> prototypes;
     GeometryList geometries;  // registered with the tracer in this order
 };
 

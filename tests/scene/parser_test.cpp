@@ -31,6 +31,11 @@ std::string loadError(const std::string& text, const std::vector<std::string>& o
     return "(no error)";
 }
 
+// Every object type, as an unknown type's message lists them.
+const std::string kObjectTypes =
+    "\"cone\", \"cone_set\", \"cylinder\", \"cylinder_set\", \"disk\", \"disk_set\", \"instance\", \"instance_set\", "
+    "\"mesh\", \"quad\", \"sphere\", \"sphere_set\"";
+
 TEST(Parser, MinimalSceneHasDocumentedDefaults) {
     const LoadedScene s = loadSceneFromText("{}", "empty.json", ".");
     EXPECT_EQ(s.film.width, 640);
@@ -88,8 +93,7 @@ TEST(Parser, TyposOfKeysAndValuesGetADidYouMean) {
     EXPECT_EQ(loadError(R"({"objects": [{"type": "sphere", "center": [0,0,0], "raduis": 1}]})"),
               "test.json: /objects/0/raduis: unknown key \"raduis\" (did you mean \"radius\"?) (\"radius\" is required here)");
     EXPECT_EQ(loadError(R"({"objects": [{"type": "sphre"}]})"),
-              "test.json: /objects/0/type: unknown value \"sphre\" (did you mean \"sphere\"?); allowed: \"cone\", "
-              "\"cylinder\", \"disk\", \"mesh\", \"quad\", \"sphere\"");
+              "test.json: /objects/0/type: unknown value \"sphre\" (did you mean \"sphere\"?); allowed: " + kObjectTypes);
     EXPECT_EQ(loadError(R"({"render": {"estimator": "ratoi"}})"),
               "test.json: /render/estimator: unknown value \"ratoi\" (did you mean \"ratio\"?); allowed: "
               "\"monte_carlo\" or \"ratio\"");
@@ -172,7 +176,7 @@ TEST(Parser, NegativeRadianceIsRejected) {
 
 TEST(Parser, UnknownTypeListsTypes) {
     const std::string e = loadError(R"({"objects": [{"type": "teapot"}]})");
-    EXPECT_EQ(e, "test.json: /objects/0/type: unknown value \"teapot\"; allowed: \"cone\", \"cylinder\", \"disk\", \"mesh\", \"quad\", \"sphere\"");
+    EXPECT_EQ(e, "test.json: /objects/0/type: unknown value \"teapot\"; allowed: " + kObjectTypes);
 }
 
 TEST(Parser, UnknownMaterialListsMaterials) {

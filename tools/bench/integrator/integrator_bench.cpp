@@ -103,7 +103,11 @@ void occludedRays(RTCScene scene, const Vec3& o, const Vec3* targets, int count)
 struct BareScene {
     RTCScene scene;
     const Accel& accel;
-    bool isEmitter(unsigned geomID) const { return accel.geometry(geomID).isEmitter(); }
+    // Hits inside instances are never emitters (prototypes hold no lights). Their Ng stays in
+    // the prototype's space here, as a bare tracer that skips shading would leave it.
+    bool isEmitter(const RTCHit& hit) const {
+        return hit.instID[0] == RTC_INVALID_GEOMETRY_ID && accel.geometry(hit.geomID).isEmitter();
+    }
 };
 
 // One tile of the bare pass (renderImage's tile t).
@@ -133,7 +137,7 @@ Counts bareTile(const BareScene& bare, const std::vector<BareLight>& lights, con
                 rh.hit.geomID = rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
                 rtcIntersect1(bare.scene, &context, &rh);
                 ++n.camera;
-                if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || bare.isEmitter(rh.hit.geomID)) continue;
+                if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || bare.isEmitter(rh.hit)) continue;
                 const Vec3 p = ray.at(rh.ray.tfar);
                 Vec3 ng = normalize(Vec3{rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z});
                 if (dot(ng, ray.d) > 0) ng = -ng;
