@@ -167,6 +167,13 @@ if(_integrator_bench_sources)
   target_link_libraries(integrator_bench PRIVATE penumbra_integrator embree)
 endif()
 
+# Penumbra's instancing against Embree's native instances (tools/instancing_bench.sh).
+file(GLOB _instancing_bench_sources CONFIGURE_DEPENDS tools/bench/instancing/*.cpp)
+if(_instancing_bench_sources)
+  add_executable(instancing_bench ${_instancing_bench_sources})
+  target_link_libraries(instancing_bench PRIVATE penumbra_accel embree)
+endif()
+
 # The hard-case report (tools/hardcase_report.sh): our analytic shapes against the textbook float
 # formulas, with the unit tests' binary128 reference and placements (tests/base/support, which
 # needs GoogleTest's headers and library but not its main).

@@ -3,9 +3,9 @@
 // scheme. A ray reaching an instance's box is taken into object space (Placement::objectRay)
 // and traced through the prototype's Embree scene with the intersection context's instID set to
 // the instance's number, which every intersector copies into the hit. Chosen over one
-// RTC_GEOMETRY_TYPE_INSTANCE per instance by measurement (tools/bench/instancing_bench.cpp):
-// at 10⁶ instances Embree's native instances take ~390 bytes and ~3× the build time each, at
-// equal tracing speed. Internal to accel/.
+// RTC_GEOMETRY_TYPE_INSTANCE per instance by measurement (tools/instancing_bench.sh,
+// tools/reports/instancing.md): at 10⁶ instances Embree's native ones take 380 resident bytes
+// each against 174, at the same build and tracing speed within noise. Internal to accel/.
 #pragma once
 
 #include <embree3/rtcore.h>
