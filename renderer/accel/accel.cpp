@@ -77,19 +77,24 @@ struct Accel::Impl {
         return scene;
     }
 
-    // Copies a native kind's buffers into Embree's own (4-byte padded, as Embree reads vertices
-    // with 16-byte loads).
+    // A native kind's buffers, shared with Embree (read in place, no copy) — or, when the kind
+    // left no padding after its vertices (IndexedBuffers), copied into Embree's padded own.
     RTCGeometry nativeGeometry(const NativeGeometry& g, RTCGeometryType type, RTCFormat indexFormat, int perPrimitive) {
         const IndexedBuffers b = g.buffers();
         RTCGeometry geom = rtcNewGeometry(device, type);
         errors.check("creating a geometry");
-        auto* vertices = static_cast<float*>(
-            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), b.vertexCount));
-        auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-            geom, RTC_BUFFER_TYPE_INDEX, 0, indexFormat, perPrimitive * sizeof(unsigned), b.primitiveCount));
-        errors.check("allocating geometry buffers");
-        std::copy_n(&b.positions[0].x, 3 * b.vertexCount, vertices);
-        std::copy_n(b.indices, perPrimitive * b.primitiveCount, indices);
+        if (b.vertexCapacity > b.vertexCount) {
+            rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, b.positions, 0, sizeof(Vec3),
+                                       b.vertexCount);
+        } else {
+            auto* vertices = static_cast<float*>(
+                rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(Vec3), b.vertexCount));
+            errors.check("allocating a vertex buffer");
+            std::copy_n(&b.positions[0].x, 3 * b.vertexCount, vertices);
+        }
+        rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, indexFormat, b.indices, 0, perPrimitive * sizeof(uint32_t),
+                                   b.primitiveCount);
+        errors.check("sharing geometry buffers");
         return geom;
     }
 

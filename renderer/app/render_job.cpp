@@ -42,14 +42,17 @@ LoadedScene load(const std::string& scenePath, const Options& options, JobStats&
     stats.loadSeconds = secondsSince(start);
     for (const std::unique_ptr<Geometry>& g : loaded.scene.geometries) {
         stats.addPrimitives(g->kind(), g->primitiveCount());
+        stats.geometryBytes += g->recordBytes();
         if (g->representation() == Representation::Instances) {
             const auto& set = static_cast<const InstanceSet&>(*g);
             stats.addPrimitives("instanced primitives", set.primitiveCount() * set.prototype().primitiveCount());
         }
     }
     for (const std::unique_ptr<Prototype>& p : loaded.scene.prototypes)
-        for (const std::unique_ptr<Geometry>& g : p->geometries)
+        for (const std::unique_ptr<Geometry>& g : p->geometries) {
             stats.addPrimitives(std::string("prototype ") + g->kind(), g->primitiveCount());
+            stats.geometryBytes += g->recordBytes();
+        }
     stats.lights = loaded.scene.lights.size();
     stats.width = loaded.film.width;
     stats.height = loaded.film.height;

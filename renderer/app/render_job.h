@@ -25,6 +25,7 @@ struct JobStats {
     size_t lights = 0;
     double loadSeconds = 0, buildSeconds = 0, renderSeconds = 0, writeSeconds = 0;
     size_t embreeBytes = 0;
+    size_t geometryBytes = 0;  // the geometry sets' own records (Geometry::recordBytes), prototypes included
     size_t peakBytes = 0;
     RayCounts rays;
 

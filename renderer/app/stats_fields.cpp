@@ -59,6 +59,10 @@ const std::vector<StatsField>& statsFields() {
               [](const JobStats& s) { return uint64_t(s.peakBytes); }),
         field("memory_bytes.embree", "bytes", "what Embree holds for the scene (geometry buffers and BVH)",
               [](const JobStats& s) { return uint64_t(s.embreeBytes); }),
+        field("memory_bytes.geometry", "bytes",
+              "the geometry's own records (shapes, mesh vertices and indices — shared with Embree, not in its "
+              "figure — instance placements), prototypes included",
+              [](const JobStats& s) { return uint64_t(s.geometryBytes); }),
     };
     return fields;
 }

@@ -33,7 +33,8 @@ void printSummary(const JobStats& s) {
     for (const auto& [kind, count] : s.primitives) sizes += fmt::format("{} {}, ", kind, count);
     fmt::print(stderr, "  scene      {}lights {}\n", sizes, s.lights);
     fmt::print(stderr, "  load       {:8.3f} s\n", s.loadSeconds);
-    fmt::print(stderr, "  BVH build  {:8.3f} s   Embree memory {:.1f} MiB\n", s.buildSeconds, double(s.embreeBytes) / kMiB);
+    fmt::print(stderr, "  BVH build  {:8.3f} s   Embree memory {:.1f} MiB, geometry records {:.1f} MiB\n", s.buildSeconds,
+               double(s.embreeBytes) / kMiB, double(s.geometryBytes) / kMiB);
     fmt::print(stderr, "  render     {:8.3f} s\n", s.renderSeconds);
     fmt::print(stderr, "  write      {:8.3f} s   {}{}\n", s.writeSeconds, s.exrPath,
                s.previewPath.empty() ? "" : ", " + s.previewPath);

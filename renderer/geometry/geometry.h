@@ -43,11 +43,15 @@ enum class Representation : uint8_t { Triangles, Quads, Analytic, Instances };
 enum class ShapeStorage : uint8_t { Auto, Compact, Expanded };
 constexpr size_t kExpandedShapesLimit = 1 << 16;
 
-// Vertex and index buffers of a native kind, read by the tracer: `indices` holds 3 (Triangles)
-// or 4 (Quads, in Embree's order v0..v3) vertex numbers per primitive.
+// Vertex and index buffers of a native kind, read by the tracer in place (shared, not copied)
+// for as long as it lives: `indices` holds 3 (Triangles) or 4 (Quads, in Embree's order v0..v3)
+// vertex numbers per primitive. Embree reads vertices with 16-byte loads, so it may touch 4
+// bytes past the last one: `vertexCapacity` says how many Vec3 are allocated, and a kind's
+// prepare() makes it exceed vertexCount (when it does not, the tracer takes a copy).
 struct IndexedBuffers {
     const Vec3* positions = nullptr;
     size_t vertexCount = 0;
+    size_t vertexCapacity = 0;
     const uint32_t* indices = nullptr;
     size_t primitiveCount = 0;
 };

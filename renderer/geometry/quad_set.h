@@ -28,8 +28,9 @@ class QuadSet final : public NativeGeometry {
                indices_.size() * sizeof(uint32_t);
     }
     bool isEmitter() const override { return emitters_; }
+    void prepare(ShapeStorage) override { vertices_.reserve(vertices_.size() + 1); }  // IndexedBuffers' padding
     IndexedBuffers buffers() const override {
-        return {vertices_.data(), vertices_.size(), indices_.data(), shapes_.size()};
+        return {vertices_.data(), vertices_.size(), vertices_.capacity(), indices_.data(), shapes_.size()};
     }
     void surfaceHit(const Ray& ray, const HitRecord& rec, SurfaceHit& hit) const override;
 

@@ -29,8 +29,9 @@ class TriangleMesh final : public NativeGeometry {
     size_t recordBytes() const override {
         return positions.size() * sizeof(Vec3) + normals.size() * sizeof(Vec3) + indices.size() * sizeof(uint32_t);
     }
+    void prepare(ShapeStorage) override { positions.reserve(positions.size() + 1); }  // IndexedBuffers' padding
     IndexedBuffers buffers() const override {
-        return {positions.data(), positions.size(), indices.data(), triangleCount()};
+        return {positions.data(), positions.size(), positions.capacity(), indices.data(), triangleCount()};
     }
     void surfaceHit(const Ray& ray, const HitRecord& rec, SurfaceHit& hit) const override;
 };
