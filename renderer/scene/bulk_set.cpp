@@ -73,38 +73,36 @@ BulkSet::BulkSet(Params& object, SceneBuilder& builder, const std::vector<std::p
                         std::to_string(materials_.size() - 1) + ")");
 }
 
-const NpyArray& BulkSet::array(const std::string& key) const {
+BulkSet::Column BulkSet::columnOf(const std::string& key) const {
     for (const auto& [k, a] : columns_)
-        if (k == key) return *a;
+        if (k == key) return {a.get(), &k};
     checkFailed(__FILE__, __LINE__, "column " + key + " was not opened");
 }
 
-std::string BulkSet::cell(const std::string& key, size_t i) const {
-    return excerpt(array(key).path(), 120) + " row " + std::to_string(i);
-}
+std::string BulkSet::cell(Column c, size_t i) const { return excerpt(c.array->path(), 120) + " row " + std::to_string(i); }
 
 void BulkSet::fail(size_t i, const std::string& what) const { object_.fail("row " + std::to_string(i) + ": " + what); }
 
-void BulkSet::row(const std::string& key, size_t i, float* out) const {
-    const NpyArray& a = array(key);
-    for (size_t c = 0; c < a.columns(); ++c) {
-        const double x = a.at(i, c);
+void BulkSet::row(Column c, size_t i, float* out) const {
+    const NpyArray& a = *c.array;
+    for (size_t k = 0; k < a.columns(); ++k) {
+        const double x = a.at(i, k);
         const float f = float(x);
         if (!std::isfinite(f) || (x != 0 && !(std::abs(f) >= FLT_MIN)))
-            object_.fail(cell(key, i) + ": " + std::to_string(x) + " is not a finite, normal float");
-        out[c] = f;
+            object_.fail(cell(c, i) + ": " + std::to_string(x) + " is not a finite, normal float");
+        out[k] = f;
     }
 }
 
-float BulkSet::number(const std::string& key, size_t i) const {
+float BulkSet::number(Column c, size_t i) const {
     float v;
-    row(key, i, &v);
+    row(c, i, &v);
     return v;
 }
 
-Vec3 BulkSet::vector(const std::string& key, size_t i) const {
+Vec3 BulkSet::vector(Column c, size_t i) const {
     float v[3];
-    row(key, i, v);
+    row(c, i, v);
     return {v[0], v[1], v[2]};
 }
 

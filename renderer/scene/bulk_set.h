@@ -31,19 +31,25 @@ class BulkSet {
     BulkSet(Params& object, SceneBuilder& builder, const std::vector<std::pair<std::string, size_t>>& columns,
             Materials materials = Materials::Read);
 
+    // One opened column, looked up by key once (rows are read by the million).
+    struct Column {
+        const NpyArray* array;
+        const std::string* key;
+    };
+    Column columnOf(const std::string& key) const;
+
     size_t size() const { return rows_; }
     // Row i of a column, as floats checked finite and normal (as a scene file's numbers are).
-    float number(const std::string& key, size_t i) const;
-    Vec3 vector(const std::string& key, size_t i) const;
-    void row(const std::string& key, size_t i, float* out) const;
+    float number(Column c, size_t i) const;
+    Vec3 vector(Column c, size_t i) const;
+    void row(Column c, size_t i, float* out) const;
     // The scene material of row i.
     uint32_t material(size_t i) const;
     // Fails naming the set, the row and the column files.
     [[noreturn]] void fail(size_t i, const std::string& what) const;
 
   private:
-    const NpyArray& array(const std::string& key) const;
-    std::string cell(const std::string& key, size_t i) const;  // "base.npy row 12"
+    std::string cell(Column c, size_t i) const;  // "base.npy row 12"
 
     Params& object_;
     std::vector<std::pair<std::string, std::unique_ptr<NpyArray>>> columns_;

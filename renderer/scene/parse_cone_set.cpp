@@ -14,12 +14,16 @@ const TypeSpec kConeSetSpec{
 
 void parseConeSetObject(Params& object, SceneBuilder& builder) {
     const BulkSet set(object, builder, {{"base", 3}, {"top", 3}, {"base_radius", 1}, {"top_radius", 1}});
+    const BulkSet::Column base = set.columnOf("base"),
+                          baseRadius = set.columnOf("base_radius"),
+                          top = set.columnOf("top"),
+                          topRadius = set.columnOf("top_radius");
     const bool caps = object.boolean("caps");
     AnalyticShapes<Cone>& cones = builder.shapes<Cone>();
     cones.reserve(cones.primitiveCount() + set.size());
     for (size_t i = 0; i < set.size(); ++i) {
-        const Cone::Compact c{set.vector("base", i), set.vector("top", i), set.number("base_radius", i),
-                              set.number("top_radius", i), caps};
+        const Cone::Compact c{set.vector(base, i), set.vector(top, i), set.number(baseRadius, i),
+                              set.number(topRadius, i), caps};
         const std::string problem = validateCone(c.base, c.top, c.baseRadius, c.topRadius);
         if (!problem.empty()) set.fail(i, problem);
         cones.add(c, set.material(i));

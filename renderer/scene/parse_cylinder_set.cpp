@@ -14,11 +14,14 @@ const TypeSpec kCylinderSetSpec{
 
 void parseCylinderSetObject(Params& object, SceneBuilder& builder) {
     const BulkSet set(object, builder, {{"base", 3}, {"top", 3}, {"radius", 1}});
+    const BulkSet::Column base = set.columnOf("base"),
+                          radius = set.columnOf("radius"),
+                          top = set.columnOf("top");
     const bool caps = object.boolean("caps");
     AnalyticShapes<Cylinder>& cylinders = builder.shapes<Cylinder>();
     cylinders.reserve(cylinders.primitiveCount() + set.size());
     for (size_t i = 0; i < set.size(); ++i) {
-        const Cylinder::Compact c{set.vector("base", i), set.vector("top", i), set.number("radius", i), caps};
+        const Cylinder::Compact c{set.vector(base, i), set.vector(top, i), set.number(radius, i), caps};
         const std::string problem = validateCylinder(c.base, c.top, c.radius);
         if (!problem.empty()) set.fail(i, problem);
         cylinders.add(c, set.material(i));

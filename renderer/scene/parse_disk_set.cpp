@@ -13,10 +13,13 @@ const TypeSpec kDiskSetSpec{
 
 void parseDiskSetObject(Params& object, SceneBuilder& builder) {
     const BulkSet set(object, builder, {{"center", 3}, {"normal", 3}, {"radius", 1}});
+    const BulkSet::Column center = set.columnOf("center"),
+                          normal = set.columnOf("normal"),
+                          radius = set.columnOf("radius");
     AnalyticShapes<Disk>& disks = builder.shapes<Disk>();
     disks.reserve(disks.primitiveCount() + set.size());
     for (size_t i = 0; i < set.size(); ++i) {
-        const Disk::Compact d{set.vector("center", i), set.vector("normal", i), set.number("radius", i)};
+        const Disk::Compact d{set.vector(center, i), set.vector(normal, i), set.number(radius, i)};
         const std::string problem = validateDisk(d.centre, d.normal, d.radius);
         if (!problem.empty()) set.fail(i, problem);
         disks.add(d, set.material(i));

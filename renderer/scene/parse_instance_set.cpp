@@ -12,10 +12,11 @@ const TypeSpec kInstanceSetSpec{
 void parseInstanceSetObject(Params& object, SceneBuilder& builder) {
     InstanceSet& instances = instancesOf(object, builder);
     const BulkSet set(object, builder, {{"matrix", 12}}, BulkSet::Materials::None);
+    const BulkSet::Column matrix = set.columnOf("matrix");
     instances.reserve(instances.primitiveCount() + set.size());
     std::array<float, 12> rows;
     for (size_t i = 0; i < set.size(); ++i) {
-        set.row("matrix", i, rows.data());
+        set.row(matrix, i, rows.data());
         const std::string problem = addPlacement(instances, rows);
         if (!problem.empty()) set.fail(i, problem);
     }

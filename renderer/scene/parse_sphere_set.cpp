@@ -11,10 +11,11 @@ const TypeSpec kSphereSetSpec{
 
 void parseSphereSetObject(Params& object, SceneBuilder& builder) {
     const BulkSet set(object, builder, {{"center", 3}, {"radius", 1}});
+    const BulkSet::Column center = set.columnOf("center"), radius = set.columnOf("radius");
     AnalyticShapes<Sphere>& spheres = builder.shapes<Sphere>();
     spheres.reserve(spheres.primitiveCount() + set.size());
     for (size_t i = 0; i < set.size(); ++i) {
-        const Sphere::Compact s{set.vector("center", i), set.number("radius", i)};
+        const Sphere::Compact s{set.vector(center, i), set.number(radius, i)};
         const std::string problem = validateSphere(s.centre, s.radius);
         if (!problem.empty()) set.fail(i, problem);
         spheres.add(s, set.material(i));

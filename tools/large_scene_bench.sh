@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Builds penumbra and integrator_bench, sets up numpy in .venv-tools, generates the large scenes
+# once (tools/generate_scene.py, into /tmp/penumbra-large-scenes unless --data DIR) and runs
+# tools/large_scene_bench.py (its docstring says what is measured), which writes
+# tools/reports/large_scenes.md. Needs ~3 GB of disk for all sizes (the XL JSON is 1.2 GB) and
+# ~15 minutes on 2 cores. Arguments go to the Python driver, e.g. --sizes M L --runs 3.
+# PENUMBRA_BUILD_DIR picks the build folder (build/).
+set -euo pipefail
+ROOT="$(cd "$(dirname "$0")/.." && pwd)"
+BUILD_DIR="${PENUMBRA_BUILD_DIR:-$ROOT/build}"
+VENV="$ROOT/.venv-tools"
+if [ ! -f "$BUILD_DIR/build.ninja" ]; then
+  cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >&2
+fi
+cmake --build "$BUILD_DIR" --target penumbra integrator_bench >&2
+if ! "$VENV/bin/python" -c "import numpy" 2>/dev/null; then
+  mkdir -p "$VENV"
+  flock "$VENV" bash -c '[ -x "$1/bin/python" ] || python3 -m venv "$1"' _ "$VENV"
+  flock "$VENV" "$VENV/bin/pip" install -q --disable-pip-version-check numpy >&2
+fi
+exec "$VENV/bin/python" "$ROOT/tools/large_scene_bench.py" --penumbra "$BUILD_DIR/penumbra" \
+  --integrator-bench "$BUILD_DIR/integrator_bench" "$@"
