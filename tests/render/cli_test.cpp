@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -117,6 +118,24 @@ TEST_F(Cli, StatsFileAndQuiet) {
     for (const char* key : {"\"camera\": 768", "\"render\"", "\"build\"", "\"mrays_per_second\"", "\"peak_resident\"",
                             "\"threads\""})
         EXPECT_NE(stats.find(key), std::string::npos) << key << " in " << stats;
+}
+
+// scenes/forest.json: 40 instances of two prototypes (3 and 2 primitives), a floor quad and
+// the quad light's face — every count from the scene file itself.
+TEST_F(Cli, StatsCountInstancesAndEveryKind) {
+    const CliResult r = invoke("--check --quiet --stats=" + path("stats.json") + " " PENUMBRA_SOURCE_DIR "/scenes/forest.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::ifstream in(path("stats.json"));
+    const nlohmann::json stats = nlohmann::json::parse(in)["scene_size"];
+    EXPECT_EQ(stats["instances"], 40);
+    EXPECT_EQ(stats["instanced_primitives"], 28 * 3 + 12 * 2);
+    EXPECT_EQ(stats["prototype_cylinders"], 1);
+    EXPECT_EQ(stats["prototype_cones"], 2);
+    EXPECT_EQ(stats["prototype_spheres"], 1);
+    EXPECT_EQ(stats["prototype_disks"], 1);
+    EXPECT_EQ(stats["quads"], 1);
+    EXPECT_EQ(stats["light_quads"], 1);
+    EXPECT_EQ(stats["lights"], 2);
 }
 
 TEST_F(Cli, SummaryAndProgressWithoutTerminal) {
