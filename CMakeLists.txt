@@ -1,8 +1,8 @@
 # Penumbra: an Embree-based Whitted-style distribution ray tracer.
 # Every module of renderer/ is a static library whose link list is its dependency direction
 # (penumbra_module below), and each third-party library is linked into exactly one of them:
-# TBB → core, Embree → accel, OpenEXR/OCIO/libpng/libjpeg → image, RapidJSON and
-# tinyobjloader → scene, CLI11 and fmt → app. (Tests also use OpenImageIO and nlohmann_json.)
+# TBB → core, Embree → accel, OpenEXR/OCIO/libpng/libjpeg → image, RapidJSON → scene,
+# CLI11 and fmt → app. (Tests also use OpenImageIO and nlohmann_json.)
 # OpenImageIO is for the tests only (reading images back): its Debian build links 264 shared
 # libraries, which cost the renderer about half a second and 120 MiB at every start.
 cmake_minimum_required(VERSION 3.20)
@@ -29,7 +29,6 @@ find_package(RapidJSON REQUIRED PATHS /usr/share/cmake)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
-find_package(tinyobjloader REQUIRED)
 
 # Two Debian package files name include folders that do not exist (OIIO lists OpenCV's,
 # OCIO's file, installed straight into /usr/share/cmake, computes "/include"); CMake refuses
@@ -106,7 +105,7 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/renderer/image/penumbra.ocio PENUMBRA_OCIO
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/renderer/image/penumbra.ocio)
 configure_file(renderer/image/builtin_ocio_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_ocio_config.cpp @ONLY)
 target_sources(penumbra_image PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_ocio_config.cpp)
-penumbra_module(scene DEPENDS camera lights materials image PRIVATE tinyobjloader::tinyobjloader)
+penumbra_module(scene DEPENDS camera lights materials image)
 penumbra_module(integrator DEPENDS accel scene)
 
 # The app is the executable on top of everything, with its own include root as the modules have.

@@ -16,7 +16,7 @@ PACKAGES=(
   cmake ninja-build g++ pkg-config
   libembree-dev libopenexr-dev libopencolorio-dev libpng-dev libjpeg62-turbo-dev libtbb-dev
   libopenimageio-dev openimageio-tools  # tests only: they read images back with OpenImageIO
-  rapidjson-dev libcli11-dev libfmt-dev libtinyobjloader-dev
+  rapidjson-dev libcli11-dev libfmt-dev
   nlohmann-json3-dev  # tests only: they edit scene JSON
   libgtest-dev libgmock-dev libbenchmark-dev
 )

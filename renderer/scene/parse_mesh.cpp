@@ -1,16 +1,20 @@
-// "mesh" object: a triangle mesh from a Wavefront OBJ file (native Embree triangles).
+// "mesh" object: a triangle mesh from a PLY or Wavefront OBJ file (native Embree triangles).
+#include <string>
+
 #include "core/error.h"
+#include "geometry/shape_validation.h"
 #include "geometry/triangle_mesh.h"
 #include "math/transform.h"
-#include "scene/obj_loader.h"
+#include "scene/mesh_reader.h"
 #include "scene/registry.h"
 
 namespace penumbra {
 
 const TypeSpec kMeshSpec{
-    "object", "mesh", "triangle mesh from a Wavefront OBJ file (native Embree triangles)",
-    {Param::string("file").required().means("OBJ path, relative to the scene file's folder; polygons are "
-                                           "triangulated; vertex normals, when every face has them, give smooth shading"),
+    "object", "mesh", "triangle mesh from a PLY or Wavefront OBJ file (native Embree triangles)",
+    {Param::string("file").required().means(
+         "mesh path, relative to the scene file's folder: PLY (ASCII or binary) when the file starts with a line "
+         "\"ply\", else OBJ; polygons are triangulated; vertex normals (OBJ: when every face has them) give smooth shading"),
      Param::object("transform", "transform").defaultIs("identity").means("placement of the mesh"), materialParam()}};
 
 void parseMeshObject(Params& object, SceneBuilder& builder) {
@@ -20,12 +24,24 @@ void parseMeshObject(Params& object, SceneBuilder& builder) {
     const uint32_t material = builder.material(object);
     auto mesh = std::make_unique<TriangleMesh>();
     try {
-        *mesh = loadObj(builder.resolve(fileKey.string()));
+        *mesh = loadMesh(builder.resolve(fileKey.string()).string());
     } catch (const Error& e) {
         fileKey.fail(e.what());
     }
-    for (Vec3& p : mesh->positions) p = worldFromObject.point(p);
-    for (Vec3& n : mesh->normals) n = normalize(worldFromObject.normal(n));
+    // The readers checked every number; the placement can still push a vertex out of the range in
+    // which the renderer's products of edges stay finite (kMaxShapeMagnitude, as for shapes).
+    const JsonValue& placementKey = transformKey ? *transformKey : fileKey;
+    for (size_t i = 0; i < mesh->positions.size(); ++i) {
+        const Vec3 p = worldFromObject.point(mesh->positions[i]);
+        if (!(isFinite(p) && maxComponent(abs(p)) <= kMaxShapeMagnitude))
+            placementKey.fail(checkShapePoint(("vertex " + std::to_string(i)).c_str(), p) + (transformKey ? " after the transform" : ""));
+        mesh->positions[i] = p;
+    }
+    for (size_t i = 0; i < mesh->normals.size(); ++i) {
+        mesh->normals[i] = normalize(worldFromObject.normal(mesh->normals[i]));
+        if (!isFinite(mesh->normals[i]))
+            placementKey.fail("the normal of vertex " + std::to_string(i) + " cannot be normalised after the transform");
+    }
     if (worldFromObject.swapsHandedness())  // keep the winding's outside outside
         for (size_t i = 0; i < mesh->indices.size(); i += 3) std::swap(mesh->indices[i + 1], mesh->indices[i + 2]);
     mesh->material = material;

@@ -1,0 +1,20 @@
+#include "scene/mesh_reader.h"
+
+#include <string_view>
+
+#include "core/error.h"
+#include "core/file.h"
+#include "scene/obj_reader.h"
+#include "scene/ply_reader.h"
+
+namespace penumbra {
+
+TriangleMesh loadMesh(const std::string& path) {
+    const MappedFile file(path, "mesh");
+    const std::string_view bytes(reinterpret_cast<const char*>(file.data()), file.size());
+    const std::string name = excerpt(path, 200);
+    const bool ply = bytes.substr(0, 4) == "ply\n" || bytes.substr(0, 5) == "ply\r\n";
+    return ply ? parsePly(bytes, name) : parseObj(bytes, name);
+}
+
+}  // namespace penumbra
