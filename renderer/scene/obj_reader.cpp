@@ -148,7 +148,7 @@ class ObjParser {
             uint32_t normal = kNone;
             if (p < eol && *p == '/') {
                 ++p;
-                if (p < eol && *p != '/') readIndex(p, eol, texcoordCount_, "texture coordinate", "texture coordinates");
+                if (p == eol || *p != '/') readIndex(p, eol, texcoordCount_, "texture coordinate", "texture coordinates");
                 if (p < eol && *p == '/') {
                     ++p;
                     normal = readIndex(p, eol, normals_.size(), "normal", "normals");

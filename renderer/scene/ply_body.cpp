@@ -35,6 +35,7 @@ void AsciiPlyBody::row(const PlyElement& element, uint64_t index) {
     element_ = &element;
     index_ = index;
     while (p_ < end_ && isBlank(*p_)) ++p_;  // blank lines between rows are allowed
+    last_ = p_;
     if (p_ == end_)
         fail("the file ends before this row; the header promises " + std::to_string(element.count) +
              " (the file is truncated, or the count is too large)");
@@ -44,14 +45,14 @@ void AsciiPlyBody::row(const PlyElement& element, uint64_t index) {
 
 void AsciiPlyBody::endRow() {
     while (p_ < eol_ && isBlank(*p_)) ++p_;
-    if (p_ < eol_) fail("more values on the line than the element has properties: " + quotedToken(p_, eol_));
+    if (p_ < eol_) failAt(p_, "more values on the line than the element has properties: " + quotedToken(p_, eol_));
     p_ = eol_;
 }
 
 const char* AsciiPlyBody::token(const char* what) {
     while (p_ < eol_ && isBlank(*p_)) ++p_;
-    if (p_ == eol_) fail(std::string("the line ends before ") + what);
-    return p_;
+    if (p_ == eol_) failAt(p_, std::string("the line ends before ") + what);
+    return last_ = p_;
 }
 
 double AsciiPlyBody::value(PlyType type, const char* what) {

@@ -4,8 +4,8 @@
 // checked against the end of the file before it happens, so a truncated file or a count that
 // lies is an Error, never a read past the end; an element's rows are checked to fit in what is
 // left before any is read, so a huge count fails at once instead of reserving memory for it.
-// Messages name the element and row: "name: face 7 (byte 1234): …" (binary) and
-// "name:line:column: face 7: …" (ASCII).
+// Messages name the element and row: "name: face 7 (byte 1234): …" (binary: the row's offset in
+// the file) and "name:line:column: face 7: …" (ASCII: where the value read last begins).
 //
 // The interface: room(element) (the size check), bytesLeft(), row(element, i) and endRow() around each row,
 // value(type, what) (a scalar as double; `what` names the property for messages),
@@ -145,7 +145,8 @@ class AsciiPlyBody {
     void skip(const PlyProperty& property);
     void finish();
 
-    [[noreturn]] void fail(const std::string& what) const { failAt(p_, what); }
+    // At the value read last (the row's start before any).
+    [[noreturn]] void fail(const std::string& what) const { failAt(last_, what); }
 
   private:
     [[noreturn]] void failAt(const char* at, const std::string& what) const;
@@ -155,7 +156,8 @@ class AsciiPlyBody {
     std::string_view text_;
     const char* p_;
     const char* end_;
-    const char* eol_ = nullptr;  // the end of the row being read
+    const char* eol_ = nullptr;   // the end of the row being read
+    const char* last_ = nullptr;  // the value read last
     const std::string& name_;
     const PlyElement* element_ = nullptr;
     uint64_t index_ = 0;

@@ -30,10 +30,12 @@ struct MeshLayout {
     bool hasNormals = false;
 };
 
-// The mesh as the rows are read: corners flat; faceSizes stays empty while every face is a triangle.
+// The mesh as the rows are read: corners flat; faceSizes is kept from the first face that is
+// not a triangle on (polygons).
 struct MeshParts {
     std::vector<Vec3> positions, normals;
     std::vector<uint32_t> corners, faceSizes;
+    bool polygons = false;
 };
 
 [[noreturn]] void headerError(std::string_view bytes, const std::string& name, const char* at, const std::string& what) {
@@ -105,8 +107,11 @@ void readFace(Body& body, const PlyProperty& q, uint64_t face, size_t vertexCoun
                       " vertices)");
         parts.corners.push_back(uint32_t(index));
     }
-    if (n != 3 && parts.faceSizes.empty()) parts.faceSizes.assign(face, 3);
-    if (!parts.faceSizes.empty()) parts.faceSizes.push_back(uint32_t(n));
+    if (n != 3 && !parts.polygons) {
+        parts.faceSizes.assign(face, 3);
+        parts.polygons = true;
+    }
+    if (parts.polygons) parts.faceSizes.push_back(uint32_t(n));
 }
 
 template <typename Body>
@@ -173,7 +178,7 @@ TriangleMesh parsePly(std::string_view bytes, const std::string& name) {
     if (parts.corners.empty()) throw Error(name + ": the file has no faces (element \"face\" has no rows)");
 
     TriangleMesh mesh;
-    if (parts.faceSizes.empty()) {
+    if (!parts.polygons) {
         mesh.indices = std::move(parts.corners);
     } else {
         size_t first = 0;
