@@ -144,6 +144,12 @@ add_test(NAME BulkSets.RenderAsTheirObjects
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bulk_sets.sh --penumbra $<TARGET_FILE:penumbra>)
 set_tests_properties(BulkSets.RenderAsTheirObjects PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# Meshes converted to PLY (ASCII and both binary orders) by an independent writer
+# (tools/obj_to_ply.py) render bit-identically to their OBJ files.
+add_test(NAME MeshFormats.PlyRendersAsObj
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_ply_meshes.sh --penumbra $<TARGET_FILE:penumbra>)
+set_tests_properties(MeshFormats.PlyRendersAsObj PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # Agreement with an independent renderer (Mitsuba 3's direct integrator) on diffuse scenes;
 # the script installs Mitsuba from PyPI into .venv-tools/ and exits 77 (skipped) where it cannot.
 add_test(NAME MitsubaAgreement
