@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Mesh load times (tools/mesh_bench.sh runs it): writes a height-field grid of about N triangles
 as binary little-endian PLY and as OBJ (v and f, no normals) into DIR unless they are there, then
-times each (reader, file) pair in interleaved rounds and prints a Markdown table of medians.
+times each (reader, file) pair in interleaved rounds and prints a Markdown table of medians: wall
+seconds, and the CPU seconds (user + system) of the whole process, which a loaded machine's
+preemptions do not inflate.
 
     mesh_bench.py --mesh-load BIN --dir /tmp/penumbra_mesh_bench [--triangles 10000000] [--rounds 5]
 
@@ -11,6 +13,7 @@ cache (the files were just written or read, so every figure is warm-cache). Need
 """
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -52,15 +55,25 @@ def write_obj(path, positions, faces):
 
 
 def run(mesh_load, reader, path):
+    """(seconds, CPU seconds of the process, (triangles, vertices) or None) of one load."""
+    command = ["cat", path] if reader == "cat" else [mesh_load, reader, path]
+    start = time.perf_counter()
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL if reader == "cat" else subprocess.PIPE,
+                               stderr=subprocess.PIPE, text=True)
+    out, err = process.communicate()
+    seconds = time.perf_counter() - start
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = usage.ru_utime + usage.ru_stime - run.cpu_so_far
+    run.cpu_so_far = usage.ru_utime + usage.ru_stime
+    if process.returncode != 0:
+        sys.exit(f"{reader} {path}: {err.strip()}")
     if reader == "cat":
-        start = time.perf_counter()
-        subprocess.run(["cat", path], stdout=subprocess.DEVNULL, check=True)
-        return time.perf_counter() - start, None
-    out = subprocess.run([mesh_load, reader, path], capture_output=True, text=True)
-    if out.returncode != 0:
-        sys.exit(f"{reader} {path}: {out.stderr.strip()}")
-    seconds, triangles, vertices = out.stdout.split()
-    return float(seconds), (int(triangles), int(vertices))
+        return seconds, cpu, None
+    inner, triangles, vertices = out.split()
+    return float(inner), cpu, (int(triangles), int(vertices))
+
+
+run.cpu_so_far = 0.0
 
 
 def main():
@@ -78,24 +91,25 @@ def main():
         write_obj(obj, positions, faces)
     cases = [("cat", ply), ("penumbra", ply), ("assimp", ply),
              ("cat", obj), ("penumbra", obj), ("tinyobj", obj), ("tinyobj-map", obj), ("assimp", obj)]
-    times, counts = {c: [] for c in cases}, {}
+    times, cpus, counts = {c: [] for c in cases}, {c: [] for c in cases}, {}
     for _ in range(args.rounds):
         for case in cases:
-            seconds, count = run(args.mesh_load, *case)
+            seconds, cpu, count = run(args.mesh_load, *case)
             times[case].append(seconds)
+            cpus[case].append(cpu)
             counts[case] = count
     base = {path: statistics.median(times[("cat", path)]) for path in (ply, obj)}
     penumbra_ply = statistics.median(times[("penumbra", ply)])
     print(f"{args.rounds} interleaved rounds, medians; files in {args.dir}, warm page cache\n")
-    print("| file | MiB | reader | median s | × cat of the file | × Penumbra binary PLY | MiB/s | triangles, vertices |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| file | MiB | reader | median s | × cat of the file | × Penumbra binary PLY | MiB/s | median CPU s (process) | triangles, vertices |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for case in cases:
         reader, path = case
         m = statistics.median(times[case])
         mib = os.path.getsize(path) / 2**20
         count = "" if counts[case] is None else f"{counts[case][0]}, {counts[case][1]}"
         print(f"| {os.path.basename(path)} | {mib:.0f} | {reader} | {m:.3f} | {m / base[path]:.1f} | "
-              f"{m / penumbra_ply:.1f} | {mib / m:.0f} | {count} |")
+              f"{m / penumbra_ply:.1f} | {mib / m:.0f} | {statistics.median(cpus[case]):.2f} | {count} |")
 
 
 if __name__ == "__main__":
