@@ -18,6 +18,15 @@ std::string fourNumbers(const std::string& flag, const std::string& text) {
     return "[" + text + "]";
 }
 
+// "i/N" → "[i,N]" for a JSON override, or a usage error; the scene's table checks the range.
+std::string partOf(const std::string& flag, const std::string& text) {
+    const size_t slash = text.find('/');
+    auto digits = [](const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; };
+    if (slash == std::string::npos || !digits(text.substr(0, slash)) || !digits(text.substr(slash + 1)))
+        throw CLI::ValidationError(flag, "expected i/N, two whole numbers, e.g. 3/8");
+    return "[" + text.substr(0, slash) + "," + text.substr(slash + 1) + "]";
+}
+
 // A JSON string literal, so a file name such as "123" is not read as a number.
 std::string jsonString(const std::string& text) {
     std::string out = "\"";
@@ -35,7 +44,7 @@ Options parseCommandLine(int argc, char** argv) {
     app.set_version_flag("--version", std::string("Penumbra ") + kVersion);
     Options o;
     std::vector<std::string> sets, aovs;
-    std::string pixelBounds, cropWindow, resolution, preview;
+    std::string pixelBounds, cropWindow, tile, sppSplit, resolution, preview;
     int spp = 0;
     long long seed = -1;
     app.add_option("scenes", o.scenes, "Scene files to render, one after another");
@@ -50,6 +59,8 @@ Options parseCommandLine(int argc, char** argv) {
     app.add_option("--seed", seed, "Random seed (render.seed)")->check(CLI::NonNegativeNumber);
     app.add_option("--pixelbounds", pixelBounds, "Render only pixels x0,x1,y0,y1 (half-open, full-image coordinates)");
     app.add_option("--cropwindow", cropWindow, "Render only the NDC window x0,x1,y0,y1 in [0,1]");
+    app.add_option("--tile", tile, "Render only tile i of N: the window cut into N bands of rows (film.tile)");
+    app.add_option("--spp-split", sppSplit, "Render only part k of K of each pixel's samples (render.spp_split)");
     app.add_option("--resolution", resolution, "Film size WxH (film.width, film.height)");
     app.add_option("--preview", preview, "Write a display-referred PNG/JPEG preview through OpenColorIO");
     app.add_option("--aovs", aovs, "AOVs to write: depth, normal, albedo, samples, spp, error")->delimiter(',');
@@ -59,6 +70,11 @@ Options parseCommandLine(int argc, char** argv) {
     app.add_option("--stats-file", o.statsFile)->group("");  // target of --stats=FILE
     app.add_flag("-q,--quiet", o.quiet, "No progress and no summary");
     app.add_flag("--check", o.check, "Load and check each scene (keys, meshes, bulk files) and render nothing");
+    CLI::App* merge = app.add_subcommand(
+        "merge", "Put the EXRs of one image's tiles and spp parts together: penumbra merge FILES... -o OUT.exr");
+    merge->add_option("files", o.mergeInputs, "EXRs that penumbra wrote with --tile, --spp-split or crops")->required();
+    merge->add_option("-o,--outfile", o.outfile, "The merged EXR")->required();
+    merge->add_flag("-q,--quiet", o.quiet, "No summary line");
 
     // `--stats=FILE` names a file; a bare `--stats` must not swallow the next scene path.
     std::vector<std::string> args;
@@ -75,6 +91,8 @@ Options parseCommandLine(int argc, char** argv) {
     try {
         app.parse(reversed);
         o.describeRequested = app.count("--describe") > 0;
+        o.merge = merge->parsed();
+        if (o.merge) return o;
         if (o.scenes.empty() && !o.describeRequested && !o.describeMarkdown)
             throw CLI::RequiredError("scenes");
         if (!o.outfile.empty() && o.scenes.size() > 1)
@@ -94,6 +112,8 @@ Options parseCommandLine(int argc, char** argv) {
             o.overrides.push_back("film.pixel_bounds=null");
             o.overrides.push_back("film.crop_window=" + fourNumbers("--cropwindow", cropWindow));
         }
+        if (!tile.empty()) o.overrides.push_back("film.tile=" + partOf("--tile", tile));
+        if (!sppSplit.empty()) o.overrides.push_back("render.spp_split=" + partOf("--spp-split", sppSplit));
         if (spp > 0) o.overrides.push_back("render.spp=" + std::to_string(spp));
         if (seed >= 0) o.overrides.push_back("render.seed=" + std::to_string(seed));
         if (!o.outfile.empty()) o.overrides.push_back("output.path=" + jsonString(o.outfile));

@@ -16,12 +16,12 @@ namespace penumbra {
 namespace {
 
 TextTable aovTableText(bool markdown) {
-    TextTable t{{"AOV", "channels", "type", "content"}, {}};
+    TextTable t{{"AOV", "channels", "type", "spp parts merged as", "content"}, {}};
     for (const AovInfo& a : aovTable()) {
         std::string channels;
         for (const char* c : a.channels) channels += (channels.empty() ? "" : ",") + std::string(c);
         t.rows.push_back({markdown ? "`" + std::string(a.name) + "`" : a.name, markdown ? "`" + channels + "`" : channels,
-                          a.type == ChannelType::Float ? "float" : "half", a.meaning});
+                          a.type == ChannelType::Float ? "float" : "half", partsMergeName(a.partsMerge), a.meaning});
     }
     return t;
 }

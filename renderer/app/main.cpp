@@ -1,11 +1,13 @@
 // penumbra SCENE... — renders each scene file in turn; a scene that fails is reported and the
 // others still render. Exit status: 0 when every scene rendered, 1 otherwise (2 for usage).
+// penumbra merge FILES... -o OUT.exr — puts tiles and spp parts together (app/merge_command.h).
 #include <fmt/core.h>
 
 #include <cstdio>
 #include <fstream>
 
 #include "app/describe_command.h"
+#include "app/merge_command.h"
 #include "app/options.h"
 #include "app/render_job.h"
 #include "app/summary.h"
@@ -35,6 +37,7 @@ void writeStats(const Options& options, const std::vector<std::string>& jsons) {
 
 int main(int argc, char** argv) {
     const Options options = parseCommandLine(argc, argv);
+    if (options.merge) return mergeCommand(options);
     if (options.describeMarkdown) return describeMarkdownCommand();
     if (options.describeRequested) return describeCommand(options.describe);
     const ThreadLimit threads(options.threads);

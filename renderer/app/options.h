@@ -21,6 +21,8 @@ struct Options {
     bool describeRequested = false;      // --describe [TYPE]: print the format's tables, render nothing
     std::string describe;                // its TYPE; empty: the list of types
     bool describeMarkdown = false;       // --describe-markdown
+    bool merge = false;                  // penumbra merge FILES... -o OUT: put tiles and spp parts together
+    std::vector<std::string> mergeInputs;
 };
 
 // Returns the parsed options, or exits the process with CLI11's usage/error text

@@ -110,6 +110,10 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options) {
     meta.worldToCamera = camera.cameraFromWorld().matrix();
     meta.worldToNDC = camera.ndcFromWorld();
     meta.sceneFile = scenePath;
+    meta.sceneHash = loaded.sceneHash;
+    meta.sampleBegin = render.sampleBegin;
+    meta.sampleEnd = render.sampleEnd;
+    meta.tile = filmSettings.tile;
     writeExr(loaded.output.path, film, meta, loaded.output.exr);
     stats.exrPath = loaded.output.path;
     if (!loaded.output.preview.empty()) {

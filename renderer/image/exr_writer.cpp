@@ -1,6 +1,7 @@
 // OpenEXR output through OpenEXR's C++ API; channel layout and conventions in exr_writer.h.
 #include "image/exr_writer.h"
 
+#include <OpenEXR/ImfBoxAttribute.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFloatAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -10,10 +11,13 @@
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStdIO.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfVecAttribute.h>
 #include <Imath/half.h>
 
 #include <algorithm>
 #include <array>
+#include <cinttypes>
+#include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <string>
@@ -23,6 +27,7 @@
 #include "core/error.h"
 #include "image/aov.h"
 #include "image/atomic_file.h"
+#include "image/exr_layout.h"
 
 namespace penumbra {
 
@@ -74,18 +79,11 @@ std::string captureDate() {
     return text;
 }
 
-// One output channel: its name, its type in the file and where its values are in the film.
-struct Channel {
-    const char* name;
-    Imf::PixelType fileType;
-    const float* data;  // data-window sized buffer start
-    size_t stride;      // floats between consecutive pixels
-};
-
-std::vector<Channel> channelsOf(const Film& film, PixelFormat beautyFormat) {
+// The film's channels: names, types in the file and where their values are in the film.
+std::vector<ExrChannelSource> channelsOf(const Film& film, PixelFormat beautyFormat) {
     const Imf::PixelType beauty = beautyFormat == PixelFormat::Float ? Imf::FLOAT : Imf::HALF;
     const float* rgb = &film.rgbBuffer()[0].r;
-    std::vector<Channel> ch = {{"R", beauty, rgb + 0, 3},
+    std::vector<ExrChannelSource> ch = {{"R", beauty, rgb + 0, 3},
                                {"G", beauty, rgb + 1, 3},
                                {"B", beauty, rgb + 2, 3},
                                {"A", beauty, film.alphaBuffer().data(), 1}};
@@ -99,18 +97,18 @@ std::vector<Channel> channelsOf(const Film& film, PixelFormat beautyFormat) {
     return ch;
 }
 
-// EXR boxes are inclusive: the data window [x0, x1) × [y0, y1) is (x0, y0)-(x1-1, y1-1).
-Imath::Box2i dataWindowOf(const Film& film) {
-    const PixelBounds& w = film.dataWindow();
-    return Imath::Box2i(Imath::V2i(w.x0, w.y0), Imath::V2i(w.x1 - 1, w.y1 - 1));
+std::string hex16(uint64_t value) {
+    char text[17];
+    std::snprintf(text, sizeof text, "%016" PRIx64, value);
+    return text;
 }
 
-Imf::Header headerFor(const Film& film, const std::vector<Channel>& channels, const ImageMetadata& meta,
+Imf::Header headerFor(const Film& film, const std::vector<ExrChannelSource>& channels, const ImageMetadata& meta,
                       Imf::Compression compression) {
     const Imath::Box2i display(Imath::V2i(0, 0), Imath::V2i(film.fullWidth() - 1, film.fullHeight() - 1));
     // Square pixels, the default screen window (centre 0,0, width 1), top row first.
-    Imf::Header header(display, dataWindowOf(film), 1.f, Imath::V2f(0.f, 0.f), 1.f, Imf::INCREASING_Y, compression);
-    for (const Channel& c : channels) header.channels().insert(c.name, Imf::Channel(c.fileType));
+    Imf::Header header(display, boxOf(film.dataWindow()), 1.f, Imath::V2f(0.f, 0.f), 1.f, Imf::INCREASING_Y, compression);
+    for (const ExrChannelSource& c : channels) header.channels().insert(c.name, Imf::Channel(c.fileType));
 
     // "Software" is the name OpenImageIO wrote (and reads back as its standard metadata).
     header.insert("Software", Imf::StringAttribute(meta.software));
@@ -119,6 +117,13 @@ Imf::Header headerFor(const Film& film, const std::vector<Channel>& channels, co
     // EXR has no 64-bit integer attribute type; a decimal string keeps every seed exact.
     header.insert("penumbra:seed", Imf::StringAttribute(std::to_string(meta.seed)));
     header.insert("penumbra:scene", Imf::StringAttribute(meta.sceneFile));
+    // Which part of which image this is, for penumbra merge (exr_layout.h).
+    header.insert(kSceneHashAttribute, Imf::StringAttribute(hex16(meta.sceneHash)));
+    header.insert(kSampleRangeAttribute, Imf::V2iAttribute(Imath::V2i(meta.sampleBegin, meta.sampleEnd)));
+    if (meta.tile.count > 0) {
+        header.insert(kTileAttribute, Imf::V2iAttribute(Imath::V2i(meta.tile.index, meta.tile.count)));
+        header.insert(kTiledWindowAttribute, Imf::Box2iAttribute(boxOf(meta.tile.window)));
+    }
     // The chromaticities are the standard record, the penumbra: name the one our tools match on.
     header.insert("penumbra:colorSpace", Imf::StringAttribute("lin_rec709"));
     Imf::addChromaticities(header, kRec709);
@@ -140,21 +145,20 @@ struct FilePixels {
     std::vector<std::vector<half>> halves;  // the buffers frameBuffer's half slices point into
 };
 
-FilePixels filePixelsOf(const Film& film, const std::vector<Channel>& channels) {
+FilePixels filePixelsOf(const Imath::Box2i& window, const std::vector<ExrChannelSource>& channels) {
     FilePixels pixels;
     pixels.halves.reserve(channels.size());
-    const Imath::Box2i window = dataWindowOf(film);
-    const size_t width = size_t(film.dataWindow().width());
-    const size_t count = width * size_t(film.dataWindow().height());
-    for (const Channel& c : channels) {
+    const size_t width = size_t(window.max.x - window.min.x + 1);
+    const size_t count = width * size_t(window.max.y - window.min.y + 1);
+    for (const ExrChannelSource& c : channels) {
         if (c.fileType == Imf::FLOAT) {
             const size_t xStride = c.stride * sizeof(float);
-            pixels.frameBuffer.insert(c.name, Imf::Slice::Make(Imf::FLOAT, c.data, window, xStride, xStride * width));
+            pixels.frameBuffer.insert(c.name.c_str(), Imf::Slice::Make(Imf::FLOAT, c.data, window, xStride, xStride * width));
             continue;
         }
         std::vector<half>& converted = pixels.halves.emplace_back(count);
         for (size_t i = 0; i < count; ++i) converted[i] = half(c.data[i * c.stride]);
-        pixels.frameBuffer.insert(c.name, Imf::Slice::Make(Imf::HALF, converted.data(), window));
+        pixels.frameBuffer.insert(c.name.c_str(), Imf::Slice::Make(Imf::HALF, converted.data(), window));
     }
     return pixels;
 }
@@ -181,17 +185,20 @@ void writeExr(const std::string& path, const Film& film, const ImageMetadata& me
     const PixelBounds& window = film.dataWindow();
     if (window.width() <= 0 || window.height() <= 0) throw Error(path + ": the film's data window is empty");
 
-    const std::vector<Channel> channels = channelsOf(film, options.beautyFormat);
-    const Imf::Header header = headerFor(film, channels, meta, compression);
-    const FilePixels pixels = filePixelsOf(film, channels);
+    const std::vector<ExrChannelSource> channels = channelsOf(film, options.beautyFormat);
+    writeExrFile(path, headerFor(film, channels, meta, compression), channels);
+}
 
+void writeExrFile(const std::string& path, const Imf::Header& header, const std::vector<ExrChannelSource>& channels) {
+    const Imath::Box2i& window = header.dataWindow();
+    const FilePixels pixels = filePixelsOf(window, channels);
     writeFileAtomically(path, [&](std::ofstream& out) {
         // OutputFile writes the line offset table in its destructor, which swallows errors; a
         // failed write still leaves `out` failed, and writeFileAtomically checks that.
         Imf::StdOFStream exrOut(out, path.c_str());
         Imf::OutputFile file(exrOut, header);
         file.setFrameBuffer(pixels.frameBuffer);
-        file.writePixels(window.height());
+        file.writePixels(window.max.y - window.min.y + 1);
     });
 }
 

@@ -12,8 +12,10 @@
 // chromaticities (Rec.709/D65); worldToCamera and worldToNDC as M44f in Imath's row-vector
 // convention, i.e. the transpose of our column-vector Mat4; capDate (local time, what
 // OpenImageIO calls DateTime); pixelAspectRatio 1, screenWindowCenter (0,0), screenWindowWidth 1;
-// for dwaa/dwab, dwaCompressionLevel (45, OpenEXR's default).
-// The files are byte for byte those OpenImageIO 2.4 wrote before, capDate and renderTime aside.
+// for dwaa/dwab, dwaCompressionLevel (45, OpenEXR's default); which part of which image the file
+// holds: penumbra:sceneHash, penumbra:sampleRange and, in a tile, penumbra:tile and
+// penumbra:tiledWindow (image/exr_layout.h), what penumbra merge checks and assembles.
+// The pixels are byte for byte those OpenImageIO 2.4 wrote before.
 #pragma once
 
 #include <string>

@@ -33,6 +33,21 @@ struct PixelBounds {
     bool operator==(const PixelBounds& o) const { return x0 == o.x0 && x1 == o.x1 && y0 == o.y0 && y1 == o.y1; }
 };
 
+// A render of one part of a window (`film.tile`, `penumbra --tile i/N`): band `index` of `count`
+// bands of whole rows; count 0 when the render is not a tile. tileOf gives its rows.
+struct FilmTile {
+    int index = 0, count = 0;
+    PixelBounds window;  // the window that was split: the full image, or the crop
+};
+
+// Rows y0 + ⌊index·h/count⌋ up to y0 + ⌊(index + 1)·h/count⌋ of `window` (h its height), its full
+// width: the bands cover the window exactly, each of ⌊h/count⌋ or ⌈h/count⌉ rows. Needs
+// 0 <= index < count <= h.
+inline PixelBounds tileOf(const PixelBounds& window, int index, int count) {
+    const long long h = window.height();
+    return {window.x0, window.x1, window.y0 + int(h * index / count), window.y0 + int(h * (index + 1) / count)};
+}
+
 struct FilmPixel {
     Color rgb;
     float alpha = 0;
@@ -102,6 +117,9 @@ struct ImageMetadata {
     Mat4 worldToCamera;        // column-vector convention; writers convert to the file's
     Mat4 worldToNDC;
     std::string sceneFile;
+    uint64_t sceneHash = 0;              // LoadedScene::sceneHash: what the image is, not which part
+    int sampleBegin = 0, sampleEnd = 0;  // the camera samples [begin, end) of the spp this image holds
+    FilmTile tile;                       // which tile of which window, when a tile
 };
 
 enum class PixelFormat { Half, Float };

@@ -23,6 +23,7 @@ struct TileContext {
     const PerspectiveCamera& camera;
     const RenderSettings& settings;
     StratumGrid grid;
+    int sampleBegin, sampleEnd;  // the samples of each pixel this render takes (render.spp_split)
     Film& film;
 };
 
@@ -101,18 +102,20 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
     const AovSet aovs = c.film.aovs();
     const AdaptiveSampling& adaptive = c.settings.adaptive;
     const int round = c.grid.count();
-    const int maxSpp = adaptive.enabled ? std::max(round, adaptive.maxSpp) : round;
+    // Sample indices [begin, end): a part of the grid's samples (without adaptivity: then
+    // begin = 0), or rounds of the grid up to max_spp.
+    const int begin = c.sampleBegin, end = adaptive.enabled ? std::max(round, adaptive.maxSpp) : c.sampleEnd;
     const uint64_t pixelKey = hashWords(c.settings.seed, uint64_t(uint32_t(x)) << 32 | uint32_t(y));
     FilmPixel px;
     px.depth = std::numeric_limits<float>::infinity();
-    int hits = 0, spp = 0;
+    int hits = 0, s = begin;
     double sumY = 0, sumY2 = 0;  // luminance moments, for the error estimate and adaptivity
     SampleState state{scratch, rays};
-    for (int target = round;; target = std::min(target + round, maxSpp)) {
-        for (; spp < target; ++spp) {
-            SampleStream stream(hashWords(pixelKey, uint64_t(spp)));
+    for (int target = std::min(begin + round, end);; target = std::min(target + round, end)) {
+        for (; s < target; ++s) {
+            SampleStream stream(hashWords(pixelKey, uint64_t(s)));
             float ox, oy;
-            cameraSampleOffset(c, pixelKey, spp, stream, ox, oy);
+            cameraSampleOffset(c, pixelKey, s, stream, ox, oy);
             const Ray ray = c.camera.generateRay(float(x) + ox, float(y) + oy);
             ++rays.camera;
             FirstHit first;
@@ -126,11 +129,13 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
             if (hasAov(aovs, Aov::Normal)) px.normal += first.normal;
             if (hasAov(aovs, Aov::Albedo)) px.albedo += first.albedo;
         }
-        if (spp >= maxSpp) break;
+        if (s >= end) break;
+        const int spp = s;    // adaptive, so begin = 0
         if (spp < 2) continue;  // no variance from one sample
         const double mean = sumY / spp, variance = std::max(0.0, sumY2 / spp - mean * mean) * spp / (spp - 1);
         if (std::sqrt(variance / spp) <= std::max(double(adaptive.targetError) * mean, 1e-3)) break;
     }
+    const int spp = s - begin;
     rays.shadow += uint64_t(state.shadowRays);
     const float invSpp = 1.0f / float(spp);
     px.rgb *= invSpp;
@@ -141,7 +146,12 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
     // The i.i.d. standard error; stratified samples have less, so it errs on the safe side.
     const double mean = sumY / spp;
     px.error = spp > 1 ? float(std::sqrt(std::max(0.0, sumY2 / spp - mean * mean) / (spp - 1))) : 0.0f;
-    if (hits > 0 && lengthSquared(px.normal) > 0) px.normal = normalize(px.normal);
+    // A part of an spp split keeps its hits' mean normal unnormalised, so that penumbra merge can
+    // weight the parts by their hits and normalise the sum, as the whole render does.
+    if (hits > 0 && c.settings.splitParts > 1)
+        px.normal *= 1.0f / float(hits);
+    else if (hits > 0 && lengthSquared(px.normal) > 0)
+        px.normal = normalize(px.normal);
     return px;
 }
 
@@ -157,7 +167,10 @@ RenderStats renderImage(const RenderScene& scene, const Accel& accel, const Pers
     const size_t tileCount = size_t(tilesX) * size_t(tilesY);
     if (progress) progress->tilesTotal = tileCount;
 
-    const TileContext context{scene, accel, camera, settings, StratumGrid::forSpp(settings.spp), film};
+    const StratumGrid grid = StratumGrid::forSpp(settings.spp);
+    // Part k of K: samples ⌊k·n/K⌋ … ⌊(k+1)·n/K⌋ − 1 of the grid's n.
+    const long long n = grid.count(), k = settings.splitPart, parts = std::max(1, settings.splitParts);
+    const TileContext context{scene, accel, camera, settings, grid, int(n * k / parts), int(n * (k + 1) / parts), film};
     std::vector<RayCounts> tileRays(tileCount);
     parallelFor(tileCount, [&](size_t t) {
         const ScopedFlushDenormals ftz;
@@ -174,6 +187,8 @@ RenderStats renderImage(const RenderScene& scene, const Accel& accel, const Pers
     RenderStats stats;
     for (const RayCounts& r : tileRays) stats.rays += r;
     stats.samplesPerPixel = context.grid.count();
+    stats.sampleBegin = context.sampleBegin;
+    stats.sampleEnd = context.sampleEnd;
     stats.meanSamplesPerPixel = double(stats.rays.camera) / double(std::max<size_t>(1, size_t(window.width()) * size_t(window.height())));
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     accel.checkErrors("rendering");

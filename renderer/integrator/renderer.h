@@ -26,6 +26,7 @@ struct RenderStats {
     RayCounts rays;
     double seconds = 0;
     int samplesPerPixel = 0;         // camera samples per pixel before adaptivity (the stratum grid's count)
+    int sampleBegin = 0, sampleEnd = 0;  // the part of them taken (render.spp_split; else 0 and samplesPerPixel)
     double meanSamplesPerPixel = 0;  // camera samples actually taken, per pixel
 };
 

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
+#include <string_view>
 
 namespace penumbra {
 
@@ -18,6 +20,21 @@ constexpr uint64_t mix64(uint64_t z) {
 constexpr uint64_t hashWords(uint64_t a, uint64_t b) { return mix64(a ^ mix64(b + 0x9e3779b97f4a7c15ull)); }
 constexpr uint64_t hashWords(uint64_t a, uint64_t b, uint64_t c) { return hashWords(hashWords(a, b), c); }
 constexpr uint64_t hashWords(uint64_t a, uint64_t b, uint64_t c, uint64_t d) { return hashWords(hashWords(a, b, c), d); }
+
+// A 64-bit fingerprint of a byte string (eight bytes at a time, then the tail and the length),
+// for telling files apart: not cryptographic, and not the same as any published hash.
+inline uint64_t hashBytes(std::string_view bytes, uint64_t seed = 0) {
+    uint64_t h = hashWords(seed, bytes.size());
+    size_t i = 0;
+    for (; i + 8 <= bytes.size(); i += 8) {
+        uint64_t word;
+        std::memcpy(&word, bytes.data() + i, 8);
+        h = hashWords(h, word);
+    }
+    uint64_t tail = 0;
+    if (i < bytes.size()) std::memcpy(&tail, bytes.data() + i, bytes.size() - i);
+    return hashWords(h, tail);
+}
 
 // A uniform float in [0, 1) from the top 24 bits (exactly representable, never 1).
 constexpr float toUnitFloat(uint64_t bits) { return float(bits >> 40) * 0x1p-24f; }

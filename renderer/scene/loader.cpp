@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/file.h"
+#include "math/hash.h"
 #include "scene/json_document.h"
 #include "scene/json_node.h"
 #include "scene/registry.h"
@@ -137,6 +138,23 @@ class SceneLoader final : public SceneJsonHandler {
     std::vector<std::unique_ptr<JsonTree>> defaults_;
 };
 
+// Whether an override only picks which part of the image a render makes, or where it goes:
+// those stay out of the scene hash, so the tiles and sample parts of one image share it.
+bool picksPartOrOutput(std::string_view assignment) {
+    const std::string_view key = assignment.substr(0, assignment.find('='));
+    for (std::string_view part : {"film.tile", "film.pixel_bounds", "film.crop_window", "render.spp_split", "output"})
+        if (key == part || (key.size() > part.size() && key.substr(0, part.size()) == part && key[part.size()] == '.'))
+            return true;
+    return false;
+}
+
+uint64_t sceneHashOf(std::string_view text, const std::vector<std::string>& overrides) {
+    uint64_t h = hashBytes(text);
+    for (const std::string& o : overrides)
+        if (!picksPartOrOutput(o)) h = hashBytes(o, h);
+    return h;
+}
+
 }  // namespace
 
 LoadedScene loadSceneFromText(std::string_view text, const std::string& file, const std::string& baseDir,
@@ -155,6 +173,7 @@ LoadedScene loadSceneFromText(std::string_view text, const std::string& file, co
         scene = read(true);  // a key follows "objects": read again, building the elements after the file
     }
     for (const std::unique_ptr<Geometry>& g : scene.scene.geometries) g->prepare(scene.render.shapeStorage);
+    scene.sceneHash = sceneHashOf(text, overrides);
     return scene;
 }
 

@@ -19,6 +19,7 @@ struct FilmSettings {
     int width = 640;
     int height = 480;
     PixelBounds window;  // the data window to render (defaults to the full image)
+    FilmTile tile;       // film.tile: window is then tile.index's band of tile.window
 };
 
 struct OutputSettings {
@@ -32,6 +33,11 @@ struct OutputSettings {
 
 struct LoadedScene {
     std::string file;
+    // A fingerprint of what the image is: the scene file's bytes and the overrides, less those
+    // that only pick which part of it a render makes or where it is written (film.tile,
+    // film.pixel_bounds, film.crop_window, render.spp_split, output.*). Files the scene refers to
+    // (meshes) are not included. Renders that may be merged have the same sceneHash.
+    uint64_t sceneHash = 0;
     RenderScene scene;
     CameraDesc camera;
     FilmSettings film;

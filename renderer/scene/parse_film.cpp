@@ -16,9 +16,14 @@ const TypeSpec kFilmSpec{
                 "as pbrt (`ceil(width·x0) … ceil(width·x1)`)"),
      Param::custom("pixel_bounds", "`[x0, x1, y0, y1]` integers")
          .defaultIs("whole image")
-         .means("render only pixels x0 ≤ x < x1, y0 ≤ y < y1 (full-image coordinates)")},
+         .means("render only pixels x0 ≤ x < x1, y0 ≤ y < y1 (full-image coordinates)"),
+     Param::custom("tile", "`[i, n]` integers, 0 ≤ i < n")
+         .defaultIs("whole window")
+         .means("render only tile i of n: the window (the image, or the crop above) cut into n bands of whole rows, "
+                "band i being rows ⌊i·h/n⌋ … ⌊(i+1)·h/n⌋ − 1 of its h rows (`penumbra --tile i/n`); n ≤ h")},
     "Give at most one of `crop_window` and `pixel_bounds`. A crop keeps the full image as the EXR display window "
-    "and writes the crop as its data window; its pixels are bit-identical to the same pixels of a full render."};
+    "and writes the crop as its data window; its pixels are bit-identical to the same pixels of a full render. "
+    "`penumbra merge` puts tiles (and crops) back together."};
 
 void parseFilm(Params& film, FilmSettings& out) {
     out.width = int(film.integer("width"));
@@ -50,6 +55,17 @@ void parseFilm(Params& film, FilmSettings& out) {
             bounds->fail("expected [x0, x1, y0, y1] with 0 <= x0 < x1 <= " + std::to_string(w) +
                          " and 0 <= y0 < y1 <= " + std::to_string(h));
         out.window = {int(b[0]), int(b[1]), int(b[2]), int(b[3])};
+    }
+    if (const auto tile = film.value("tile")) {
+        long long index = 0, count = 0;
+        if (!tile->isArray() || tile->size() != 2 || !tile->at(0).integer(index) || !tile->at(1).integer(count))
+            tile->fail("expected [i, n], two whole numbers, got " + tile->brief());
+        const int rows = out.window.height();
+        if (!(0 <= index && index < count && count <= rows))
+            tile->fail("expected [i, n] with 0 <= i < n <= " + std::to_string(rows) +
+                       " (the window's rows: a tile is at least one row)");
+        out.tile = {int(index), int(count), out.window};
+        out.window = tileOf(out.window, out.tile.index, out.tile.count);
     }
 }
 

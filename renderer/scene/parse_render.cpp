@@ -9,6 +9,11 @@ const TypeSpec kRenderSpec{
     {Param::integer("spp").within(1, 1 << 20).byDefault(16).means(
          "camera samples per pixel, laid out as an nx × ny grid of jittered strata with nx = ⌊√spp⌋, "
          "ny = ⌈spp / nx⌉, so the count used is nx·ny ≥ spp (16 → 4×4, 8 → 2×4, 10 → 3×4); box filter"),
+     Param::custom("spp_split", "`[k, K]` integers, 0 ≤ k < K ≤ spp")
+         .defaultIs("all samples")
+         .means("render only part k of K of the pixel samples: of the n = nx·ny samples above, those numbered "
+                "⌊k·n/K⌋ … ⌊(k+1)·n/K⌋ − 1, each as the whole render takes it (`penumbra --spp-split k/K`); "
+                "`penumbra merge` averages the K parts. Not with `adaptive`"),
      Param::integer("max_depth").within(0, 1000).byDefault(8).means(
          "maximum number of specular bounces (mirror reflection, refraction) a path follows; 0: direct light only"),
      Param::number("throughput_cutoff").atLeast(0).byDefault(1e-3).means(
@@ -100,6 +105,18 @@ void parseRender(Params& render, RenderSettings& r) {
     const std::string storage = render.choice("shape_storage");
     r.shapeStorage = storage == "compact" ? ShapeStorage::Compact : storage == "expanded" ? ShapeStorage::Expanded : ShapeStorage::Auto;
     if (const auto v = render.value("shadow_samples")) parseShadowSamples(*v, r.shadow);
+    if (const auto v = render.value("spp_split")) {
+        long long part = 0, parts = 0;
+        if (!v->isArray() || v->size() != 2 || !v->at(0).integer(part) || !v->at(1).integer(parts))
+            v->fail("expected [k, K], two whole numbers, got " + v->brief());
+        // K <= spp <= n keeps every part non-empty without knowing the stratum grid here.
+        if (!(0 <= part && part < parts && parts <= r.spp))
+            v->fail("expected [k, K] with 0 <= k < K <= spp (" + std::to_string(r.spp) + ")");
+        // A pixel's adaptive rounds depend on every sample before them: a part cannot start midway.
+        if (r.adaptive.enabled) v->fail("spp_split cannot be combined with render.adaptive");
+        r.splitPart = int(part);
+        r.splitParts = int(parts);
+    }
 }
 
 }  // namespace penumbra

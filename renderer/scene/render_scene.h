@@ -51,6 +51,8 @@ struct RenderSettings {
     CameraSampling cameraSampling = CameraSampling::Stratified;
     AdaptiveSampling adaptive;
     ShapeStorage shapeStorage = ShapeStorage::Auto;
+    // spp_split: this render takes part splitPart of splitParts of each pixel's samples.
+    int splitPart = 0, splitParts = 1;
 };
 
 struct RenderScene {

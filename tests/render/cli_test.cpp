@@ -5,54 +5,28 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include <unistd.h>
-
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
+#include "support/cli_fixture.h"
+
 namespace penumbra {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliResult {
-    int status;
-    std::string err;
-};
-
-class Cli : public testing::Test {
+class Cli : public CliFixture {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("penumbra_cli_" + std::to_string(::getpid()) + "_" +
-                                            testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    std::string path(const std::string& name) const { return (dir_ / name).string(); }
-    void write(const std::string& name, const std::string& text) const { std::ofstream(dir_ / name) << text; }
-    CliResult invoke(const std::string& args) const {
-        const std::string errFile = path("stderr.txt");
-        const int raw = std::system((std::string(PENUMBRA_BINARY) + " " + args + " 2>" + errFile + " >" + path("stdout.txt")).c_str());
-        std::ifstream in(errFile);
-        std::stringstream s;
-        s << in.rdbuf();
-        return {WEXITSTATUS(raw), s.str()};
-    }
     std::string good(const std::string& output) const {
         return R"({"film": {"width": 32, "height": 24}, "render": {"spp": 1},
                    "lights": [{"type": "point", "position": [0, 3, 0], "intensity": 5}],
                    "objects": [{"type": "quad", "corner": [-5, 0, -5], "edge_u": [0, 0, 10], "edge_v": [10, 0, 0]}],
                    "output": {"path": ")" + output + "\"}}";
     }
-
-    fs::path dir_;
 };
 
 TEST_F(Cli, BatchReportsTheFailedSceneAndRendersTheRest) {

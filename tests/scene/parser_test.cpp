@@ -139,7 +139,7 @@ TEST(Parser, CommentsAreAllowed) {
 
 TEST(Parser, UnknownKeyNamesPathAndAllowedKeys) {
     const std::string e = loadError(R"({"render": {"sppp": 4}})");
-    EXPECT_EQ(e, "test.json: /render/sppp: unknown key \"sppp\" (did you mean \"spp\"?); allowed here: \"spp\", "
+    EXPECT_EQ(e, "test.json: /render/sppp: unknown key \"sppp\" (did you mean \"spp\"?); allowed here: \"spp\", \"spp_split\", "
                  "\"max_depth\", \"throughput_cutoff\", \"seed\", \"tile_size\", \"shadow_samples\", \"light_sampling\", "
                  "\"estimator\", \"camera_sampling\", \"adaptive\", \"shape_storage\"");
 }
@@ -218,6 +218,52 @@ TEST(Parser, CropWindowFollowsPbrtRounding) {
     EXPECT_NE(loadError(R"({"film": {"crop_window": [0.5, 0.25, 0, 1]}})").find("/film/crop_window"), std::string::npos);
     EXPECT_NE(loadError(R"({"film": {"width": 8, "pixel_bounds": [0, 9, 0, 1]}})").find("0 <= x0 < x1 <= 8"),
               std::string::npos);
+}
+
+TEST(Parser, TilesAreBandsOfRowsThatCoverTheWindow) {
+    // 10 rows in 4 bands: rows ⌊i·10/4⌋ …, i.e. 0–1, 2–4, 5–6, 7–9.
+    const int starts[] = {0, 2, 5, 7, 10};
+    for (int i = 0; i < 4; ++i) {
+        const LoadedScene s = loadSceneFromText(R"({"film": {"width": 6, "height": 10}})", "t.json", ".",
+                                                {"film.tile=[" + std::to_string(i) + ",4]"});
+        EXPECT_EQ(s.film.window, (PixelBounds{0, 6, starts[i], starts[i + 1]})) << i;
+        EXPECT_EQ(s.film.tile.index, i);
+        EXPECT_EQ(s.film.tile.count, 4);
+        EXPECT_EQ(s.film.tile.window, (PixelBounds{0, 6, 0, 10}));
+    }
+    // A tile of a crop is a band of the crop.
+    const LoadedScene crop = loadSceneFromText(R"({"film": {"width": 6, "height": 10, "pixel_bounds": [1, 5, 2, 8]}})",
+                                               "t.json", ".", {"film.tile=[1,3]"});
+    EXPECT_EQ(crop.film.window, (PixelBounds{1, 5, 4, 6}));
+    EXPECT_EQ(crop.film.tile.window, (PixelBounds{1, 5, 2, 8}));
+    EXPECT_EQ(loadError(R"({"film": {"height": 4}})", {"film.tile=[0,5]"}),
+              "test.json (--set film.tile=[0,5]): /film/tile: expected [i, n] with 0 <= i < n <= 4 (the window's rows: a tile is at least one row)");
+    EXPECT_NE(loadError("{}", {"film.tile=[2,2]"}).find("0 <= i < n"), std::string::npos);
+    EXPECT_NE(loadError("{}", {"film.tile=[0.5,2]"}).find("expected [i, n], two whole numbers"), std::string::npos);
+}
+
+TEST(Parser, SppSplitNeedsFixedSampling) {
+    const LoadedScene s = loadSceneFromText(R"({"render": {"spp": 8}})", "s.json", ".", {"render.spp_split=[2,3]"});
+    EXPECT_EQ(s.render.splitPart, 2);
+    EXPECT_EQ(s.render.splitParts, 3);
+    EXPECT_EQ(loadError(R"({"render": {"spp": 4}})", {"render.spp_split=[0,5]"}),
+              "test.json (--set render.spp_split=[0,5]): /render/spp_split: expected [k, K] with 0 <= k < K <= spp (4)");
+    EXPECT_EQ(loadError(R"({"render": {"adaptive": {}}})", {"render.spp_split=[0,2]"}),
+              "test.json (--set render.spp_split=[0,2]): /render/spp_split: spp_split cannot be combined with render.adaptive");
+}
+
+TEST(Parser, SceneHashIgnoresWhichPartAndWhereItGoes) {
+    const std::string text = R"({"film": {"width": 8, "height": 8}})";
+    auto hash = [&](const std::vector<std::string>& overrides) {
+        return loadSceneFromText(text, "h.json", ".", overrides).sceneHash;
+    };
+    const uint64_t whole = hash({});
+    EXPECT_EQ(hash({"film.tile=[1,4]", "render.spp_split=[0,2]", "output.path=\"x.exr\"", "film.pixel_bounds=[0,4,0,4]"}),
+              whole);
+    EXPECT_EQ(hash({"output={\"path\": \"y.exr\"}", "film.crop_window=[0,0.5,0,1]"}), whole);
+    EXPECT_NE(hash({"render.spp=4"}), whole);
+    EXPECT_NE(hash({"camera.vfov=30"}), whole);
+    EXPECT_NE(loadSceneFromText(R"({"film": {"width": 8, "height": 9}})", "h.json", ".").sceneHash, whole);
 }
 
 TEST(Parser, OverridesApplyBeforeValidation) {
