@@ -145,6 +145,16 @@ add_test(NAME BulkSets.RenderAsTheirObjects
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bulk_sets.sh --penumbra $<TARGET_FILE:penumbra>)
 set_tests_properties(BulkSets.RenderAsTheirObjects PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# Farm rendering (tools/farm.py): its plan of parts in plain Python; then on a real 3-worker Dask
+# cluster on loopback and on a private single-node Slurm (each under half a minute here). The
+# runner installs Dask into .venv-tools/ and the Slurm test Debian's slurm-wlm and munge; each
+# exits 77 (skipped, reason printed) where that or the daemons cannot work.
+add_test(NAME Farm.Plan COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/farm/jobs_test.py)
+foreach(_engine dask slurm)
+  add_test(NAME Farm.${_engine} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/farm/run.sh ${_engine} --penumbra $<TARGET_FILE:penumbra>)
+  set_tests_properties(Farm.${_engine} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS "farm")
+endforeach()
+
 # Agreement with an independent renderer (Mitsuba 3's direct integrator) on diffuse scenes;
 # the script installs Mitsuba from PyPI into .venv-tools/ and exits 77 (skipped) where it cannot.
 add_test(NAME MitsubaAgreement

@@ -2,7 +2,8 @@
 # Quick start, part two: installs what is missing, builds, and runs every test with ctest — in
 # the Release build (build/), then again in a Debug build with AddressSanitizer,
 # UndefinedBehaviorSanitizer and the hot paths' DCHECKs (build-sanitize/; every test but the
-# Mitsuba agreement, which tests numbers, not memory). Extra arguments go to both ctest runs
+# Mitsuba agreement, which tests numbers, not memory, and the farm's Dask and Slurm runs, which
+# test the engines around penumbra, not its memory). Extra arguments go to both ctest runs
 # (e.g. -R Parser). PENUMBRA_SANITIZED_TESTS=0 skips the second pass.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
@@ -15,4 +16,4 @@ PENUMBRA_BUILD_DIR="$ROOT/build-sanitize" PENUMBRA_BUILD_TYPE=Debug PENUMBRA_SAN
   "$ROOT/tools/setup.sh"
 cd "$ROOT/build-sanitize"
 ASAN_OPTIONS="abort_on_error=1:detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-  ctest --output-on-failure -j"$(nproc)" -E MitsubaAgreement "$@"
+  ctest --output-on-failure -j"$(nproc)" -E 'MitsubaAgreement|Farm\.(dask|slurm)' "$@"
