@@ -75,6 +75,8 @@ Options parseCommandLine(int argc, char** argv) {
     merge->add_option("files", o.mergeInputs, "EXRs that penumbra wrote with --tile, --spp-split or crops")->required();
     merge->add_option("-o,--outfile", o.outfile, "The merged EXR")->required();
     merge->add_flag("-q,--quiet", o.quiet, "No summary line");
+    merge->add_option("-t,--nthreads", o.threads, "Threads reading and writing EXR (default: all cores)")
+        ->check(CLI::NonNegativeNumber);
 
     // `--stats=FILE` names a file; a bare `--stats` must not swallow the next scene path.
     std::vector<std::string> args;

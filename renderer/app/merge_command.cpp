@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "image/exr_merge.h"
 
 namespace penumbra {
@@ -13,7 +14,8 @@ namespace penumbra {
 int mergeCommand(const Options& options) {
     const auto start = std::chrono::steady_clock::now();
     try {
-        const MergeReport r = mergeExrFiles(options.mergeInputs, options.outfile);
+        const int threads = options.threads > 0 ? options.threads : hardwareThreads();
+        const MergeReport r = mergeExrFiles(options.mergeInputs, options.outfile, threads);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (!options.quiet)
             fmt::print(stderr, "penumbra merge: {} files ({} spp part{}) → {}: {}x{}, pixels [{},{})x[{},{}), {} channels, {:.3f} s\n",

@@ -6,6 +6,7 @@
 #include <OpenEXR/ImfFloatAttribute.h>
 #include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 #include <OpenEXR/ImfVecAttribute.h>
 
 #include <algorithm>
@@ -219,47 +220,51 @@ const ExrChannelPixels* find(const std::vector<ExrChannelPixels>& channels, cons
     return nullptr;
 }
 
-// Adds one file's pixels (m of the spp's n samples) into the merged channels.
+// Adds one file's pixels (m of the spp's n samples) into the merged channels, row by row.
 void accumulate(const Part& part, const std::vector<ExrChannelPixels>& pixels, int spp, bool copy,
                 const PixelBounds& window, std::vector<MergedChannel>& merged, std::optional<PooledMoments>& moments) {
     const int m = part.samples.second - part.samples.first;
     const float weight = float(m) / float(spp);
-    const int width = part.window.width();
-    auto outIndex = [&](size_t i) {
-        const int x = part.window.x0 + int(i % size_t(width)), y = part.window.y0 + int(i / size_t(width));
-        return size_t(y - window.y0) * size_t(window.width()) + size_t(x - window.x0);
+    const size_t width = size_t(part.window.width());
+    // Where row y of this file starts in the file's and in the merged buffers.
+    auto inRow = [&](int y) { return size_t(y - part.window.y0) * width; };
+    auto outRow = [&](int y) {
+        return size_t(y - window.y0) * size_t(window.width()) + size_t(part.window.x0 - window.x0);
     };
     const ExrChannelPixels* alpha = find(pixels, "A");
     for (size_t c = 0; c < merged.size(); ++c) {
         MergedChannel& out = merged[c];
-        const std::vector<float>& in = pixels[c].values;
-        for (size_t i = 0; i < in.size(); ++i) {
-            float& o = out.values[outIndex(i)];
+        for (int y = part.window.y0; y < part.window.y1; ++y) {
+            const float* in = pixels[c].values.data() + inRow(y);
+            float* o = out.values.data() + outRow(y);
             if (copy) {
-                o = in[i];
+                std::copy(in, in + width, o);
                 continue;
             }
-            switch (out.rule) {
-                case PartsMerge::Mean: o += weight * in[i]; break;
-                case PartsMerge::Minimum: o = std::min(o, in[i]); break;
-                case PartsMerge::Sum: o += in[i]; break;
-                // The part's mean over its hits (alpha × m of them) times its hits: its sum, whose
-                // total is normalised at the end.
-                case PartsMerge::Direction: o += std::round((alpha ? alpha->values[i] : 1.0f) * float(m)) * in[i]; break;
-                case PartsMerge::StandardError: break;  // pooled below
-            }
+            const float* a = alpha ? alpha->values.data() + inRow(y) : nullptr;
+            for (size_t x = 0; x < width; ++x) switch (out.rule) {
+                    case PartsMerge::Mean: o[x] += weight * in[x]; break;
+                    case PartsMerge::Minimum: o[x] = std::min(o[x], in[x]); break;
+                    case PartsMerge::Sum: o[x] += in[x]; break;
+                    // The part's mean over its hits (A × m of them) times its hits: its sum, whose
+                    // total is normalised at the end.
+                    case PartsMerge::Direction: o[x] += std::round((a ? a[x] : 1.0f) * float(m)) * in[x]; break;
+                    case PartsMerge::StandardError: break;  // pooled below
+                }
         }
     }
     const ExrChannelPixels* error = find(pixels, "error.Y");
     if (copy || !error || !moments) return;
     const ExrChannelPixels *r = find(pixels, "R"), *g = find(pixels, "G"), *b = find(pixels, "B");
     if (!r || !g || !b) return;
-    for (size_t i = 0; i < error->values.size(); ++i) {
-        const double mean = Color(r->values[i], g->values[i], b->values[i]).luminance();
-        // error² = M2 / (m (m − 1)), the renderer's i.i.d. formula
-        const double e = error->values[i], m2 = m > 1 ? e * e * double(m) * double(m - 1) : 0.0;
-        moments->add(outIndex(i), m, mean, m2);
-    }
+    for (int y = part.window.y0; y < part.window.y1; ++y)
+        for (size_t x = 0; x < width; ++x) {
+            const size_t i = inRow(y) + x;
+            const double mean = Color(r->values[i], g->values[i], b->values[i]).luminance();
+            // error² = M2 / (m (m − 1)), the renderer's i.i.d. formula
+            const double e = error->values[i], m2 = m > 1 ? e * e * double(m) * double(m - 1) : 0.0;
+            moments->add(outRow(y) + x, m, mean, m2);
+        }
 }
 
 void finish(std::vector<MergedChannel>& merged, const std::optional<PooledMoments>& moments) {
@@ -303,8 +308,10 @@ Imf::Header mergedHeader(const std::vector<Part>& parts, const PixelBounds& wind
 
 }  // namespace
 
-MergeReport mergeExrFiles(const std::vector<std::string>& inputs, const std::string& output) {
+MergeReport mergeExrFiles(const std::vector<std::string>& inputs, const std::string& output, int threads) {
     if (inputs.empty()) throw Error("penumbra merge: no input files");
+    // OpenEXR's pool (de)compresses blocks of lines in parallel: most of a merge's time.
+    Imf::setGlobalThreadCount(std::max(0, threads));
     std::vector<Part> parts;
     parts.reserve(inputs.size());
     for (const std::string& path : inputs) {

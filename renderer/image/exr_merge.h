@@ -37,8 +37,9 @@ struct MergeReport {
     PixelBounds window;  // the merged data window
 };
 
-// Throws penumbra::Error (naming the file concerned) when the inputs do not belong together,
-// are incomplete or cannot be read, or the output cannot be written; `output` is then untouched.
-MergeReport mergeExrFiles(const std::vector<std::string>& inputs, const std::string& output);
+// `threads`: OpenEXR's threads for reading and writing (0: none besides the caller). Throws
+// penumbra::Error (naming the file concerned) when the inputs do not belong together, are
+// incomplete or cannot be read, or the output cannot be written; `output` is then untouched.
+MergeReport mergeExrFiles(const std::vector<std::string>& inputs, const std::string& output, int threads);
 
 }  // namespace penumbra
