@@ -36,7 +36,7 @@ struct LoadedScene {
     // A fingerprint of what the image is: the scene file's bytes and the overrides, less those
     // that only pick which part of it a render makes or where it is written (film.tile,
     // film.pixel_bounds, film.crop_window, render.spp_split, output.*). Files the scene refers to
-    // (meshes) are not included. Renders that may be merged have the same sceneHash.
+    // (meshes, bulk .npy sets) are not included. Renders that may be merged have the same sceneHash.
     uint64_t sceneHash = 0;
     RenderScene scene;
     CameraDesc camera;

@@ -93,12 +93,12 @@ class StandaloneCluster:
 
 
 def penumbra_processes(penumbra, needle):
-    """Running penumbra processes whose command line contains `needle` (a list of arguments)."""
+    """Running processes of this penumbra binary whose arguments contain `needle` (a list)."""
     found = []
-    for p in psutil.process_iter(["exe", "cmdline", "status"]):
+    for p in psutil.process_iter(["cmdline", "status"]):
         try:
             cmd = p.info["cmdline"] or []
-            if cmd and os.path.basename(cmd[0]) == os.path.basename(penumbra) and p.info["status"] != psutil.STATUS_ZOMBIE:
+            if cmd and cmd[0] == penumbra and p.info["status"] != psutil.STATUS_ZOMBIE:
                 if any(cmd[i:i + len(needle)] == needle for i in range(len(cmd))):
                     found.append(p)
         except (psutil.NoSuchProcess, psutil.AccessDenied):

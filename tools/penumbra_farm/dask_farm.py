@@ -126,8 +126,9 @@ class DaskFarm:
         pending_merges = []
 
         def submit(part, attempt, failed_on):
-            live = list(self.client.scheduler_info()["workers"])
-            elsewhere = [w for w in live if w not in failed_on]
+            # A retry prefers the workers it has not failed on (a preference: any worker may
+            # take it when those are gone).
+            elsewhere = [w for w in self.client.scheduler_info()["workers"] if w not in failed_on] if failed_on else []
             fut = self.client.submit(task, part.penumbra_args(run.scene, o.penumbra_args), o.penumbra,
                                      threads, key=f"penumbra-{run_id}-{part.name}-{attempt}", pure=False,
                                      priority=-run.frame_index(part), workers=elsewhere or None,
