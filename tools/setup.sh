@@ -18,6 +18,7 @@ PACKAGES=(
   libopenimageio-dev openimageio-tools  # tests only: they read images back with OpenImageIO
   rapidjson-dev libcli11-dev libfmt-dev libtinyobjloader-dev
   nlohmann-json3-dev  # tests only: they edit scene JSON
+  python3-venv  # tests and tools: their Python venv .venv-tools/ (python3 -m venv needs it on Debian)
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

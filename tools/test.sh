@@ -8,6 +8,7 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 "$ROOT/tools/setup.sh"
+"$ROOT/tests/farm/prepare.sh"  # Dask into .venv-tools/, slurm-wlm and munge: before any test's timeout
 cd "$ROOT/build"
 ctest --output-on-failure -j"$(nproc)" "$@"
 [ "${PENUMBRA_SANITIZED_TESTS:-1}" = 0 ] && exit 0

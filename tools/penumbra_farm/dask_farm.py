@@ -129,10 +129,10 @@ class DaskFarm:
             # A retry prefers the workers it has not failed on (a preference: any worker may
             # take it when those are gone).
             elsewhere = [w for w in self.client.scheduler_info()["workers"] if w not in failed_on] if failed_on else []
+            placement = dict(workers=elsewhere, allow_other_workers=True) if elsewhere else {}
             fut = self.client.submit(task, part.penumbra_args(run.scene, o.penumbra_args), o.penumbra,
                                      threads, key=f"penumbra-{run_id}-{part.name}-{attempt}", pure=False,
-                                     priority=-run.frame_index(part), workers=elsewhere or None,
-                                     allow_other_workers=True)
+                                     priority=-run.frame_index(part), **placement)
             futures[fut] = (part, attempt, failed_on)
             return fut
 
