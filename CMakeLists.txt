@@ -64,6 +64,12 @@ if(PENUMBRA_SANITIZE)
   add_compile_options(-fsanitize=${PENUMBRA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${PENUMBRA_SANITIZE})
 endif()
+# PENUMBRA_FUZZ (clang): every module instrumented for libFuzzer's coverage; the fuzz_<target>
+# binaries are at the end of this file.
+option(PENUMBRA_FUZZ "Build libFuzzer targets (clang only): fuzz_<target>" OFF)
+if(PENUMBRA_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # One static library per module of renderer/, named penumbra_<module>. Its link list IS the
 # dependency direction: a module sees the headers of itself and of the modules it links, and no
@@ -181,3 +187,36 @@ file(GLOB _hardcase_sources CONFIGURE_DEPENDS tools/hardcases/*.cpp tests/base/s
 add_executable(hardcase_report ${_hardcase_sources})
 target_include_directories(hardcase_report PRIVATE tests/base)
 target_link_libraries(hardcase_report PRIVATE penumbra_geometry GTest::gtest)
+
+# Fuzz targets (tests/fuzz/*_fuzz.cpp, each one LLVMFuzzerTestOneInput). Always built with the
+# replay driver and run over their corpus (tests/fuzz/corpus/<target>/, plus scenes/ for the
+# scene loader) as ctests, with any compiler; with PENUMBRA_FUZZ=ON and clang also as libFuzzer
+# binaries (fuzz_<target>; tools/fuzz.sh builds and runs them). The mesh readers' targets
+# appear once their readers do (branch `meshes`).
+set(_fuzz_targets scene_json npy json_number)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/renderer/scene/obj_reader.h)
+  list(APPEND _fuzz_targets obj)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/renderer/scene/ply_reader.h)
+  list(APPEND _fuzz_targets ply)
+endif()
+file(GLOB _scene_corpus CONFIGURE_DEPENDS scenes/*.json)
+foreach(_t IN LISTS _fuzz_targets)
+  add_executable(fuzz_replay_${_t} tests/fuzz/${_t}_fuzz.cpp tests/fuzz/replay_main.cpp)
+  target_link_libraries(fuzz_replay_${_t} PRIVATE penumbra_scene)
+  target_compile_definitions(fuzz_replay_${_t} PRIVATE PENUMBRA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  set(_corpus ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/corpus/${_t})
+  if(_t STREQUAL "scene_json")
+    list(APPEND _corpus ${_scene_corpus})
+  endif()
+  add_test(NAME Fuzz.Replay.${_t} COMMAND fuzz_replay_${_t} ${_corpus})
+  if(PENUMBRA_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      message(FATAL_ERROR "PENUMBRA_FUZZ needs clang (CXX=clang++); tools/fuzz.sh sets it")
+    endif()
+    add_executable(fuzz_${_t} tests/fuzz/${_t}_fuzz.cpp)
+    target_link_libraries(fuzz_${_t} PRIVATE penumbra_scene)
+    target_compile_definitions(fuzz_${_t} PRIVATE PENUMBRA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    target_link_options(fuzz_${_t} PRIVATE -fsanitize=fuzzer)
+  endif()
+endforeach()

@@ -1,21 +1,56 @@
 #include <CLI/CLI.hpp>
 
+#include <charconv>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "app/options.h"
+#include "core/error.h"
 #include "core/version.h"
 
 namespace penumbra {
 
 namespace {
 
-// "x0,x1,y0,y1" → "[x0,x1,y0,y1]" for a JSON override, or a usage error.
+// More threads than any machine this runs on has; a larger -t is a typo.
+constexpr uint64_t kMaxThreads = 4096;
+
+// A usage error: "FLAG: WHAT", the flag's text quoted at most a few dozen characters long.
+[[noreturn]] void usage(const std::string& flag, const std::string& what) { throw CLI::ValidationError(flag, what); }
+
+// "x0,x1,y0,y1" → "[x0,x1,y0,y1]" for a JSON override, or a usage error. Each part must be a
+// number as JSON writes it, so nothing but four numbers reaches the override.
 std::string fourNumbers(const std::string& flag, const std::string& text) {
-    int commas = 0;
-    for (char c : text) commas += c == ',';
-    if (commas != 3) throw CLI::ValidationError(flag, "expected four comma-separated numbers x0,x1,y0,y1");
+    std::vector<std::string> parts{""};
+    for (char c : text) {
+        if (c == ',')
+            parts.emplace_back();
+        else
+            parts.back().push_back(c);
+    }
+    bool numbers = parts.size() == 4;
+    for (const std::string& p : parts) {
+        double v;
+        const auto [end, error] = std::from_chars(p.data(), p.data() + p.size(), v);
+        numbers = numbers && !p.empty() && error == std::errc() && end == p.data() + p.size() && p[0] != '+';
+    }
+    if (!numbers) usage(flag, "expected four comma-separated numbers x0,x1,y0,y1, got \"" + excerpt(text, 40) + "\"");
     return "[" + text + "]";
+}
+
+// A whole number in decimal digits that fits a uint64 and lies in [lo, hi], or a usage error that
+// says the range (the scene's own ranges are checked where the value lands, with the key path).
+uint64_t wholeNumber(const std::string& flag, const std::string& text, uint64_t lo, uint64_t hi) {
+    const std::string range = std::to_string(lo) + "…" + std::to_string(hi);
+    uint64_t v = 0;
+    const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (!digits || error != std::errc() || end != text.data() + text.size() || v < lo || v > hi)
+        usage(flag, "expected a whole number " + range + ", got \"" + excerpt(text, 40) + "\"");
+    return v;
 }
 
 // A JSON string literal, so a file name such as "123" is not read as a number.
@@ -35,9 +70,7 @@ Options parseCommandLine(int argc, char** argv) {
     app.set_version_flag("--version", std::string("Penumbra ") + kVersion);
     Options o;
     std::vector<std::string> sets, aovs;
-    std::string pixelBounds, cropWindow, resolution, preview;
-    int spp = 0;
-    long long seed = -1;
+    std::string pixelBounds, cropWindow, resolution, preview, spp, seed, threads;
     app.add_option("scenes", o.scenes, "Scene files to render, one after another");
     app.add_option("--describe", o.describe,
                    "Print the scene format's keys: the list of types, or one TYPE's table (e.g. cone, render), "
@@ -45,9 +78,11 @@ Options parseCommandLine(int argc, char** argv) {
         ->expected(0, 1);
     app.add_flag("--describe-markdown", o.describeMarkdown, "Print every table as Markdown (tools/scene_docs.py)")->group("");
     app.add_option("-o,--outfile", o.outfile, "Output EXR (only with a single scene; default: output.path)");
-    app.add_option("--spp", spp, "Camera samples per pixel (render.spp)")->check(CLI::PositiveNumber);
-    app.add_option("-t,--nthreads", o.threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
-    app.add_option("--seed", seed, "Random seed (render.seed)")->check(CLI::NonNegativeNumber);
+    // Numbers as text, checked here: CLI11's own checks print ranges as 300-digit numbers and
+    // saturate a seed above 2^63 without a word.
+    app.add_option("--spp", spp, "Camera samples per pixel (render.spp)");
+    app.add_option("-t,--nthreads", threads, "Worker threads (default: all cores)");
+    app.add_option("--seed", seed, "Random seed, 0…2^64−1 (render.seed)");
     app.add_option("--pixelbounds", pixelBounds, "Render only pixels x0,x1,y0,y1 (half-open, full-image coordinates)");
     app.add_option("--cropwindow", cropWindow, "Render only the NDC window x0,x1,y0,y1 in [0,1]");
     app.add_option("--resolution", resolution, "Film size WxH (film.width, film.height)");
@@ -78,11 +113,17 @@ Options parseCommandLine(int argc, char** argv) {
         if (o.scenes.empty() && !o.describeRequested && !o.describeMarkdown)
             throw CLI::RequiredError("scenes");
         if (!o.outfile.empty() && o.scenes.size() > 1)
-            throw CLI::ValidationError("-o", "names one output file; with several scenes each uses its output.path");
+            usage("-o", "names one output file; with several scenes each uses its output.path");
+        if (app.count("--pixelbounds") && app.count("--cropwindow"))
+            usage("--cropwindow", "and --pixelbounds both choose the pixels to render: give one of them");
+        if (app.count("--nthreads")) o.threads = int(wholeNumber("-t/--nthreads", threads, 0, kMaxThreads));
         o.overrides = sets;
         if (!resolution.empty()) {
             const size_t x = resolution.find('x');
-            if (x == std::string::npos) throw CLI::ValidationError("--resolution", "expected WxH, e.g. 640x480");
+            if (x == std::string::npos) usage("--resolution", "expected WxH, e.g. 640x480, got \"" + excerpt(resolution, 40) + "\"");
+            // Each side is checked against film.width/height's range where it lands.
+            wholeNumber("--resolution", resolution.substr(0, x), 0, UINT64_MAX);
+            wholeNumber("--resolution", resolution.substr(x + 1), 0, UINT64_MAX);
             o.overrides.push_back("film.width=" + resolution.substr(0, x));
             o.overrides.push_back("film.height=" + resolution.substr(x + 1));
         }
@@ -94,8 +135,9 @@ Options parseCommandLine(int argc, char** argv) {
             o.overrides.push_back("film.pixel_bounds=null");
             o.overrides.push_back("film.crop_window=" + fourNumbers("--cropwindow", cropWindow));
         }
-        if (spp > 0) o.overrides.push_back("render.spp=" + std::to_string(spp));
-        if (seed >= 0) o.overrides.push_back("render.seed=" + std::to_string(seed));
+        // render.spp's range is the scene table's, checked with the key path where it lands.
+        if (app.count("--spp")) o.overrides.push_back("render.spp=" + std::to_string(wholeNumber("--spp", spp, 0, UINT64_MAX)));
+        if (app.count("--seed")) o.overrides.push_back("render.seed=" + std::to_string(wholeNumber("--seed", seed, 0, UINT64_MAX)));
         if (!o.outfile.empty()) o.overrides.push_back("output.path=" + jsonString(o.outfile));
         if (!preview.empty()) o.overrides.push_back("output.preview=" + jsonString(preview));
         if (app.count("--aovs")) {
@@ -104,7 +146,10 @@ Options parseCommandLine(int argc, char** argv) {
             o.overrides.push_back("output.aovs=[" + list + "]");
         }
     } catch (const CLI::ParseError& e) {
-        std::exit(app.exit(e));
+        if (e.get_exit_code() == 0) std::exit(app.exit(e));  // --help, --version
+        // One line in the form of every other error, status 1 (CLI11's own codes run 101–120).
+        std::fprintf(stderr, "penumbra: error: %s\nRun with --help for more information.\n", excerpt(e.what(), 300).c_str());
+        std::exit(1);
     }
     return o;
 }

@@ -1,5 +1,5 @@
 // penumbra SCENE... — renders each scene file in turn; a scene that fails is reported and the
-// others still render. Exit status: 0 when every scene rendered, 1 otherwise (2 for usage).
+// others still render. Exit status: 0 when every scene rendered, 1 otherwise (usage errors too).
 #include <fmt/core.h>
 
 #include <cstdio>

@@ -23,8 +23,8 @@ struct Options {
     bool describeMarkdown = false;       // --describe-markdown
 };
 
-// Returns the parsed options, or exits the process with CLI11's usage/error text
-// (status 0 for --help, non-zero for bad usage).
+// Returns the parsed options; exits the process with status 0 after --help or --version, and
+// with status 1 and one "penumbra: error: …" line for bad usage.
 Options parseCommandLine(int argc, char** argv);
 
 }  // namespace penumbra

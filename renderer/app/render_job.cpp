@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "accel/accel.h"
+#include "app/memory_check.h"
 #include "app/progress.h"
 #include "core/memory.h"
 #include "core/parallel.h"
@@ -72,6 +73,7 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options) {
     JobStats stats;
     const LoadedScene loaded = load(scenePath, options, stats);
     const RenderScene& scene = loaded.scene;
+    checkRenderFitsMemory(loaded, scenePath);
     auto start = std::chrono::steady_clock::now();
 
     const Accel accel(scene.geometries);

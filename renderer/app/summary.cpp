@@ -41,6 +41,9 @@ void printSummary(const JobStats& s) {
     fmt::print(stderr, "  rays       camera {}, shadow {}, reflection {}, refraction {}; {:.1f} Mrays/s\n",
                millions(s.rays.camera), millions(s.rays.shadow), millions(s.rays.reflection),
                millions(s.rays.refraction), s.mraysPerSecond());
+    if (s.rays.nonFiniteSamples > 0)
+        fmt::print(stderr, "  dropped    {} camera samples whose radiance was not finite (counted as black)\n",
+                   s.rays.nonFiniteSamples);
     fmt::print(stderr, "  memory     peak {:.1f} MiB\n", double(s.peakBytes) / kMiB);
 }
 

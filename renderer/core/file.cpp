@@ -31,7 +31,7 @@ std::string reason(int error) {
         case ENOENT: return "no such file";
         case ELOOP: return "too many levels of symbolic links (a symlink loop?)";
         case EACCES: return "permission denied";
-        case ENOTDIR: return "a folder on the path is not a folder";
+        case ENOTDIR: return "not a directory (a part of the path before the name is a file)";
         case ENAMETOOLONG: return "the path is too long";
         default: return std::strerror(error);
     }
@@ -40,11 +40,11 @@ std::string reason(int error) {
 // An open descriptor of a regular file, or an Error.
 int openRegular(const std::string& path, const char* what, struct stat& info) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0) throw Error(excerpt(path, 200) + ": cannot open the " + what + ": " + reason(errno));
+    if (fd < 0) throw Error(excerpt(path, 100) + ": cannot open the " + what + ": " + reason(errno));
     if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
         const std::string kind = kindOf(info.st_mode);
         ::close(fd);
-        throw Error(excerpt(path, 200) + ": the " + what + " is " + kind + ", not a file");
+        throw Error(excerpt(path, 100) + ": the " + what + " is " + kind + ", not a file");
     }
     return fd;
 }
@@ -60,7 +60,7 @@ std::string readInputFile(const std::string& path, const char* what) {
         bytes.resize(size_t(info.st_size));
     } catch (const std::bad_alloc&) {
         ::close(fd);
-        throw Error(excerpt(path, 200) + ": not enough memory to read the " + what + " (" +
+        throw Error(excerpt(path, 100) + ": not enough memory to read the " + what + " (" +
                     std::to_string(info.st_size) + " bytes)");
     }
     size_t done = 0;
@@ -70,7 +70,7 @@ std::string readInputFile(const std::string& path, const char* what) {
         if (n <= 0) {
             const int error = n < 0 ? errno : 0;
             ::close(fd);
-            throw Error(excerpt(path, 200) + ": cannot read the " + what + ": " +
+            throw Error(excerpt(path, 100) + ": cannot read the " + what + ": " +
                         (error ? reason(error) : "it shrank while being read"));
         }
         done += size_t(n);
@@ -88,7 +88,7 @@ MappedFile::MappedFile(const std::string& path, const char* what) {
         if (p == MAP_FAILED) {
             const int error = errno;
             ::close(fd);
-            throw Error(excerpt(path, 200) + ": cannot map the " + what + ": " + reason(error));
+            throw Error(excerpt(path, 100) + ": cannot map the " + what + ": " + reason(error));
         }
         data_ = static_cast<const unsigned char*>(p);
     }

@@ -37,33 +37,34 @@ void removeQuietly(const std::string& file) {
 
 void writeFileAtomically(const std::string& path, const std::function<void(std::ofstream& out)>& write) {
     const fs::path target(path);
-    if (target.filename().empty()) throw Error(path + ": not a file name");
+    const std::string name = excerpt(path, 100);  // as messages quote it
+    if (target.filename().empty()) throw Error(name + ": not a file name");
     const fs::path parent = target.parent_path();
     if (!parent.empty()) {
         std::error_code ec;
         fs::create_directories(parent, ec);
-        if (ec) throw Error(path + ": cannot create folder " + parent.string() + ": " + ec.message());
+        if (ec) throw Error(name + ": cannot create folder " + excerpt(parent.string(), 100) + ": " + ec.message());
     }
 
     const std::string temp = tempPathFor(target);
     try {
         std::ofstream out(temp, std::ios::binary);
-        if (!out) throw Error(path + ": cannot create a temporary file beside it: " + std::strerror(errno));
+        if (!out) throw Error(name + ": cannot create a temporary file beside it: " + std::strerror(errno));
         write(out);
         // Closing flushes the last buffered bytes; a failure there is as fatal as one before.
         out.close();
-        if (!out) throw Error(path + ": writing failed");
+        if (!out) throw Error(name + ": writing failed");
     } catch (const Error&) {
         removeQuietly(temp);
         throw;
     } catch (const std::exception& e) {
         removeQuietly(temp);
-        throw Error(path + ": " + e.what());
+        throw Error(name + ": " + excerpt(e.what(), 200));
     }
     if (std::rename(temp.c_str(), path.c_str()) != 0) {
         const std::string reason = std::strerror(errno);
         removeQuietly(temp);
-        throw Error(path + ": cannot move the finished file into place: " + reason);
+        throw Error(name + ": cannot move the finished file into place: " + reason);
     }
 }
 

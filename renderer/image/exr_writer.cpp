@@ -46,7 +46,7 @@ Imf::Compression compressionNamed(const std::string& path, const std::string& na
     const auto it = std::find_if(kCompressions.begin(), kCompressions.end(),
                                  [&](const auto& entry) { return name == entry.first; });
     if (it == kCompressions.end())
-        throw Error(path + ": unknown EXR compression \"" + name + "\" (allowed: " + exrCompressionNames() + ")");
+        throw Error(excerpt(path, 100) + ": unknown EXR compression \"" + excerpt(name) + "\" (allowed: " + exrCompressionNames() + ")");
     return it->second;
 }
 
@@ -133,7 +133,8 @@ Imf::Header headerFor(const Film& film, const std::vector<Channel>& channels, co
 }
 
 // The pixels as OpenEXR reads them. OutputFile does not convert pixel types, so each half
-// channel is rounded (to nearest even, as Imath's half does) into a planar buffer of its own;
+// channel is rounded (to nearest even, as Imath's half does) into a planar buffer of its own —
+// a finite value beyond half's range clamped to ±65504, the largest half, not made infinite;
 // float channels are read straight from the film's buffers.
 struct FilePixels {
     Imf::FrameBuffer frameBuffer;
@@ -153,7 +154,7 @@ FilePixels filePixelsOf(const Film& film, const std::vector<Channel>& channels) 
             continue;
         }
         std::vector<half>& converted = pixels.halves.emplace_back(count);
-        for (size_t i = 0; i < count; ++i) converted[i] = half(c.data[i * c.stride]);
+        for (size_t i = 0; i < count; ++i) converted[i] = half(std::clamp(c.data[i * c.stride], -float(HALF_MAX), float(HALF_MAX)));
         pixels.frameBuffer.insert(c.name, Imf::Slice::Make(Imf::HALF, converted.data(), window));
     }
     return pixels;
@@ -179,7 +180,7 @@ std::vector<std::string> exrCompressions() {
 void writeExr(const std::string& path, const Film& film, const ImageMetadata& meta, const ExrOptions& options) {
     const Imf::Compression compression = compressionNamed(path, options.compression);
     const PixelBounds& window = film.dataWindow();
-    if (window.width() <= 0 || window.height() <= 0) throw Error(path + ": the film's data window is empty");
+    if (window.width() <= 0 || window.height() <= 0) throw Error(excerpt(path, 100) + ": the film's data window is empty");
 
     const std::vector<Channel> channels = channelsOf(film, options.beautyFormat);
     const Imf::Header header = headerFor(film, channels, meta, compression);

@@ -17,6 +17,17 @@ Film::Film(int fullWidth, int fullHeight, const PixelBounds& dataWindow, AovSet 
     if (hasAov(aovs, Aov::Error)) error_.resize(n);
 }
 
+size_t Film::bytesPerPixel(AovSet aovs) {
+    size_t bytes = sizeof(Color) + sizeof(float);  // rgb_, alpha_
+    if (hasAov(aovs, Aov::Depth)) bytes += sizeof(float);
+    if (hasAov(aovs, Aov::Normal)) bytes += sizeof(Vec3);
+    if (hasAov(aovs, Aov::Albedo)) bytes += sizeof(Color);
+    if (hasAov(aovs, Aov::Samples)) bytes += sizeof(float);
+    if (hasAov(aovs, Aov::Spp)) bytes += sizeof(float);
+    if (hasAov(aovs, Aov::Error)) bytes += sizeof(float);
+    return bytes;
+}
+
 FilmChannels Film::channels(Aov aov) const {
     // Color and Vec3 are plain float triples, so their buffers are read as strided floats.
     static_assert(sizeof(Color) == 3 * sizeof(float) && sizeof(Vec3) == 3 * sizeof(float));

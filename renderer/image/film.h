@@ -54,6 +54,8 @@ struct FilmChannels {
 class Film {
   public:
     Film(int fullWidth, int fullHeight, const PixelBounds& dataWindow, AovSet aovs);
+    // The bytes each pixel of a film with these AOVs holds (for estimates before allocating).
+    static size_t bytesPerPixel(AovSet aovs);
 
     int fullWidth() const { return fullWidth_; }
     int fullHeight() const { return fullHeight_; }

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/file.h"
 #include "image/atomic_file.h"
 #include "image/builtin_ocio_config.h"
 #include "image/jpeg_encoder.h"
@@ -27,24 +28,35 @@ namespace penumbra {
 
 namespace {
 
+// A config file read as every input file is (core/file.h: a FIFO, a directory or a device is
+// refused without blocking, as OCIO's own open would not), then parsed with its folder as the
+// working directory, as OCIO::Config::CreateFromFile would, for the LUTs it names.
+OCIO::ConstConfigRcPtr configFromFile(const std::string& path) {
+    std::istringstream text(readInputFile(path, "OCIO config"));
+    OCIO::ConfigRcPtr config = OCIO::Config::CreateFromStream(text)->createEditableCopy();
+    const std::string folder = std::filesystem::path(path).parent_path().string();
+    config->setWorkingDir(folder.empty() ? "." : folder.c_str());
+    return config;
+}
+
 // Returns the config and a phrase naming where it came from, for messages.
 std::pair<OCIO::ConstConfigRcPtr, std::string> loadConfig(const PreviewOptions& opts) {
     std::string source;
     try {
         if (!opts.ocioConfigPath.empty()) {
-            source = "OCIO config " + opts.ocioConfigPath;
-            return {OCIO::Config::CreateFromFile(opts.ocioConfigPath.c_str()), source};
+            source = "OCIO config " + excerpt(opts.ocioConfigPath, 80);
+            return {configFromFile(opts.ocioConfigPath), source};
         }
         const char* env = std::getenv("OCIO");
         if (env && *env) {
-            source = std::string("OCIO config ") + env + " (from $OCIO)";
-            return {OCIO::Config::CreateFromFile(env), source};
+            source = "OCIO config " + excerpt(env, 80) + " (from $OCIO)";
+            return {configFromFile(env), source};
         }
         source = "built-in OCIO config";
         std::istringstream text(builtinOcioConfig());
         return {OCIO::Config::CreateFromStream(text), source};
     } catch (const OCIO::Exception& e) {
-        throw Error(source + ": cannot be read: " + e.what());
+        throw Error(source + ": cannot be read: " + excerpt(e.what(), 200));
     }
 }
 
@@ -60,12 +72,12 @@ void checkDisplayView(const OCIO::ConstConfigRcPtr& config, const std::string& s
     std::vector<std::string> displays;
     for (int i = 0; i < config->getNumDisplays(); ++i) displays.emplace_back(config->getDisplay(i));
     if (std::find(displays.begin(), displays.end(), opts.display) == displays.end())
-        throw Error(source + ": unknown display \"" + opts.display + "\" (available: " + joined(displays) + ")");
+        throw Error(source + ": unknown display \"" + excerpt(opts.display) + "\" (available: " + joined(displays) + ")");
     std::vector<std::string> views;
     for (int i = 0; i < config->getNumViews(opts.display.c_str()); ++i)
         views.emplace_back(config->getView(opts.display.c_str(), i));
     if (std::find(views.begin(), views.end(), opts.view) == views.end())
-        throw Error(source + ": unknown view \"" + opts.view + "\" for display \"" + opts.display +
+        throw Error(source + ": unknown view \"" + excerpt(opts.view) + "\" for display \"" + excerpt(opts.display) +
                     "\" (available: " + joined(views) + ")");
 }
 
@@ -82,7 +94,7 @@ void applyDisplayView(std::vector<float>& rgba, int width, int height, const Pre
         OCIO::PackedImageDesc image(rgba.data(), width, height, 4);
         cpu->apply(image);  // RGB only: OCIO passes alpha through
     } catch (const OCIO::Exception& e) {
-        throw Error(source + ": display \"" + opts.display + "\", view \"" + opts.view + "\": " + e.what());
+        throw Error(source + ": display \"" + excerpt(opts.display) + "\", view \"" + excerpt(opts.view) + "\": " + e.what());
     }
 }
 
@@ -107,16 +119,16 @@ std::string previewFormat(const std::string& path) {
 }  // namespace
 
 void checkPreview(const std::string& path, const PreviewOptions& opts) {
-    if (previewFormat(path).empty()) throw Error(path + ": unknown preview format (allowed extensions: .png, .jpg, .jpeg)");
+    if (previewFormat(path).empty()) throw Error(excerpt(path, 80) + ": unknown preview format (allowed extensions: .png, .jpg, .jpeg)");
     const auto [config, source] = loadConfig(opts);
     checkDisplayView(config, source, opts);
 }
 
 void writePreview(const std::string& path, const Film& film, const PreviewOptions& opts) {
     const std::string format = previewFormat(path);
-    if (format.empty()) throw Error(path + ": unknown preview format (allowed extensions: .png, .jpg, .jpeg)");
+    if (format.empty()) throw Error(excerpt(path, 80) + ": unknown preview format (allowed extensions: .png, .jpg, .jpeg)");
     const PixelBounds& window = film.dataWindow();
-    if (window.width() <= 0 || window.height() <= 0) throw Error(path + ": the film's data window is empty");
+    if (window.width() <= 0 || window.height() <= 0) throw Error(excerpt(path, 80) + ": the film's data window is empty");
 
     const size_t pixelCount = size_t(window.width()) * size_t(window.height());
     std::vector<float> rgba(pixelCount * 4);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -40,12 +41,46 @@ struct SampleState {
     int shadowRays = 0;
 };
 
+// Which delta lobes of a hit a path follows, and the factor each one's weight gets: both (×1) while
+// the path has splits left, else one, picked with probability p proportional to its weight's
+// largest channel and weighted 1/p — Russian roulette between the two, unbiased, so that a
+// path's work grows linearly with max_depth, not as 2^max_depth. Lobes whose weight falls below
+// the throughput cutoff (or are zero) are skipped either way, and only the rest compete.
+struct DeltaChoice {
+    int count = 0;
+    int lobe[Bsdf::kMaxDeltaLobes];
+    float scale[Bsdf::kMaxDeltaLobes];
+};
+
+DeltaChoice chooseDeltaLobes(const Bsdf& bsdf, float throughput, float cutoff, int splitsLeft, uint64_t key) {
+    DeltaChoice choice;
+    float total = 0;
+    for (int i = 0; i < bsdf.deltaCount(); ++i) {
+        const float w = bsdf.delta(i).weight.maxComponent();
+        if (!(w > 0) || !(throughput * w >= cutoff)) continue;
+        choice.lobe[choice.count] = i;
+        choice.scale[choice.count++] = 1.0f;
+        total += w;
+    }
+    if (choice.count < 2 || splitsLeft > 0) return choice;
+    // A number of its own: the children's keys extend `key` by 1 and 2, the lights' by their index.
+    const float u = toUnitFloat(hashWords(key, 0x53504c4954ull)) * total;
+    const float p0 = bsdf.delta(choice.lobe[0]).weight.maxComponent();
+    const int pick = u < p0 ? 0 : 1;
+    const float p = (pick == 0 ? p0 : total - p0) / total;
+    choice.lobe[0] = choice.lobe[pick];
+    choice.scale[0] = 1.0f / p;
+    choice.count = 1;
+    return choice;
+}
+
 // Radiance arriving at ray.o along -ray.d (Whitted: direct light at every hit, specular lobes
 // followed recursively). `throughput` is the largest channel of the product of lobe weights so
-// far: a path below settings.throughputCutoff contributes too little to trace. Keys: the
+// far: a path below settings.throughputCutoff contributes too little to trace. `splitsLeft`: the
+// hits with two lobes where the path may still follow both (chooseDeltaLobes). Keys: the
 // sample's key, extended by the lobe index at each bounce, so every path gets its own numbers.
-Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput, uint64_t key, SampleState& state,
-               FirstHit* first) {
+Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput, int splitsLeft, uint64_t key,
+               SampleState& state, FirstHit* first) {
     DCHECK_LE(depth, c.settings.maxDepth);
     HitRecord record;
     if (!c.accel.intersect(ray, record)) return {};
@@ -69,15 +104,18 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
         state.shadowRays += direct.shadowRays;
     }
     if (depth < c.settings.maxDepth) {
-        for (int i = 0; i < bsdf.deltaCount(); ++i) {
+        const DeltaChoice follow = chooseDeltaLobes(bsdf, throughput, c.settings.throughputCutoff, splitsLeft, key);
+        const int childSplits = follow.count > 1 ? splitsLeft - 1 : splitsLeft;
+        for (int k = 0; k < follow.count; ++k) {
+            const int i = follow.lobe[k];
             const DeltaLobe& lobe = bsdf.delta(i);
-            const float next = throughput * lobe.weight.maxComponent();
-            if (!(next >= c.settings.throughputCutoff)) continue;
+            const Color weight = follow.scale[k] == 1.0f ? lobe.weight : lobe.weight * follow.scale[k];
             Ray bounce;
             bounce.o = hit.spawnOrigin(lobe.wi);
             bounce.d = lobe.wi;
             ++(lobe.transmission ? state.rays.refraction : state.rays.reflection);
-            L += lobe.weight * radiance(c, bounce, depth + 1, next, hashWords(key, uint64_t(i) + 1), state, nullptr);
+            L += weight * radiance(c, bounce, depth + 1, throughput * lobe.weight.maxComponent(), childSplits,
+                                   hashWords(key, uint64_t(i) + 1), state, nullptr);
         }
     }
     // Hit from inside: the segment just travelled lay in this material (nested media are not
@@ -95,6 +133,17 @@ void cameraSampleOffset(const TileContext& c, uint64_t pixelKey, int s, SampleSt
         sobol2D(uint32_t(s), pixelKey, ox, oy);
     else
         c.grid.position(s % c.grid.count(), jx, jy, ox, oy);
+}
+
+// Adds a camera sample's radiance to the pixel's sum, unless the sample, its luminance or the
+// sum with it is not finite (a light of 3e38 times a BSDF overflows; 0 × inf is NaN): then the
+// sum stays as it was, the sample counts as black, and the caller counts it. So no NaN or
+// infinity reaches the film, and --stats says how many samples were lost (samples.non_finite).
+bool accumulate(Color& sum, const Color& L) {
+    const Color next = sum + L;
+    if (!next.isFinite() || !std::isfinite(L.luminance())) return false;
+    sum = next;
+    return true;
 }
 
 FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch, RayCounts& rays) {
@@ -116,8 +165,11 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
             const Ray ray = c.camera.generateRay(float(x) + ox, float(y) + oy);
             ++rays.camera;
             FirstHit first;
-            const Color L = radiance(c, ray, 0, 1.0f, stream.nextBits(), state, &first);
-            px.rgb += L;
+            Color L = radiance(c, ray, 0, 1.0f, c.settings.specularSplits, stream.nextBits(), state, &first);
+            if (!accumulate(px.rgb, L)) {
+                L = Color();
+                ++rays.nonFiniteSamples;
+            }
             sumY += L.luminance();
             sumY2 += double(L.luminance()) * L.luminance();
             if (!first.hit) continue;

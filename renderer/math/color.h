@@ -25,6 +25,7 @@ struct Color {
     constexpr bool operator==(const Color& o) const { return r == o.r && g == o.g && b == o.b; }
 
     constexpr bool isBlack() const { return r == 0 && g == 0 && b == 0; }
+    bool isFinite() const { return std::isfinite(r) && std::isfinite(g) && std::isfinite(b); }
     constexpr float maxComponent() const { return std::max(r, std::max(g, b)); }
     // Rec.709 luminance weights.
     constexpr float luminance() const { return 0.2126f * r + 0.7152f * g + 0.0722f * b; }

@@ -26,8 +26,9 @@ BulkSet::BulkSet(Params& object, SceneBuilder& builder, const std::vector<std::p
     : object_(object) {
     auto open = [&](const std::string& key) {
         const JsonValue path = *object.value(key);
+        const std::string file = path.string();  // its own errors already name the key
         try {
-            return std::make_unique<NpyArray>(builder.resolve(path.string()).string());
+            return std::make_unique<NpyArray>(builder.resolve(file).string());
         } catch (const Error& e) {
             path.fail(e.what());
         }

@@ -18,7 +18,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
-#include <sstream>
+#include <algorithm>
 #include <thread>
 
 #include "core/error.h"
@@ -38,7 +38,7 @@ constexpr unsigned kFlags = rapidjson::kParseCommentsFlag | rapidjson::kParseNum
 
 // "file:line:column" of byte `offset` of `text`.
 std::string position(const std::string& file, std::string_view text, size_t offset) {
-    return excerpt(file, 200) + ":" + lineAndColumn(text, offset);
+    return excerpt(file, 100) + ":" + lineAndColumn(text, offset);
 }
 
 // Builds a tree from the reader's events; offsets are `base` plus the stream's position, which
@@ -92,9 +92,8 @@ class TreeBuilder {
         return n;
     }
     bool open(JsonNode::Kind kind) {
-        if (depth_ >= kMaxJsonDepth)
-            return failAt("nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels", here() - 1);
         value(kind, here() - 1);
+        if (depth_ >= kMaxJsonDepth) return failAt(tooDeep(), here() - 1);
         if (open_.size() <= size_t(depth_)) {
             open_.resize(depth_ + 1);
             lists_.resize(depth_ + 1);
@@ -127,7 +126,8 @@ class TreeBuilder {
         const std::string_view k(s, n);
         for (const uint32_t sibling : lists_[depth_ - 1])
             if (tree_->key(tree_->nodes[sibling]) == k)
-                return failAt("duplicate key \"" + excerpt(std::string(k)) + "\"", stringStart());
+                return failAt(excerpt(JsonValue(*tree_, sibling).path(), 80) + ": duplicate key \"" + excerpt(std::string(k)) + "\"",
+                              stringStart());
         keyBegin_ = uint32_t(tree_->chars.size());
         keyLength_ = n;
         tree_->chars.append(s, n);
@@ -177,6 +177,18 @@ class TreeBuilder {
     bool Double(double) { return true; }
 
   private:
+    // The message for the container just added one level too deep: where it is, and the
+    // innermost key on the way (a path of 64 indices alone would not say which key it is under).
+    std::string tooDeep() const {
+        const uint32_t deepest = uint32_t(tree_->nodes.size() - 1);
+        std::string innermost;
+        for (uint32_t n = deepest; n != JsonNode::kNone && innermost.empty(); n = tree_->nodes[n].parent)
+            if (tree_->nodes[n].parent != JsonNode::kNone && tree_->nodes[tree_->nodes[n].parent].kind == JsonNode::Kind::Object)
+                innermost = std::string(tree_->key(tree_->nodes[n]));
+        return excerpt(JsonValue(*tree_, deepest).path(), 80) + ": nesting deeper than " + std::to_string(kMaxJsonDepth) +
+               " levels" + (innermost.empty() ? "" : " (inside the value of \"" + excerpt(innermost, 40) + "\")");
+    }
+
     const rapidjson::MemoryStream& stream_;
     size_t base_;
     JsonTree* tree_ = nullptr;
@@ -227,14 +239,21 @@ std::vector<std::unique_ptr<Override>> parseOverrides(const std::vector<std::str
         if (eq == std::string::npos || eq == 0) throw SceneError(file, "--set \"" + excerpt(a) + "\": expected key.path=value");
         auto o = std::make_unique<Override>();
         o->assignment = a;
-        std::stringstream keys(a.substr(0, eq));
-        for (std::string key; std::getline(keys, key, '.');) {
-            if (key.empty()) throw SceneError(file, "--set \"" + excerpt(a) + "\": empty key in the path");
-            o->path.push_back(key);
+        // Every segment between dots is a key: "render.spp." and "render..spp" have an empty one.
+        std::string pointer;
+        for (size_t begin = 0;;) {
+            const size_t dot = a.find('.', begin);
+            const size_t end = std::min(dot, eq);
+            if (end == begin)
+                throw SceneError(file, "--set \"" + excerpt(a) + "\": an empty key in the path (a leading, trailing or doubled dot)");
+            o->path.push_back(a.substr(begin, end - begin));
+            pointer += "/" + o->path.back();
+            if (dot >= eq) break;
+            begin = dot + 1;
         }
         o->valueText = a.substr(eq + 1);
         if (firstInvalidUtf8(o->valueText) != std::string_view::npos)
-            throw SceneError(file, "--set \"" + excerpt(a) + "\": the value is not UTF-8 text");
+            throw SceneError(file, "--set \"" + excerpt(a) + "\": " + excerpt(pointer, 80) + ": the value is not UTF-8 text");
         o->value.file = &file;
         bool json = true;
         try {
@@ -479,8 +498,8 @@ class SceneReader {
         for (Pending& p : pending_) {
             if (!p.own) {
                 elementTree_.clear();
-                parseValue(text_, p.span, file_, elementTree_);
                 elementTree_.rootPath = "/objects/" + std::to_string(p.index);
+                parseValue(text_, p.span, file_, elementTree_);
                 deliverElement(elementTree_, p.index);
             } else {
                 deliverElement(*p.own, p.index);
@@ -552,10 +571,17 @@ class SceneReader {
     bool fail(TreeBuilder& b, const std::string& problem) { return check(b, b.fail(problem)); }
 
     bool open(JsonNode::Kind kind) {
+        if (depth_ == 0 && kind != JsonNode::Kind::Object)
+            return check(top_, top_.failAt("/: expected an object {...} at the top of a scene file, got an array", top_.here() - 1));
         if (inObjects_ && depth_ == 2) startElement(false);
         ++depth_;
         TreeBuilder* b = target();
-        return !b || check(*b, b->open(kind));
+        if (b) return check(*b, b->open(kind));
+        // Values no builder keeps (an element the buffered read builds later, keys after
+        // "objects" in a read that will be repeated) still recurse in the reader: bound them too.
+        if (depth_ > kMaxJsonDepth + 2)
+            return fail(top_, "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+        return true;
     }
     bool close() {
         TreeBuilder* b = target();
@@ -666,6 +692,13 @@ class SceneReader {
 
 void readSceneJson(std::string_view text, const std::string& file, const std::vector<std::string>& overrides,
                    bool buffered, SceneJsonHandler& handler) {
+    // Some editors begin UTF-8 files with a byte-order mark; it is no part of the JSON (RFC 8259
+    // §8.1 lets a parser ignore it), and lines and columns count from after it, as editors show.
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+    // RapidJSON takes a NUL for the end of the text: without this, whatever follows one would be
+    // ignored unread. JSON text never contains one (inside strings it is written \u0000).
+    if (const size_t nul = text.find('\0'); nul != std::string_view::npos)
+        throw SceneError(position(file, text, nul), "a NUL byte, which JSON text cannot contain (is this a scene file?)");
     if (const size_t bad = firstInvalidUtf8(text); bad != std::string_view::npos)
         throw SceneError(position(file, text, bad), "not UTF-8 text (an invalid byte sequence here)");
     const auto parsed = parseOverrides(overrides, file);

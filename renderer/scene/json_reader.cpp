@@ -99,11 +99,11 @@ std::string JsonValue::path() const {
 const std::string& JsonValue::file() const { return *tree_->file; }
 
 std::string JsonValue::where() const {
-    const std::string file = excerpt(*tree_->file, 200);
+    const std::string file = excerpt(*tree_->file, 100);
     const JsonNode& n = node();
     if (n.source > 0 || tree_->fileText.empty()) {
         const std::string origin = n.source > 0 ? tree_->origins[n.source - 1] : "its defaults";
-        return file + " (" + excerpt(origin, 80) + ")";
+        return file + " (" + excerpt(origin, 60) + ")";
     }
     return file + ":" + lineAndColumn(tree_->fileText, n.offset);
 }
@@ -121,7 +121,7 @@ std::string lineAndColumn(std::string_view text, size_t offset) {
     return std::to_string(line) + ":" + std::to_string(column);
 }
 
-void JsonValue::fail(const std::string& what) const { throw SceneError(where() + ": " + excerpt(path(), 120), what); }
+void JsonValue::fail(const std::string& what) const { throw SceneError(where() + ": " + excerpt(path(), 80), what); }
 
 bool JsonValue::isString() const { return node().kind == JsonNode::Kind::String; }
 bool JsonValue::isNumber() const { return node().kind == JsonNode::Kind::Number; }
@@ -155,7 +155,10 @@ bool JsonValue::boolean() const {
 
 std::string JsonValue::string() const {
     if (!isString()) fail("expected a string, got " + brief());
-    return std::string(tree_->string(node()));
+    const std::string_view s = tree_->string(node());
+    // Strings name files and things: "\u0000" would cut a file name short where the system reads it.
+    if (s.find('\0') != std::string_view::npos) fail("the string contains a NUL character (\\u0000), which no name or path can hold");
+    return std::string(s);
 }
 
 size_t JsonValue::size() const {

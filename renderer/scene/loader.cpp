@@ -15,7 +15,7 @@ namespace penumbra {
 
 const TypeSpec kSceneSpec{
     "section", "scene", "the top level of a scene file",
-    {Param::integer("version").within(1, 1000).byDefault(1).means("scene format version; only 1 exists"),
+    {Param::integer("version").within(1, 1).byDefault(1).means("scene format version; only 1 exists"),
      Param::object("film", "film").defaultIs("see below").means("image size and crop"),
      Param::object("camera", "camera").defaultIs("see below").means("pinhole camera"),
      Param::object("render", "render").defaultIs("see below").means("sampling settings"),
@@ -160,7 +160,7 @@ LoadedScene loadSceneFromText(std::string_view text, const std::string& file, co
 
 LoadedScene loadScene(const std::string& path, const std::vector<std::string>& overrides) {
     // Mapped, not read: the text is parsed where the page cache has it, with no copy.
-    const std::string where = excerpt(path, 200);
+    const std::string where = excerpt(path, 100);
     std::optional<MappedFile> mapped;
     std::string piped;  // "-": standard input
     try {

@@ -38,7 +38,7 @@ T load(const unsigned char* p) {
 }  // namespace
 
 NpyArray::NpyArray(const std::string& path) : path_(path), file_(path, "array file") {
-    const std::string where = excerpt(path, 200);
+    const std::string where = excerpt(path, 100);
     const unsigned char* d = file_.data();
     const size_t size = file_.size();
     if (size < 10 || std::memcmp(d, "\x93NUMPY", 6) != 0)

@@ -85,7 +85,17 @@ std::optional<JsonValue> Params::value(const Param& p) {
             break;
         }
     if (v && v->isNull()) v.reset();
-    if (!v && p.isRequired) object_.required(p.key);  // fails, with a did-you-mean for a typo
+    if (!v && p.isRequired) {
+        // A typo of the key is likelier than leaving it out: blame a key the tables do not know
+        // (not a known one that happens to be close, such as "edge_u" for a missing "edge_v").
+        for (size_t i = 0, n = self().memberCount(); i < n; ++i) {
+            const std::string key(self().keyAt(i));
+            if (!rows_[i] && !didYouMean(key, {p.key}).empty())
+                self().memberAt(i).fail("unknown key \"" + excerpt(key) + "\"" + didYouMean(key, {p.key}) + " (\"" + p.key +
+                                        "\" is required here)");
+        }
+        self().fail("missing required key \"" + p.key + "\"");
+    }
     return v;
 }
 

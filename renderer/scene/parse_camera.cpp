@@ -17,9 +17,16 @@ void parseCamera(Params& camera, CameraDesc& c) {
     c.lookAt = camera.vector("look_at");
     c.up = camera.vector("up");
     c.vfovDegrees = camera.number("vfov");
-    const Vec3 forward = c.lookAt - c.position;
-    if (!(length(forward) > 0)) camera.fail("look_at must differ from position");
-    if (!(length(cross(normalize(forward), c.up)) > 1e-6f)) {
+    // In double, as the camera's frame is built (Transform::cameraFromWorld): in float the squared
+    // length of a view direction 1e20 long overflows and one 1e-30 long underflows, and either
+    // would be blamed on "up".
+    const Vec3d forward = Vec3d(c.lookAt) - Vec3d(c.position);
+    if (!(length(forward) > 0)) {
+        const std::optional<JsonValue> lookAt = camera.value("look_at");
+        if (lookAt) lookAt->fail("look_at must differ from position");
+        camera.fail("look_at must differ from position");
+    }
+    if (!(length(cross(normalize(forward), Vec3d(c.up))) > 1e-6)) {
         const std::optional<JsonValue> up = camera.value("up");
         if (up) up->fail("up must not be zero or parallel to the viewing direction");
         camera.fail("up must not be zero or parallel to the viewing direction");

@@ -19,8 +19,9 @@ void parseMeshObject(Params& object, SceneBuilder& builder) {
     const Transform worldFromObject = transformKey ? parseTransform(*transformKey) : Transform();
     const uint32_t material = builder.material(object);
     auto mesh = std::make_unique<TriangleMesh>();
+    const std::string file = fileKey.string();  // its own errors already name the key
     try {
-        *mesh = loadObj(builder.resolve(fileKey.string()));
+        *mesh = loadObj(builder.resolve(file));
     } catch (const Error& e) {
         fileKey.fail(e.what());
     }

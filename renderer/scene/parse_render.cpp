@@ -14,6 +14,11 @@ const TypeSpec kRenderSpec{
      Param::number("throughput_cutoff").atLeast(0).byDefault(1e-3).means(
          "a specular path whose weight (largest channel of the product of reflectances/transmittances so far) falls "
          "below this is not traced further"),
+     Param::integer("specular_splits").within(0, 16).byDefault(8).means(
+         "glass hits along a path that follow both reflection and refraction; past them a path follows one of the "
+         "two, picked with probability proportional to its weight and weighted by 1/probability (unbiased, noisier "
+         "where it applies), so work grows linearly with `max_depth`, not as 2^`max_depth`; with `max_depth` ≤ this "
+         "it never applies"),
      Param::integer("seed").atLeast(0).byDefault(0).means(
          "random seed; every random number is a function of (pixel, sample, dimension, seed)"),
      Param::integer("tile_size").within(1, 1024).byDefault(16).means(
@@ -91,6 +96,7 @@ void parseRender(Params& render, RenderSettings& r) {
     r.spp = int(render.integer("spp"));
     r.maxDepth = int(render.integer("max_depth"));
     r.throughputCutoff = render.number("throughput_cutoff");
+    r.specularSplits = int(render.integer("specular_splits"));
     r.seed = render.unsignedInteger("seed");
     r.tileSize = int(render.integer("tile_size"));
     r.lightSampling = render.choice("light_sampling") == "area" ? LightSampling::Area : LightSampling::SolidAngle;

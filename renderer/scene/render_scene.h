@@ -44,6 +44,7 @@ struct RenderSettings {
     int spp = 16;
     int maxDepth = 8;               // specular bounces followed
     float throughputCutoff = 1e-3f; // paths whose weight falls below this are not traced
+    int specularSplits = 8;         // two-lobe hits along a path that follow both lobes; then one, by roulette
     uint64_t seed = 0;
     int tileSize = 16;
     ShadowSampling shadow;

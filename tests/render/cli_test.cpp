@@ -100,10 +100,53 @@ TEST_F(Cli, SyntaxErrorHasFileLineColumnAndNonZeroStatus) {
     EXPECT_NE(r.err.find(path("broken.json") + ":2:19: "), std::string::npos) << r.err;
 }
 
+// Usage errors: status 1 and one "penumbra: error:" line with a short range, as every other
+// error; numbers a scene key takes are checked by its table, with the key path.
 TEST_F(Cli, UsageErrorsAreReported) {
-    EXPECT_NE(invoke("").status, 0);
-    EXPECT_NE(invoke("--spp 0 x.json").status, 0);
-    EXPECT_NE(invoke("--resolution 64 x.json").status, 0);
+    const auto usage = [&](const std::string& args, const std::string& message) {
+        const CliResult r = invoke(args);
+        EXPECT_EQ(r.status, 1) << args;
+        EXPECT_EQ(r.err, "penumbra: error: " + message + "\nRun with --help for more information.\n") << args;
+    };
+    usage("", "scenes is required");
+    usage("--resolution 64 x.json", "--resolution: expected WxH, e.g. 640x480, got \"64\"");
+    usage("--spp abc x.json", "--spp: expected a whole number 0…18446744073709551615, got \"abc\"");
+    usage("--spp 1e3 x.json", "--spp: expected a whole number 0…18446744073709551615, got \"1e3\"");
+    usage("--seed -1 x.json", "--seed: expected a whole number 0…18446744073709551615, got \"-1\"");
+    usage("--seed 18446744073709551616 x.json",
+          "--seed: expected a whole number 0…18446744073709551615, got \"18446744073709551616\"");
+    usage("-t 99999999999 x.json", "-t/--nthreads: expected a whole number 0…4096, got \"99999999999\"");
+    usage("--pixelbounds 0,16,0,12],[1 x.json",
+          "--pixelbounds: expected four comma-separated numbers x0,x1,y0,y1, got \"0,16,0,12],[1\"");
+    usage("--cropwindow 0,1,0,1 --pixelbounds 0,4,0,4 x.json",
+          "--cropwindow: and --pixelbounds both choose the pixels to render: give one of them");
+    usage("--no-such-flag x.json", "The following argument was not expected: --no-such-flag");
+    write("s.json", good(path("s.exr")));
+    const CliResult zero = invoke("-q --spp 0 " + path("s.json"));
+    EXPECT_EQ(zero.status, 1);
+    EXPECT_NE(zero.err.find("(--set render.spp=0): /render/spp: expected an integer 1…1048576, got 0"), std::string::npos)
+        << zero.err;
+}
+
+// A film that cannot fit in memory is refused before anything is allocated, with the figures.
+TEST_F(Cli, RenderThatCannotFitInMemoryIsRefusedWithTheFigures) {
+    write("s.json", good(path("s.exr")));
+    const CliResult r = invoke(path("s.json") + " -q --resolution 65536x65536 --aovs depth,normal,albedo");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find(": /film: a 65536x65536 render needs about 256.0 GiB (film and AOVs 176.0 GiB, EXR and "
+                         "preview conversion 80.0 GiB, BVH 0.0 GiB) but only "),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(path("s.exr")));
+}
+
+// A seed is a uint64: every value up to 2^64 − 1 reaches the EXR header exactly.
+TEST_F(Cli, SeedsAboveTwoToTheSixtyThreeAreKeptExactly) {
+    write("s.json", good(path("s.exr")));
+    ASSERT_EQ(invoke("-q --seed 18446744073709551615 " + path("s.json")).status, 0);
+    auto in = OIIO::ImageInput::open(path("s.exr"));
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().get_string_attribute("penumbra:seed"), "18446744073709551615");
 }
 
 TEST_F(Cli, StatsFileAndQuiet) {

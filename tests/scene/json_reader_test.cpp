@@ -70,15 +70,63 @@ TEST(JsonReader, OverridesReachTheElements) {
 }
 
 TEST(JsonReader, HostileFilesGetPositionedErrors) {
-    EXPECT_EQ(loadError(std::string(100000, '[') + std::string(100000, ']')), "j.json:1:65: nesting deeper than 64 levels");
-    EXPECT_EQ(loadError(R"({"film": {"width": 64, "width": 32}})"), "j.json:1:24: duplicate key \"width\"");
+    EXPECT_EQ(loadError(std::string(100000, '[') + std::string(100000, ']')),
+              "j.json:1:1: /: expected an object {...} at the top of a scene file, got an array");
+    EXPECT_EQ(loadError(R"({"film": {"width": 64, "width": 32}})"), "j.json:1:24: /film/width: duplicate key \"width\"");
     EXPECT_EQ(loadError("{\"output\": {\"path\": \"a\xff.exr\"}}"), "j.json:1:23: not UTF-8 text (an invalid byte sequence here)");
     EXPECT_EQ(loadError("{// \xc3\xa9t\xc3\xa9 is fine, \xed\xa0\x80 (a surrogate) is not\n}"),
               "j.json:1:18: not UTF-8 text (an invalid byte sequence here)");
     EXPECT_EQ(loadError("{\"camera\": {\"vfov\": 1e999}}"), "j.json:1:21: number out of range (not a finite double)");
     EXPECT_EQ(loadError(""), "j.json:1:1: syntax error: The document is empty");
     EXPECT_EQ(loadError("{} {}"), "j.json:1:4: syntax error: The document root must not be followed by other values");
-    EXPECT_EQ(loadError("[1, 2]"), "j.json:1:1: /: expected an object {...}, got [1,2]");
+    EXPECT_EQ(loadError("[1, 2]"), "j.json:1:1: /: expected an object {...} at the top of a scene file, got an array");
+}
+
+// Nesting past the limit names where it happened, the innermost key included, in the file's
+// sections, in elements of "objects" (streamed and buffered) and below the top object.
+TEST(JsonReader, DeepNestingNamesItsKeyPath) {
+    const std::string deep = std::string(100000, '[') + "1" + std::string(100000, ']');
+    const std::string inFilm = loadError("{\"film\": " + deep + "}");
+    EXPECT_EQ(inFilm.rfind("j.json:1:73: /film/0/0/0/", 0), 0u) << inFilm;
+    EXPECT_NE(inFilm.find(": nesting deeper than 64 levels (inside the value of \"film\")"), std::string::npos) << inFilm;
+    const std::string inVfov = loadError("{\"camera\": {\"vfov\": " + deep + "}}");
+    EXPECT_NE(inVfov.find("/camera/vfov/0/0"), std::string::npos) << inVfov;
+    EXPECT_NE(inVfov.find("(inside the value of \"vfov\")"), std::string::npos) << inVfov;
+    std::string objects;
+    for (int i = 0; i < 100000; ++i) objects += "{\"a\":";
+    objects += "1" + std::string(100000, '}');
+    const std::string inObjects = loadError(objects);
+    EXPECT_NE(inObjects.find("/a/a/a/"), std::string::npos) << inObjects;
+    EXPECT_NE(inObjects.find("(inside the value of \"a\")"), std::string::npos) << inObjects;
+    const std::string inElement = loadError("{\"objects\": [{\"type\": " + deep + "}]}");
+    EXPECT_NE(inElement.find("/objects/0/type/0/0"), std::string::npos) << inElement;
+    // An element read again after a key that follows "objects" (the buffered read) stays bounded.
+    const std::string buffered = loadError("{\"objects\": [" + deep + "], \"film\": {}}");
+    EXPECT_NE(buffered.find("nesting deeper than 64 levels"), std::string::npos) << buffered;
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "radius": 2}]})"),
+              "j.json:1:67: /objects/0/radius: duplicate key \"radius\"");
+}
+
+// A byte-order mark is skipped (columns count from after it); a NUL byte anywhere is refused,
+// also after the closing brace, where RapidJSON alone would stop reading.
+TEST(JsonReader, ByteOrderMarkAndNulBytes) {
+    EXPECT_EQ(loadSceneFromText("\xEF\xBB\xBF{\"film\": {\"width\": 32}}", "b.json", ".").film.width, 32);
+    EXPECT_EQ(loadError("\xEF\xBB\xBF{\"film\": {\"width\": 0}}"),
+              "j.json:1:20: /film/width: expected an integer 1…65536, got 0");
+    EXPECT_EQ(loadError(std::string("{\"film\": {}}\0\0", 15)),
+              "j.json:1:13: a NUL byte, which JSON text cannot contain (is this a scene file?)");
+    EXPECT_EQ(loadError(R"({"output": {"path": "a\u0000b.exr"}})"),
+              "j.json:1:21: /output/path: the string contains a NUL character (\\u0000), which no name or path can hold");
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "mesh", "file": "cube.obj\u0000junk"}]})"),
+              "j.json:1:39: /objects/0/file: the string contains a NUL character (\\u0000), which no name or path can hold");
+}
+
+// --set paths: every segment between dots must be a key; a value that is not UTF-8 names the key.
+TEST(JsonReader, OverridePathsAreChecked) {
+    for (const char* bad : {"render.spp.=1", ".render.spp=1", "render..spp=1"})
+        EXPECT_EQ(loadError("{}", {bad}), std::string("j.json: --set \"") + bad +
+                                             "\": an empty key in the path (a leading, trailing or doubled dot)");
+    EXPECT_EQ(loadError("{}", {"camera.vfov=\xff"}), "j.json: --set \"camera.vfov=\xff\": /camera/vfov: the value is not UTF-8 text");
 }
 
 TEST(JsonReader, NumbersAreTheDoublesStrtodGives) {

@@ -97,6 +97,27 @@ TEST(Parser, TyposOfKeysAndValuesGetADidYouMean) {
     EXPECT_EQ(loadError(R"({"render": {"estimator": "ratoi"}})"),
               "test.json: /render/estimator: unknown value \"ratoi\" (did you mean \"ratio\"?); allowed: "
               "\"monte_carlo\" or \"ratio\"");
+    // The typo is the unknown key, not a known one that happens to be as close to the missing one.
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "quad", "corner": [0,0,0], "edge_u": [1,0,0], "edge_w": [0,0,1]}]})"),
+              "test.json: /objects/0/edge_w: unknown key \"edge_w\" (did you mean \"edge_v\"?) (\"edge_v\" is required here)");
+}
+
+TEST(Parser, OnlyFormatVersionOneIsRead) {
+    EXPECT_EQ(loadSceneFromText(R"({"version": 1})", "v.json", ".").film.width, 640);
+    EXPECT_EQ(loadError(R"({"version": 2})"), "test.json: /version: expected an integer 1…1, got 2");
+}
+
+// The camera's checks run in double, as its frame is built: a position 1e20 away from look_at
+// or one 1e-30 away is a valid camera, and a coincident look_at is blamed on look_at, not on up.
+TEST(Parser, CameraChecksBlameTheKeyAtFault) {
+    EXPECT_EQ(loadSceneFromText(R"({"camera": {"position": [1e20, 0, 0], "look_at": [0, 0, 0]}})", "c.json", ".").camera.position.x,
+              1e20f);
+    EXPECT_EQ(loadSceneFromText(R"({"camera": {"position": [0, 0, 0], "look_at": [0, 0, 1e-30]}})", "c.json", ".").camera.lookAt.z,
+              1e-30f);
+    EXPECT_EQ(loadError(R"({"camera": {"position": [1, 2, 3], "look_at": [1, 2, 3]}})"),
+              "test.json: /camera/look_at: look_at must differ from position");
+    EXPECT_EQ(loadError(R"({"camera": {"position": [0, 0, 0], "look_at": [0, 5, 0], "up": [0, 2, 0]}})"),
+              "test.json: /camera/up: up must not be zero or parallel to the viewing direction");
 }
 
 TEST(Parser, NullMeansTheDefault) {
@@ -140,7 +161,7 @@ TEST(Parser, CommentsAreAllowed) {
 TEST(Parser, UnknownKeyNamesPathAndAllowedKeys) {
     const std::string e = loadError(R"({"render": {"sppp": 4}})");
     EXPECT_EQ(e, "test.json: /render/sppp: unknown key \"sppp\" (did you mean \"spp\"?); allowed here: \"spp\", "
-                 "\"max_depth\", \"throughput_cutoff\", \"seed\", \"tile_size\", \"shadow_samples\", \"light_sampling\", "
+                 "\"max_depth\", \"throughput_cutoff\", \"specular_splits\", \"seed\", \"tile_size\", \"shadow_samples\", \"light_sampling\", "
                  "\"estimator\", \"camera_sampling\", \"adaptive\", \"shape_storage\"");
 }
 
