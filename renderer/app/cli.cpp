@@ -122,8 +122,8 @@ Options parseCommandLine(int argc, char** argv) {
             const size_t x = resolution.find('x');
             if (x == std::string::npos) usage("--resolution", "expected WxH, e.g. 640x480, got \"" + excerpt(resolution, 40) + "\"");
             // Each side is checked against film.width/height's range where it lands.
-            wholeNumber("--resolution", resolution.substr(0, x), 0, UINT64_MAX);
-            wholeNumber("--resolution", resolution.substr(x + 1), 0, UINT64_MAX);
+            wholeNumber("--resolution width", resolution.substr(0, x), 0, UINT64_MAX);
+            wholeNumber("--resolution height", resolution.substr(x + 1), 0, UINT64_MAX);
             o.overrides.push_back("film.width=" + resolution.substr(0, x));
             o.overrides.push_back("film.height=" + resolution.substr(x + 1));
         }

@@ -23,6 +23,10 @@
 
 namespace penumbra {
 
+// The largest coordinate a scene may use: Embree asserts on rays whose origin has a coordinate
+// beyond ±1.844e18 (its FLT_LARGE), and every hit point may become one.
+constexpr float kLargestSceneCoordinate = 1.8e18f;
+
 struct HitRecord {
     float t = 0;
     float u = 0, v = 0;

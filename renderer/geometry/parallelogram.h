@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 
 #include "geometry/planar_error.h"
 #include "math/float_error.h"
@@ -16,8 +17,16 @@ struct Parallelogram {
     Vec3 corner, edgeU, edgeV;
 
     Vec3 point(float u, float v) const { return corner + edgeU * u + edgeV * v; }
-    Vec3 normal() const { return normalize(cross(edgeU, edgeV)); }
-    float area() const { return length(cross(edgeU, edgeV)); }
+    Vec3 normal() const {
+        const Vec3 n = cross(edgeU, edgeV);
+        return std::isfinite(length(n)) ? n / length(n) : Vec3(normalize(Vec3d(n)));
+    }
+    // In float, unless |eu × ev|² overflows it (edges of about 1e9 and longer): then in double,
+    // so that a quad 1e17 wide has its area (1e34) and normal, not inf and 0.
+    float area() const {
+        const Vec3 n = cross(edgeU, edgeV);
+        return std::isfinite(length(n)) ? length(n) : float(length(Vec3d(n)));
+    }
     // Absolute error bound of point(u, v) as a spawn point: three products and two sums per
     // axis, widened to what Embree's re-test of the quad needs (geometry/planar_error.h).
     Vec3 pointError(float u, float v) const {

@@ -20,6 +20,7 @@
 #include <mutex>
 #include <algorithm>
 #include <thread>
+#include <unordered_set>
 
 #include "core/error.h"
 #include "core/parallel.h"
@@ -97,9 +98,11 @@ class TreeBuilder {
         if (open_.size() <= size_t(depth_)) {
             open_.resize(depth_ + 1);
             lists_.resize(depth_ + 1);
+            keySets_.resize(depth_ + 1);
         }
         open_[depth_] = uint32_t(tree_->nodes.size() - 1);
         lists_[depth_].clear();
+        keySets_[depth_].clear();
         ++depth_;
         return true;
     }
@@ -124,10 +127,23 @@ class TreeBuilder {
     }
     bool key(const char* s, rapidjson::SizeType n) {
         const std::string_view k(s, n);
-        for (const uint32_t sibling : lists_[depth_ - 1])
-            if (tree_->key(tree_->nodes[sibling]) == k)
-                return failAt(excerpt(JsonValue(*tree_, sibling).path(), 80) + ": duplicate key \"" + excerpt(std::string(k)) + "\"",
-                              stringStart());
+        const std::vector<uint32_t>& siblings = lists_[depth_ - 1];
+        std::unordered_set<std::string>& seen = keySets_[depth_ - 1];
+        // A scan of the siblings while they are few; past that a set, so that an object of 10^5
+        // keys (materials) is not 10^10 compares.
+        constexpr size_t kScanLimit = 32;
+        if (siblings.size() == kScanLimit)
+            for (const uint32_t sibling : siblings) seen.emplace(tree_->key(tree_->nodes[sibling]));
+        const bool duplicate = siblings.size() >= kScanLimit
+                                   ? !seen.emplace(k).second
+                                   : std::any_of(siblings.begin(), siblings.end(),
+                                                 [&](uint32_t sibling) { return tree_->key(tree_->nodes[sibling]) == k; });
+        if (duplicate) {
+            const uint32_t first = *std::find_if(siblings.begin(), siblings.end(),
+                                                 [&](uint32_t sibling) { return tree_->key(tree_->nodes[sibling]) == k; });
+            return failAt(excerpt(JsonValue(*tree_, first).path(), 80) + ": duplicate key \"" + excerpt(std::string(k)) + "\"",
+                          stringStart());
+        }
         keyBegin_ = uint32_t(tree_->chars.size());
         keyLength_ = n;
         tree_->chars.append(s, n);
@@ -195,6 +211,7 @@ class TreeBuilder {
     int depth_ = 0;
     std::vector<uint32_t> open_;               // the open containers, outermost first
     std::vector<std::vector<uint32_t>> lists_;  // their children so far
+    std::vector<std::unordered_set<std::string>> keySets_;  // an object's keys, once it has many (key())
     uint32_t keyBegin_ = 0, keyLength_ = 0;     // the pending key
     std::string problem_;
     size_t problemOffset_ = 0;

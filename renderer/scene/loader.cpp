@@ -67,9 +67,11 @@ class SceneLoader final : public SceneJsonHandler {
         const std::string stem = std::filesystem::path(file_).stem().string();
         section("output", kOutputSpec, [&](Params& p) { parseOutput(p, out_.output, stem.empty() ? "penumbra" : stem); });
         if (const auto materials = top.value("materials")) {
-            JsonObject table(*materials);
-            for (const std::string& name : materials->keys()) {
-                const JsonValue item = table.required(name);
+            JsonObject table(*materials);  // must be an object
+            // By index, not by name: a lookup per name made 10^5 materials take minutes.
+            for (size_t i = 0; i < materials->memberCount(); ++i) {
+                const std::string name(materials->keyAt(i));
+                const JsonValue item = materials->memberAt(i);
                 const TypeEntry<MaterialParser>& entry = lookupType(item, materialTypes());
                 Params params(item, {&kTypeKeySpec, entry.spec});
                 std::unique_ptr<Material> material = entry.parse(params);
@@ -81,8 +83,9 @@ class SceneLoader final : public SceneJsonHandler {
         if (const auto lights = top.value("lights"))
             for (size_t i = 0; i < lights->size(); ++i) entry(lights->at(i), lightTypes(), builder_);
         if (const auto prototypes = top.value("prototypes")) {
-            JsonObject table(*prototypes);
-            for (const std::string& name : prototypes->keys()) prototype(name, table.required(name));
+            JsonObject table(*prototypes);  // must be an object
+            for (size_t i = 0; i < prototypes->memberCount(); ++i)
+                prototype(std::string(prototypes->keyAt(i)), prototypes->memberAt(i));
         }
         if (const auto objects = top.value("objects")) objects->size();  // must be an array; its elements come one by one
         top.finish();

@@ -17,6 +17,9 @@ void parseCamera(Params& camera, CameraDesc& c) {
     c.lookAt = camera.vector("look_at");
     c.up = camera.vector("up");
     c.vfovDegrees = camera.number("vfov");
+    // Camera rays start at the position.
+    if (!(maxComponent(abs(c.position)) <= kLargestSceneCoordinate))
+        camera.value("position")->fail("a coordinate is beyond ±1.8e18, the largest ray origin Embree handles");
     // In double, as the camera's frame is built (Transform::cameraFromWorld): in float the squared
     // length of a view direction 1e20 long overflows and one 1e-30 long underflows, and either
     // would be blamed on "up".

@@ -19,8 +19,14 @@ const TypeSpec kQuadSpec{"object", "quad", "parallelogram surface (native Embree
 
 Parallelogram parseParallelogram(Params& object) {
     Parallelogram shape{object.vector("corner"), object.vector("edge_u"), object.vector("edge_v")};
+    for (int i = 0; i < 4; ++i)
+        if (!(maxComponent(abs(shape.vertex(i))) <= kLargestSceneCoordinate))
+            object.value("corner")->fail("a corner of the quad (corner + edge_u + edge_v …) is beyond ±1.8e18, the "
+                                         "largest coordinate Embree handles");
     const float area = shape.area();
-    if (!(area > 0) || !std::isfinite(area))
+    if (!std::isfinite(area))
+        object.value("edge_v")->fail("|edge_u × edge_v|, the quad's area, is too large for a float (at most 3.4e38)");
+    if (!(area > 0))
         object.value("edge_v")->fail("edge_u × edge_v is zero (parallel or zero-length edges): a quad needs a positive area");
     return shape;
 }
