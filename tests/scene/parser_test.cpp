@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "geometry/parallelogram.h"
 #include "geometry/triangle_mesh.h"
 #include "materials/phong_lobe.h"
 #include "scene/loader.h"
@@ -110,8 +111,12 @@ TEST(Parser, OnlyFormatVersionOneIsRead) {
 // The camera's checks run in double, as its frame is built: a position 1e20 away from look_at
 // or one 1e-30 away is a valid camera, and a coincident look_at is blamed on look_at, not on up.
 TEST(Parser, CameraChecksBlameTheKeyAtFault) {
-    EXPECT_EQ(loadSceneFromText(R"({"camera": {"position": [1e20, 0, 0], "look_at": [0, 0, 0]}})", "c.json", ".").camera.position.x,
-              1e20f);
+    // |forward|² of 1e18 overflows a float, not the double it is checked in.
+    EXPECT_EQ(loadSceneFromText(R"({"camera": {"position": [1e18, 0, 0], "look_at": [0, 0, 0]}})", "c.json", ".").camera.position.x,
+              1e18f);
+    // Beyond Embree's largest ray origin (it would assert on the first camera ray).
+    EXPECT_EQ(loadError(R"({"camera": {"position": [1e20, 0, 0], "look_at": [0, 0, 0]}})"),
+              "test.json: /camera/position: a coordinate is beyond ±1.8e18, the largest ray origin Embree handles");
     EXPECT_EQ(loadSceneFromText(R"({"camera": {"position": [0, 0, 0], "look_at": [0, 0, 1e-30]}})", "c.json", ".").camera.lookAt.z,
               1e-30f);
     EXPECT_EQ(loadError(R"({"camera": {"position": [1, 2, 3], "look_at": [1, 2, 3]}})"),
@@ -187,6 +192,21 @@ TEST(Parser, ZeroAreaLightIsRejected) {
         R"({"lights": [{"type": "quad", "corner": [0,3,0], "edge_u": [1,0,0], "edge_v": [2,0,0], "radiance": 1}]})");
     EXPECT_EQ(e, "test.json: /lights/0/edge_v: edge_u × edge_v is zero (parallel or zero-length edges): a quad needs a "
                  "positive area");
+}
+
+// A quad light 1e17 wide: |eu × ev|² overflows a float, its area (1e34) does not. One whose corner
+// overflows, or reaches beyond what Embree handles, is refused as such, not as "zero area".
+TEST(Parser, LargeQuadsKeepTheirAreaOrAreRefusedForTheirSize) {
+    const LoadedScene s = loadSceneFromText(
+        R"({"lights": [{"type": "quad", "corner": [0,1e18,0], "edge_u": [1e17,0,0], "edge_v": [0,0,1e17], "radiance": 5}]})",
+        "q.json", ".");
+    ASSERT_EQ(s.scene.lights.size(), 1u);
+    EXPECT_EQ(loadError(R"({"lights": [{"type": "quad", "corner": [3e38,4,0], "edge_u": [3e38,0,0], "edge_v": [0,0,1], "radiance": 1}]})"),
+              "test.json: /lights/0/corner: a corner of the quad (corner + edge_u + edge_v …) is beyond ±1.8e18, the largest "
+              "coordinate Embree handles");
+    const Parallelogram wide{Vec3(0, 0, 0), Vec3(1e17f, 0, 0), Vec3(0, 0, 1e17f)};
+    EXPECT_FLOAT_EQ(wide.area(), 1e34f);
+    EXPECT_EQ(wide.normal(), Vec3(0, -1, 0));
 }
 
 TEST(Parser, NegativeRadianceIsRejected) {
