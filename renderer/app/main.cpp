@@ -1,5 +1,5 @@
 // penumbra SCENE... — renders each scene file in turn; a scene that fails is reported and the
-// others still render. Exit status: 0 when every scene rendered, 1 otherwise (2 for usage).
+// others still render. Exit status: 0 when every scene rendered, 1 otherwise (usage errors too).
 // penumbra merge FILES... -o OUT.exr — puts tiles and spp parts together (app/merge_command.h).
 #include <fmt/core.h>
 

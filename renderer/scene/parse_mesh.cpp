@@ -23,8 +23,9 @@ void parseMeshObject(Params& object, SceneBuilder& builder) {
     const Transform worldFromObject = transformKey ? parseTransform(*transformKey) : Transform();
     const uint32_t material = builder.material(object);
     auto mesh = std::make_unique<TriangleMesh>();
+    const std::string file = fileKey.string();  // its own errors already name the key
     try {
-        *mesh = loadMesh(builder.resolve(fileKey.string()).string());
+        *mesh = loadMesh(builder.resolve(file).string());
     } catch (const Error& e) {
         fileKey.fail(e.what());
     }
