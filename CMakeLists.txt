@@ -65,6 +65,13 @@ if(PENUMBRA_SANITIZE)
   add_link_options(-fsanitize=${PENUMBRA_SANITIZE})
 endif()
 
+# -DPENUMBRA_WORK_COUNTERS=OFF compiles the tracer's per-thread counters out (core/work_counters.h),
+# only to measure what they cost (tools/profiling_bench.sh).
+option(PENUMBRA_WORK_COUNTERS "Count the tracer's work per thread (--stats)" ON)
+if(NOT PENUMBRA_WORK_COUNTERS)
+  add_compile_definitions(PENUMBRA_WORK_COUNTERS=0)
+endif()
+
 # One static library per module of renderer/, named penumbra_<module>. Its link list IS the
 # dependency direction: a module sees the headers of itself and of the modules it links, and no
 # others — its include root (build/include/<module>) holds only a link to its own folder, so
@@ -116,6 +123,17 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/include/app)
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/renderer/app ${CMAKE_CURRENT_BINARY_DIR}/include/app/app SYMBOLIC)
 target_include_directories(penumbra PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include/app)
 target_link_libraries(penumbra PRIVATE penumbra_integrator CLI11::CLI11 fmt::fmt)
+# `penumbra bench` renders scenes compiled into the binary, so every machine renders the same ones.
+foreach(_bench shadows:cones specular:specular large:large)
+  string(REPLACE ":" ";" _pair ${_bench})
+  list(GET _pair 0 _kind)
+  list(GET _pair 1 _file)
+  string(TOUPPER ${_kind} _kind)
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/scenes/${_file}.json PENUMBRA_BENCH_${_kind})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/${_file}.json)
+endforeach()
+configure_file(renderer/app/bench_scenes.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/bench_scenes.cpp @ONLY)
+target_sources(penumbra PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/bench_scenes.cpp)
 
 enable_testing()
 include(GoogleTest)

@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <deque>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <mutex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,6 +19,8 @@
 #include "accel/instance_adapter.h"
 #include "core/check.h"
 #include "core/error.h"
+#include "core/fpu.h"
+#include "core/work_counters.h"
 
 namespace penumbra {
 
@@ -42,6 +47,56 @@ class EmbreeErrors {
     std::atomic<bool> any_{false};
 };
 
+// The value after "label :" on the first line at or after `from` that starts with it.
+std::string field(const std::string& text, const std::string& label, size_t from = 0) {
+    for (size_t at = text.find(label, from); at != std::string::npos; at = text.find(label, at + 1)) {
+        const size_t colon = text.find(':', at), end = text.find('\n', at);
+        if (colon == std::string::npos || colon > end) continue;
+        std::string value = text.substr(colon + 1, end - colon - 1);
+        value.erase(0, value.find_first_not_of(' '));
+        value.erase(value.find_last_not_of(' ') + 1);
+        return value;
+    }
+    return "";
+}
+
+std::vector<std::string> words(const std::string& text) {
+    std::istringstream in(text);
+    std::vector<std::string> out;
+    for (std::string w; in >> w;) out.push_back(w);
+    return out;
+}
+
+// Embree 3 has no query for the ISA it dispatches to; its verbose report (printed on std::cout
+// by rtcNewDevice) lists what the CPU supports and what the build was compiled for, under
+// "Config" after any restriction the configuration made (isa=…), and Embree uses the best ISA
+// in both.
+EmbreeInfo parseVerboseReport(const std::string& report, const std::string& config) {
+    EmbreeInfo info;
+    info.config = config;
+    const std::vector<std::string> title = words(report.substr(0, report.find('\n', report.find("Embree"))));
+    for (size_t i = 0; i + 1 < title.size(); ++i)
+        if (title[i] == "Kernels") info.version = title[i + 1];
+    info.build = field(report, "Compiler") + ", " + field(report, "Build");
+    const size_t section = report.find("Config");
+    const size_t targets = report.find("Targets", section);
+    const size_t supportedEnd = report.find("(supported)", targets), compiledEnd = report.find("(compile time enabled)", targets);
+    if (section == std::string::npos || targets == std::string::npos || supportedEnd == std::string::npos ||
+        compiledEnd == std::string::npos)
+        return info;
+    const size_t supportedStart = report.find(':', targets) + 1;
+    const size_t compiledStart = report.find('\n', supportedEnd) + 1;
+    const std::vector<std::string> supported = words(report.substr(supportedStart, supportedEnd - supportedStart));
+    const std::vector<std::string> compiled = words(report.substr(compiledStart, compiledEnd - compiledStart));
+    for (const std::string& isa : supported) info.supportedIsas += (info.supportedIsas.empty() ? "" : " ") + isa;
+    for (const std::string& isa : compiled) {
+        info.compiledIsas += (info.compiledIsas.empty() ? "" : " ") + isa;
+        if (std::find(supported.begin(), supported.end(), isa) != supported.end()) info.isa = isa;
+    }
+    info.tasking = field(report, "Tasking", section);
+    return info;
+}
+
 }  // namespace
 
 struct Accel::Impl {
@@ -51,8 +106,13 @@ struct Accel::Impl {
     std::map<const Prototype*, RTCScene> prototypes;  // each instanced prototype's scene, built once
     std::vector<std::unique_ptr<InstanceBinding>> bindings;  // in instance-number order
     uint64_t instanceCount = 0;
+    std::vector<int> kindSlots;             // by geometry id of the top-level scene: the WorkCounters slot of its kind
+    std::vector<int> bindingKindSlots;      // by binding: the slot of its instance set's kind
+    std::vector<Accel::Kind> kinds;         // by slot
+    std::deque<AnalyticBinding> analytic;   // the analytic sets' user data (a deque never moves them)
     std::atomic<int64_t> bytes{0};
     EmbreeErrors errors;
+    EmbreeInfo info;
 
     ~Impl() {
         if (rtcScene) rtcReleaseScene(rtcScene);
@@ -111,6 +171,14 @@ struct Accel::Impl {
         return geom;
     }
 
+    int kindSlot(const Geometry& g) {
+        const auto it = std::find_if(kinds.begin(), kinds.end(), [&](const Accel::Kind& k) { return k.name == g.kind(); });
+        if (it != kinds.end()) return int(it - kinds.begin());
+        if (kinds.size() == size_t(WorkCounters::kKinds)) return WorkCounters::kKinds - 1;
+        kinds.push_back({g.kind(), g.representation() == Representation::Analytic});
+        return int(kinds.size()) - 1;
+    }
+
     // The prototype's scene, built on first use (a prototype no instance uses costs nothing).
     RTCScene prototypeScene(const Prototype& prototype) {
         RTCScene& scene = prototypes[&prototype];
@@ -131,6 +199,7 @@ struct Accel::Impl {
         binding->firstNumber = uint32_t(instanceCount);
         instanceCount += set.primitiveCount();
         bindings.push_back(std::move(binding));
+        bindingKindSlots.push_back(kindSlot(set));
         return userGeometry<InstanceAdapter>(set.primitiveCount(), bindings.back().get());
     }
 
@@ -146,7 +215,8 @@ struct Accel::Impl {
                 geom = nativeGeometry(static_cast<const NativeGeometry&>(g), RTC_GEOMETRY_TYPE_QUAD, RTC_FORMAT_UINT4, 4);
                 break;
             case Representation::Analytic:
-                geom = userGeometry<AnalyticAdapter>(g.primitiveCount(), const_cast<Geometry*>(&g));
+                geom = userGeometry<AnalyticAdapter>(
+                    g.primitiveCount(), &analytic.emplace_back(AnalyticBinding{&static_cast<const AnalyticGeometry&>(g), kindSlot(g)}));
                 break;
             case Representation::Instances: {
                 const auto& set = static_cast<const InstanceSet&>(g);
@@ -162,26 +232,39 @@ struct Accel::Impl {
         errors.check("adding geometry");
     }
 
-    // The binding of the instance numbered `number`.
-    const InstanceBinding& bindingOf(uint32_t number) const {
+    // The index of the binding of the instance numbered `number`.
+    size_t bindingIndexOf(uint32_t number) const {
         const auto after = std::upper_bound(bindings.begin(), bindings.end(), number,
                                             [](uint32_t n, const auto& b) { return n < b->firstNumber; });
         DCHECK(after != bindings.begin());
-        return **(after - 1);
+        return size_t(after - bindings.begin()) - 1;
     }
 };
 
-Accel::Accel(const GeometryList& geometries) : impl_(std::make_unique<Impl>()) {
+Accel::Accel(const GeometryList& geometries, const std::string& embreeConfig) : impl_(std::make_unique<Impl>()) {
     const auto start = std::chrono::steady_clock::now();
     Impl& s = *impl_;
-    s.device = rtcNewDevice(nullptr);
-    if (!s.device) throw Error("cannot create the Embree device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+    {
+        // The verbose report is captured, not printed (nothing else writes std::cout meanwhile:
+        // the summary and --stats use stdio). The configuration given comes after verbose=1,
+        // so it can ask for more.
+        const ScopedFlushDenormals ftz;  // or Embree's report warns that they are off
+        std::ostringstream report;
+        std::streambuf* const console = std::cout.rdbuf(report.rdbuf());
+        s.device = rtcNewDevice(("verbose=1" + (embreeConfig.empty() ? "" : "," + embreeConfig)).c_str());
+        std::cout.rdbuf(console);
+        s.info = parseVerboseReport(report.str(), embreeConfig);
+    }
+    if (!s.device)
+        throw Error("cannot create the Embree device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")" +
+                    (embreeConfig.empty() ? "" : " with --embree-config \"" + embreeConfig + "\""));
     rtcSetDeviceErrorFunction(s.device, &Impl::onError, &s);
     rtcSetDeviceMemoryMonitorFunction(s.device, &Impl::onMemory, &s);
     s.rtcScene = s.newScene();
     s.geometries.reserve(geometries.size());
     for (size_t i = 0; i < geometries.size(); ++i) {
         s.geometries.push_back(geometries[i].get());
+        s.kindSlots.push_back(s.kindSlot(*geometries[i]));
         s.add(s.rtcScene, *geometries[i], unsigned(i));
     }
     rtcCommitScene(s.rtcScene);
@@ -196,6 +279,10 @@ size_t Accel::embreeBytes() const { return size_t(std::max<int64_t>(0, impl_->by
 RTCSceneTy* Accel::embreeScene() const { return impl_->rtcScene; }
 
 const Geometry& Accel::geometry(uint32_t geomID) const { return *impl_->geometries[geomID]; }
+
+const std::vector<Accel::Kind>& Accel::kinds() const { return impl_->kinds; }
+
+const EmbreeInfo& Accel::embreeInfo() const { return impl_->info; }
 
 void Accel::checkErrors(const char* step) const { impl_->errors.check(step); }
 
@@ -292,9 +379,12 @@ SurfaceHit Accel::surfaceHit(const Ray& ray, const HitRecord& rec) const {
     hit.wo = -normalize(ray.d);
     if (rec.instID == RTC_INVALID_GEOMETRY_ID) {
         DCHECK_LT(rec.geomID, impl_->geometries.size());
+        countHit(impl_->kindSlots[rec.geomID]);
         geometry(rec.geomID).surfaceHit(ray, rec, hit);
     } else {
-        const InstanceBinding& b = impl_->bindingOf(rec.instID);
+        const size_t binding = impl_->bindingIndexOf(rec.instID);
+        countHit(impl_->bindingKindSlots[binding]);
+        const InstanceBinding& b = *impl_->bindings[binding];
         HitRecord inSet = rec;
         inSet.instID = rec.instID - b.firstNumber;
         b.set->surfaceHit(ray, inSet, hit);

@@ -13,6 +13,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "geometry/geometry.h"
 #include "geometry/ray.h"
@@ -24,6 +26,17 @@ struct RTCSceneTy;
 
 namespace penumbra {
 
+// What Embree says about itself when the device is created (its verbose report, parsed).
+struct EmbreeInfo {
+    std::string version;       // "3.13.5"
+    std::string isa;           // the instruction set it traces with: the best one both the CPU and the build support
+    std::string supportedIsas; // by this CPU (as Embree names them)
+    std::string compiledIsas;  // into this Embree build
+    std::string build;         // compiler and build type
+    std::string tasking;       // its tasking system (TBB's version)
+    std::string config;        // the device configuration Penumbra passed (--embree-config)
+};
+
 class Accel {
   public:
     // Ray masks: shadow rays carry only kSurfaceMask, so emitters are invisible to them.
@@ -32,7 +45,8 @@ class Accel {
     static constexpr unsigned kAllMask = kSurfaceMask | kEmitterMask;
 
     // Builds the BVH; throws Error with Embree's message if the device or build fails.
-    explicit Accel(const GeometryList& geometries);
+    // `embreeConfig` is passed to rtcNewDevice (e.g. "isa=avx2,threads=4"; Embree's manual).
+    explicit Accel(const GeometryList& geometries, const std::string& embreeConfig = "");
     ~Accel();
     Accel(const Accel&) = delete;
     Accel& operator=(const Accel&) = delete;
@@ -54,6 +68,14 @@ class Accel {
     // The Embree scene (RTCScene) as Accel built it, and the geometry behind an Embree geometry id.
     ::RTCSceneTy* embreeScene() const;
     const Geometry& geometry(uint32_t geomID) const;
+
+    // The geometry kinds in the slots WorkCounters counts them in.
+    struct Kind {
+        std::string name;  // Geometry::kind()
+        bool analytic;     // tested by our callbacks (WorkCounters::primitiveTests counts them), not inside Embree
+    };
+    const std::vector<Kind>& kinds() const;
+    const EmbreeInfo& embreeInfo() const;
 
     double buildSeconds() const { return buildSeconds_; }
     // Bytes Embree holds for this scene (geometry buffers and BVH), from its memory monitor.

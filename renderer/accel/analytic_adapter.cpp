@@ -3,12 +3,20 @@
 #include <limits>
 
 #include "accel/embree_ray.h"
+#include "core/work_counters.h"
 
 namespace penumbra {
 
 namespace {
 
-const AnalyticGeometry& geometryOf(void* user) { return *static_cast<const AnalyticGeometry*>(user); }
+const AnalyticBinding& bindingOf(void* user) { return *static_cast<const AnalyticBinding*>(user); }
+const AnalyticGeometry& geometryOf(void* user) { return *bindingOf(user).geometry; }
+
+uint64_t validLanes(const int* valid, unsigned N) {
+    uint64_t n = 0;
+    for (unsigned i = 0; i < N; ++i) n += valid[i] == -1;
+    return n;
+}
 
 }  // namespace
 
@@ -20,6 +28,7 @@ void AnalyticAdapter::intersect(const RTCIntersectFunctionNArguments* args) {
     const AnalyticGeometry& geometry = geometryOf(args->geometryUserPtr);
     RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
     RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
+    countPrimitiveTests(bindingOf(args->geometryUserPtr).kindSlot, validLanes(args->valid, args->N));
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
         ShapeHit hit;
@@ -38,6 +47,7 @@ void AnalyticAdapter::intersect(const RTCIntersectFunctionNArguments* args) {
 
 void AnalyticAdapter::occluded(const RTCOccludedFunctionNArguments* args) {
     const AnalyticGeometry& geometry = geometryOf(args->geometryUserPtr);
+    countPrimitiveTests(bindingOf(args->geometryUserPtr).kindSlot, validLanes(args->valid, args->N));
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
         if (geometry.occluded(args->primID, rayOf(args->ray, args->N, i)))

@@ -59,6 +59,20 @@ Options parseCommandLine(int argc, char** argv) {
     app.add_option("--stats-file", o.statsFile)->group("");  // target of --stats=FILE
     app.add_flag("-q,--quiet", o.quiet, "No progress and no summary");
     app.add_flag("--check", o.check, "Load and check each scene (keys, meshes, bulk files) and render nothing");
+    app.add_option("--trace", o.traceFile, "Write a Chrome trace-event JSON of the run (Perfetto, chrome://tracing)");
+    app.add_flag("--pin-threads", o.pinThreads, "Pin worker thread w to the w-th CPU this process may use");
+    app.add_option("--embree-config", o.embreeConfig, "Embree device configuration, e.g. isa=avx2 (Embree's rtcNewDevice)");
+    app.add_flag("--resume", o.resume,
+                 "Continue an interrupted render from the checkpoint beside its output (OUT.exr.checkpoint)");
+
+    CLI::App* bench = app.add_subcommand(
+        "bench", "Benchmark: render the shipped benchmark scenes (or SCENE...) with warm-up and repeats, report "
+                 "median and spread of samples/s and Mrays/s and the machine");
+    bench->add_option("scenes", o.scenes, "Scenes to benchmark instead of the shipped ones");
+    bench->add_option("--repeats", o.benchRepeats, "Timed renders per scene (default 3)")->check(CLI::PositiveNumber);
+    bench->add_option("--warmup", o.benchWarmup, "Untimed renders per scene first (default 1)")->check(CLI::NonNegativeNumber);
+    bench->add_option("--json", o.benchJson, "Write the results as JSON to FILE (- for stdout)");
+    bench->fallthrough();  // -t, --spp, --resolution, --set, ... as for a render
 
     // `--stats=FILE` names a file; a bare `--stats` must not swallow the next scene path.
     std::vector<std::string> args;
@@ -75,8 +89,10 @@ Options parseCommandLine(int argc, char** argv) {
     try {
         app.parse(reversed);
         o.describeRequested = app.count("--describe") > 0;
-        if (o.scenes.empty() && !o.describeRequested && !o.describeMarkdown)
+        o.bench = bench->parsed();
+        if (o.scenes.empty() && !o.describeRequested && !o.describeMarkdown && !o.bench)
             throw CLI::RequiredError("scenes");
+        if (o.resume && o.check) throw CLI::ValidationError("--resume", "renders; --check renders nothing");
         if (!o.outfile.empty() && o.scenes.size() > 1)
             throw CLI::ValidationError("-o", "names one output file; with several scenes each uses its output.path");
         o.overrides = sets;

@@ -21,6 +21,14 @@ struct Options {
     bool describeRequested = false;      // --describe [TYPE]: print the format's tables, render nothing
     std::string describe;                // its TYPE; empty: the list of types
     bool describeMarkdown = false;       // --describe-markdown
+    std::string traceFile;               // --trace: Chrome trace-event JSON of the whole run
+    bool pinThreads = false;             // --pin-threads: worker w on the w-th allowed CPU
+    std::string embreeConfig;            // --embree-config: passed to rtcNewDevice
+    bool resume = false;                 // --resume: continue from the checkpoint beside the output
+    bool bench = false;                  // `penumbra bench`: the benchmark (app/bench.h), scenes optional
+    int benchRepeats = 3;                // timed renders per scene
+    int benchWarmup = 1;                 // untimed renders first
+    std::string benchJson;               // --json FILE ("-": stdout)
 };
 
 // Returns the parsed options, or exits the process with CLI11's usage/error text

@@ -1,15 +1,21 @@
 #include "app/render_job.h"
 
 #include <chrono>
+#include <cstring>
+#include <filesystem>
 
 #include "accel/accel.h"
 #include "app/progress.h"
+#include "app/signals.h"
+#include "core/file.h"
 #include "core/memory.h"
 #include "core/parallel.h"
 #include "core/version.h"
 #include "image/exr_writer.h"
 #include "image/preview.h"
+#include "integrator/checkpoint.h"
 #include "integrator/renderer.h"
+#include "math/hash.h"
 #include "scene/loader.h"
 
 namespace penumbra {
@@ -68,15 +74,65 @@ JobStats checkSceneFile(const std::string& scenePath, const Options& options) {
     return stats;
 }
 
+namespace {
+
+// What a checkpoint must match to be resumed: anything that could change a pixel.
+RenderFingerprint fingerprintOf(const std::string& scenePath, const Options& options, const RenderScene& scene) {
+    const std::string text = readInputFile(scenePath, "scene file");
+    std::string flags;
+    for (const std::string& o : options.overrides) flags += o + '\0';
+    uint64_t geometry = 0;
+    for (const std::unique_ptr<Geometry>& g : scene.geometries) {
+        geometry = hashBytes(g->kind(), std::strlen(g->kind()), hashWords(geometry, g->primitiveCount()));
+        if (g->representation() == Representation::Analytic) continue;  // from the scene text itself
+        const IndexedBuffers b = static_cast<const NativeGeometry&>(*g).buffers();
+        const size_t perPrimitive = g->representation() == Representation::Triangles ? 3 : 4;
+        geometry = hashBytes(b.positions, b.vertexCount * sizeof(Vec3), geometry);
+        geometry = hashBytes(b.indices, b.primitiveCount * perPrimitive * sizeof(uint32_t), geometry);
+    }
+    return {{"the Penumbra version", hashBytes(kVersion, std::strlen(kVersion))},
+            {"the scene file", hashBytes(text.data(), text.size())},
+            {"the scene-changing flags (--set, --spp, -o, ...)", hashBytes(flags.data(), flags.size())},
+            {"the geometry (a mesh file)", geometry}};
+}
+
+const char* tileOrderName(TileOrder order) {
+    switch (order) {
+        case TileOrder::Scanline: return "scanline";
+        case TileOrder::Spiral: return "spiral";
+        case TileOrder::Morton: return "morton";
+        case TileOrder::Hilbert: return "hilbert";
+        case TileOrder::CostFirst: return "cost";
+    }
+    return "";
+}
+
+const char* partitionerName(Partitioner p) {
+    switch (p) {
+        case Partitioner::Simple: return "simple";
+        case Partitioner::Auto: return "auto";
+        case Partitioner::Static: return "static";
+        case Partitioner::Queue: return "queue";
+    }
+    return "";
+}
+
+}  // namespace
+
 JobStats renderSceneFile(const std::string& scenePath, const Options& options) {
     JobStats stats;
-    const LoadedScene loaded = load(scenePath, options, stats);
-    const RenderScene& scene = loaded.scene;
     auto start = std::chrono::steady_clock::now();
+    const LoadedScene loaded = load(scenePath, options, stats);
+    stats.phases.push_back({"load", start, stats.loadSeconds});
+    const RenderScene& scene = loaded.scene;
 
-    const Accel accel(scene.geometries);
+    start = std::chrono::steady_clock::now();
+    const Accel accel(scene.geometries, options.embreeConfig);
     stats.buildSeconds = accel.buildSeconds();
+    stats.phases.push_back({"build", start, secondsSince(start)});
     stats.embreeBytes = accel.embreeBytes();
+    stats.kinds = accel.kinds();
+    stats.embree = accel.embreeInfo();
 
     const FilmSettings& filmSettings = loaded.film;
     stats.cropX0 = filmSettings.window.x0;
@@ -85,6 +141,10 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options) {
     stats.cropY1 = filmSettings.window.y1;
     const PerspectiveCamera camera(loaded.camera, filmSettings.width, filmSettings.height);
     Film film(filmSettings.width, filmSettings.height, filmSettings.window, loaded.output.aovs);
+    stats.grid = tileGridOf(film, loaded.render);
+    stats.tileOrder = tileOrderName(loaded.render.tileOrder);
+    stats.partitioner = partitionerName(loaded.render.partitioner);
+    stats.pinnedThreads = options.pinThreads;
 
     PreviewOptions preview;
     preview.ocioConfigPath = options.ocioConfig;
@@ -92,16 +152,38 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options) {
     preview.view = loaded.output.view;
     if (!loaded.output.preview.empty()) checkPreview(loaded.output.preview, preview);
 
+    const std::string checkpoint = checkpointPathFor(loaded.output.path);
     RenderProgress progress;
+    RenderOptions run;
+    run.pinThreads = options.pinThreads;
+    run.observer = &progress;
+    TileLog restored;
+    if (options.resume) {
+        restored = readCheckpoint(checkpoint, fingerprintOf(scenePath, options, scene), film, stats.grid);
+        run.resume = &restored;
+        stats.tilesResumed = restored.doneCount();
+        stats.checkpointPath = checkpoint;
+    }
+
+    start = std::chrono::steady_clock::now();
     ProgressReporter reporter(progress, scenePath, !options.quiet);
-    const RenderStats render = renderImage(scene, accel, camera, loaded.render, film, &progress);
+    RenderStats render = renderImage(scene, accel, camera, loaded.render, film, run);
     reporter.stop();
+    stats.phases.push_back({"render", start, render.seconds});
     stats.renderSeconds = render.seconds;
     stats.rays = render.rays;
     stats.spp = render.samplesPerPixel;
     stats.meanSpp = render.meanSamplesPerPixel;
+    stats.tiles = std::move(render.log);
+    stats.interruptSignal = stats.tiles.interrupted ? stats.tiles.interruptSignal : 0;
 
     start = std::chrono::steady_clock::now();
+    if (stats.interruptSignal && stats.tiles.doneCount() == 0) {
+        // Nothing rendered: an existing output stays as it was, and there is nothing to resume.
+        stats.writeSeconds = secondsSince(start);
+        stats.peakBytes = peakResidentBytes();
+        return stats;
+    }
     ImageMetadata meta;
     meta.software = std::string("Penumbra ") + kVersion;
     meta.renderSeconds = render.seconds;
@@ -110,13 +192,27 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options) {
     meta.worldToCamera = camera.cameraFromWorld().matrix();
     meta.worldToNDC = camera.ndcFromWorld();
     meta.sceneFile = scenePath;
+    meta.tileSize = stats.grid.size;
+    meta.tilesTotal = stats.grid.count();
+    meta.tilesDoneCount = stats.tiles.doneCount();
+    meta.tilesDone = stats.tiles.doneRanges();
+    if (stats.interruptSignal) meta.interruptedBy = signalName(stats.interruptSignal);
     writeExr(loaded.output.path, film, meta, loaded.output.exr);
     stats.exrPath = loaded.output.path;
     if (!loaded.output.preview.empty()) {
         writePreview(loaded.output.preview, film, preview);
         stats.previewPath = loaded.output.preview;
     }
+    if (stats.interruptSignal) {
+        writeCheckpoint(checkpoint, fingerprintOf(scenePath, options, scene), film, stats.grid, stats.tiles);
+        stats.checkpointPath = checkpoint;
+    } else {
+        // The image is complete: a checkpoint beside it belongs to no image any more.
+        std::error_code ignored;
+        std::filesystem::remove(checkpoint, ignored);
+    }
     stats.writeSeconds = secondsSince(start);
+    stats.phases.push_back({"write", start, stats.writeSeconds});
     stats.peakBytes = peakResidentBytes();
     return stats;
 }

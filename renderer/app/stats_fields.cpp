@@ -1,5 +1,9 @@
 #include "app/stats_fields.h"
 
+#include <algorithm>
+
+#include "app/signals.h"
+#include "core/parallel.h"
 #include "core/version.h"
 
 namespace penumbra {
@@ -10,6 +14,14 @@ namespace {
 template <typename Get>
 StatsField field(const char* path, const char* unit, const char* meaning, Get get) {
     return {path, unit, meaning, [get](JsonWriter& w, const JobStats& s) { w.value(get(s)); }};
+}
+
+// The shadow-ray histogram's bin b as the range of counts it holds ("0", "1", "2-3", "65536+").
+std::string shadowBinLabel(int b) {
+    if (b == 0) return "0";
+    const uint64_t lo = uint64_t(1) << (b - 1), hi = (uint64_t(1) << b) - 1;
+    if (b == WorkCounters::kShadowBins - 1) return std::to_string(lo) + "+";
+    return lo == hi ? std::to_string(lo) : std::to_string(lo) + "-" + std::to_string(hi);
 }
 
 }  // namespace
@@ -30,6 +42,80 @@ const std::vector<StatsField>& statsFields() {
         field("image.mean_spp", "", "camera samples taken per pixel (differs with adaptive sampling)",
               [](const JobStats& s) { return s.meanSpp; }),
         field("threads", "", "worker threads", [](const JobStats& s) { return s.threads; }),
+        {"per_thread", "s, tiles, rays",
+         "one object per worker thread (0 is the main thread): `busy_seconds` inside tiles, `idle_seconds` the rest "
+         "of the render, `tiles` run, `rays` traced",
+         [](JsonWriter& w, const JobStats& s) {
+             w.beginArray();
+             for (const WorkerTotals& t : s.tiles.workers)
+                 w.beginObject()
+                     .key("busy_seconds").value(t.busySeconds)
+                     .key("idle_seconds").value(std::max(0.0, s.tiles.seconds - t.busySeconds))
+                     .key("tiles").value(t.tiles)
+                     .key("rays").value(t.rays.total())
+                     .endObject();
+             w.endArray();
+         }},
+        field("load_balance.imbalance", "", "busy time of the busiest thread over the mean (1 is perfect balance)",
+              [](const JobStats& s) { return s.tiles.imbalance(); }),
+        field("load_balance.tail_seconds", "s", "from the moment the first thread ran out of tiles to the render's end",
+              [](const JobStats& s) { return s.tiles.tailSeconds(); }),
+        field("tiles.size", "pixels", "tile edge (`render.tile_size`)", [](const JobStats& s) { return s.grid.size; }),
+        field("tiles.order", "", "`render.tile_order`", [](const JobStats& s) { return s.tileOrder; }),
+        field("tiles.partitioner", "", "`render.partitioner`", [](const JobStats& s) { return s.partitioner; }),
+        field("tiles.total", "tiles", "tiles of the data window", [](const JobStats& s) { return uint64_t(s.grid.count()); }),
+        field("tiles.done", "tiles", "tiles the image holds (fewer than `total` after an interruption)",
+              [](const JobStats& s) { return uint64_t(s.tiles.doneCount()); }),
+        field("tiles.resumed", "tiles", "tiles restored from a checkpoint (`--resume`)",
+              [](const JobStats& s) { return uint64_t(s.tilesResumed); }),
+        field("interrupted_by", "", "the signal that interrupted the render (the EXR is partial), or empty",
+              [](const JobStats& s) { return s.interruptSignal ? signalName(s.interruptSignal) : ""; }),
+        field("checkpoint", "", "the checkpoint written (interrupted) or resumed from, or empty",
+              [](const JobStats& s) { return s.checkpointPath; }),
+        {"intersector_calls", "calls",
+         "per geometry kind: `primitive_tests`, primitives the user-geometry callbacks tested (one per ray; null for "
+         "triangles and quads, which Embree tests inside), and `hits`, closest hits shaded",
+         [](JsonWriter& w, const JobStats& s) {
+             const WorkCounters work = s.tiles.work();
+             w.beginObject();
+             for (size_t k = 0; k < s.kinds.size(); ++k) {
+                 std::string key = s.kinds[k].name;
+                 for (char& c : key) c = c == ' ' ? '_' : c;
+                 w.key(key).beginObject().key("primitive_tests");
+                 if (s.kinds[k].analytic)
+                     w.value(work.primitiveTests[k]);
+                 else
+                     w.null();
+                 w.key("hits").value(work.hits[k]).endObject();
+             }
+             w.endObject();
+         }},
+        {"shadow_rays_per_point", "shading points",
+         "histogram of shadow rays per shading point: shading points by range of counts (`\"0\"`, `\"1\"`, "
+         "`\"2-3\"`, `\"4-7\"`, …), empty ranges left out",
+         [](JsonWriter& w, const JobStats& s) {
+             const WorkCounters work = s.tiles.work();
+             w.beginObject();
+             for (int b = 0; b < WorkCounters::kShadowBins; ++b)
+                 if (work.shadowRaysPerPoint[b] > 0) w.key(shadowBinLabel(b)).value(work.shadowRaysPerPoint[b]);
+             w.endObject();
+         }},
+        field("embree.version", "", "Embree's version", [](const JobStats& s) { return s.embree.version; }),
+        field("embree.isa", "", "the instruction set Embree traces with (the best both the CPU and the build support)",
+              [](const JobStats& s) { return s.embree.isa; }),
+        field("embree.supported_isas", "", "instruction sets of this CPU, as Embree names them",
+              [](const JobStats& s) { return s.embree.supportedIsas; }),
+        field("embree.compiled_isas", "", "instruction sets the Embree build was compiled for",
+              [](const JobStats& s) { return s.embree.compiledIsas; }),
+        field("embree.build", "", "Embree's compiler and build type", [](const JobStats& s) { return s.embree.build; }),
+        field("embree.tasking", "", "Embree's tasking system", [](const JobStats& s) { return s.embree.tasking; }),
+        field("embree.config", "", "the device configuration given (`--embree-config`)",
+              [](const JobStats& s) { return s.embree.config; }),
+        field("tbb.version", "", "TBB's runtime version", [](const JobStats&) { return tbbVersion(); }),
+        field("tbb.allowed_cpus", "CPUs", "CPUs this process may run on (its affinity mask)",
+              [](const JobStats&) { return allowedCpus(); }),
+        field("tbb.pinned_threads", "", "whether worker w was pinned to the w-th allowed CPU (`--pin-threads`)",
+              [](const JobStats& s) { return s.pinnedThreads; }),
         {"scene_size", "", "primitives of each kind present (`triangles`, `quads`, `light_quads`, `cylinders`, "
                            "`cones`, `spheres`, `disks`, `instances`), `instanced_primitives` (seen through "
                            "instances: each instance counts its prototype's), `prototype_<kind>` (stored once in "

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "app/signals.h"
 #include "app/stats_fields.h"
 #include "core/json_writer.h"
 #include "core/version.h"
@@ -35,13 +36,22 @@ void printSummary(const JobStats& s) {
     fmt::print(stderr, "  load       {:8.3f} s\n", s.loadSeconds);
     fmt::print(stderr, "  BVH build  {:8.3f} s   Embree memory {:.1f} MiB, geometry records {:.1f} MiB\n", s.buildSeconds,
                double(s.embreeBytes) / kMiB, double(s.geometryBytes) / kMiB);
-    fmt::print(stderr, "  render     {:8.3f} s\n", s.renderSeconds);
+    fmt::print(stderr, "  render     {:8.3f} s   {} tiles of {} px ({}, {}){}\n", s.renderSeconds, s.grid.count(), s.grid.size,
+               s.tileOrder, s.partitioner,
+               s.tilesResumed ? fmt::format(", {} resumed from {}", s.tilesResumed, s.checkpointPath) : "");
+    std::string busy;
+    for (const WorkerTotals& w : s.tiles.workers) busy += fmt::format("{}{:.3f}", busy.empty() ? "" : "/", w.busySeconds);
+    fmt::print(stderr, "  threads    busy {} s, imbalance {:.3f}, tail {:.3f} s; Embree {} {}\n", busy, s.tiles.imbalance(),
+               s.tiles.tailSeconds(), s.embree.version, s.embree.isa);
     fmt::print(stderr, "  write      {:8.3f} s   {}{}\n", s.writeSeconds, s.exrPath,
                s.previewPath.empty() ? "" : ", " + s.previewPath);
     fmt::print(stderr, "  rays       camera {}, shadow {}, reflection {}, refraction {}; {:.1f} Mrays/s\n",
                millions(s.rays.camera), millions(s.rays.shadow), millions(s.rays.reflection),
                millions(s.rays.refraction), s.mraysPerSecond());
     fmt::print(stderr, "  memory     peak {:.1f} MiB\n", double(s.peakBytes) / kMiB);
+    if (s.interruptSignal)
+        fmt::print(stderr, "  interrupted by {}: {} of {} tiles in {}, checkpoint {}; `--resume` continues\n",
+                   signalName(s.interruptSignal), s.tiles.doneCount(), s.grid.count(), s.exrPath, s.checkpointPath);
 }
 
 std::string statsJson(const JobStats& s) {

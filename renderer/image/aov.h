@@ -37,6 +37,9 @@ inline const std::vector<AovInfo>& aovTable() {
         {Aov::Error, "error", {"error.Y"}, ChannelType::Float,
          "standard error of the pixel's luminance, from its samples' spread (the i.i.d. formula: an overestimate for "
          "stratified samples)"},
+        {Aov::Cost, "cost", {"cost.Y"}, ChannelType::Float,
+         "seconds the render thread spent on the pixel, timed per pixel (a heat map of where the time went; sums to "
+         "the threads' busy time; not deterministic)"},
     };
     return table;
 }

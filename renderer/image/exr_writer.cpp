@@ -125,6 +125,17 @@ Imf::Header headerFor(const Film& film, const std::vector<Channel>& channels, co
     Imf::addWorldToCamera(header, toImathMatrix(meta.worldToCamera));
     Imf::addWorldToNDC(header, toImathMatrix(meta.worldToNDC));
     Imf::addCapDate(header, captureDate());
+    if (meta.tilesTotal > 0) {
+        header.insert("penumbra:tileSize", Imf::IntAttribute(meta.tileSize));
+        header.insert("penumbra:tilesTotal", Imf::IntAttribute(int(meta.tilesTotal)));
+        header.insert("penumbra:tilesDoneCount", Imf::IntAttribute(int(meta.tilesDoneCount)));
+        header.insert("penumbra:partial", Imf::IntAttribute(meta.tilesDoneCount < meta.tilesTotal ? 1 : 0));
+        if (meta.tilesDoneCount < meta.tilesTotal) {
+            header.insert("penumbra:tilesDone", Imf::StringAttribute(meta.tilesDone));
+            header.insert("penumbra:progress", Imf::FloatAttribute(float(double(meta.tilesDoneCount) / double(meta.tilesTotal))));
+        }
+        if (!meta.interruptedBy.empty()) header.insert("penumbra:interruptedBy", Imf::StringAttribute(meta.interruptedBy));
+    }
     // The DWA quantisation level is a header field OpenEXR uses but does not store; recorded,
     // as OpenImageIO did, so a reader can tell how lossy the file is.
     if (compression == Imf::DWAA_COMPRESSION || compression == Imf::DWAB_COMPRESSION)

@@ -12,7 +12,10 @@
 // chromaticities (Rec.709/D65); worldToCamera and worldToNDC as M44f in Imath's row-vector
 // convention, i.e. the transpose of our column-vector Mat4; capDate (local time, what
 // OpenImageIO calls DateTime); pixelAspectRatio 1, screenWindowCenter (0,0), screenWindowWidth 1;
-// for dwaa/dwab, dwaCompressionLevel (45, OpenEXR's default).
+// for dwaa/dwab, dwaCompressionLevel (45, OpenEXR's default). When the metadata has tiles:
+// penumbra:tileSize, penumbra:tilesTotal, penumbra:tilesDoneCount, penumbra:partial (int 0/1),
+// and for a partial image penumbra:tilesDone (ranges), penumbra:progress (float, done/total);
+// penumbra:interruptedBy (the signal) after an interruption (scenes/README.md).
 // The files are byte for byte those OpenImageIO 2.4 wrote before, capDate and renderTime aside.
 #pragma once
 

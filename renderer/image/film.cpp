@@ -15,6 +15,7 @@ Film::Film(int fullWidth, int fullHeight, const PixelBounds& dataWindow, AovSet 
     if (hasAov(aovs, Aov::Samples)) samples_.resize(n);
     if (hasAov(aovs, Aov::Spp)) spp_.resize(n);
     if (hasAov(aovs, Aov::Error)) error_.resize(n);
+    if (hasAov(aovs, Aov::Cost)) cost_.resize(n);
 }
 
 FilmChannels Film::channels(Aov aov) const {
@@ -27,6 +28,7 @@ FilmChannels Film::channels(Aov aov) const {
         case Aov::Samples: return {samples_.data(), 1};
         case Aov::Spp: return {spp_.data(), 1};
         case Aov::Error: return {error_.data(), 1};
+        case Aov::Cost: return {cost_.data(), 1};
     }
     return {nullptr, 0};
 }
@@ -42,6 +44,23 @@ void Film::set(int x, int y, const FilmPixel& px) {
     if (!samples_.empty()) samples_[i] = px.samples;
     if (!spp_.empty()) spp_[i] = px.spp;
     if (!error_.empty()) error_[i] = px.error;
+    if (!cost_.empty()) cost_[i] = px.cost;
+}
+
+FilmPixel Film::pixel(int x, int y) const {
+    DCHECK(x >= window_.x0 && x < window_.x1 && y >= window_.y0 && y < window_.y1);
+    const size_t i = index(x, y);
+    FilmPixel px;
+    px.rgb = rgb_[i];
+    px.alpha = alpha_[i];
+    if (!depth_.empty()) px.depth = depth_[i];
+    if (!normal_.empty()) px.normal = normal_[i];
+    if (!albedo_.empty()) px.albedo = albedo_[i];
+    if (!samples_.empty()) px.samples = samples_[i];
+    if (!spp_.empty()) px.spp = spp_[i];
+    if (!error_.empty()) px.error = error_[i];
+    if (!cost_.empty()) px.cost = cost_[i];
+    return px;
 }
 
 }  // namespace penumbra

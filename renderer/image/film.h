@@ -22,6 +22,7 @@ enum class Aov : uint32_t {
     Samples = 1u << 3,  // "samples.Y": shadow rays per camera sample, pixel average
     Spp = 1u << 4,      // "spp.Y": camera samples taken in the pixel (varies with adaptive sampling)
     Error = 1u << 5,    // "error.Y": standard error of the pixel's luminance estimate
+    Cost = 1u << 6,     // "cost.Y": seconds the render thread spent on the pixel
 };
 using AovSet = uint32_t;
 constexpr bool hasAov(AovSet set, Aov aov) { return (set & uint32_t(aov)) != 0; }
@@ -42,6 +43,7 @@ struct FilmPixel {
     float samples = 0;
     float spp = 0;
     float error = 0;
+    float cost = 0;
 };
 
 // Where one AOV's floats are: its first channel at `first`, consecutive pixels `stride` floats
@@ -62,6 +64,8 @@ class Film {
 
     // (x, y) in full-image pixel coordinates, inside the data window.
     void set(int x, int y, const FilmPixel& px);
+    // Everything the film holds of pixel (x, y); AOVs it does not hold read as 0 (checkpoints).
+    FilmPixel pixel(int x, int y) const;
     Color rgb(int x, int y) const { return rgb_[index(x, y)]; }
     float alpha(int x, int y) const { return alpha_[index(x, y)]; }
 
@@ -74,6 +78,7 @@ class Film {
     const std::vector<float>& samplesBuffer() const { return samples_; }
     const std::vector<float>& sppBuffer() const { return spp_; }
     const std::vector<float>& errorBuffer() const { return error_; }
+    const std::vector<float>& costBuffer() const { return cost_; }
     // Any AOV's buffer as strided floats (only for an AOV the film holds).
     FilmChannels channels(Aov aov) const;
 
@@ -91,6 +96,7 @@ class Film {
     std::vector<float> samples_;
     std::vector<float> spp_;
     std::vector<float> error_;
+    std::vector<float> cost_;
 };
 
 // What the EXR header records about how an image was made.
@@ -102,6 +108,14 @@ struct ImageMetadata {
     Mat4 worldToCamera;        // column-vector convention; writers convert to the file's
     Mat4 worldToNDC;
     std::string sceneFile;
+    // Which tiles the image holds (scenes/README.md, "Interrupted renders"): tiles are numbered
+    // in scanline order over the data window; `tilesDone` lists the rendered ones as ranges of
+    // those numbers ("0-511,520"). An image is partial when fewer than tilesTotal are done.
+    int tileSize = 0;
+    size_t tilesTotal = 0;
+    size_t tilesDoneCount = 0;
+    std::string tilesDone;
+    std::string interruptedBy;  // "SIGINT", "SIGTERM"; empty for a complete render
 };
 
 enum class PixelFormat { Half, Float };

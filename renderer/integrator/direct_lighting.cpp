@@ -5,6 +5,7 @@
 #include <initializer_list>
 
 #include "core/check.h"
+#include "core/work_counters.h"
 #include "math/hash.h"
 #include "math/sobol2d.h"
 
@@ -216,6 +217,7 @@ DirectLightingResult estimateDirectLighting(const RenderScene& scene, const Acce
                                : estimateAreaLight(light, accel, hit, bsdf, sampling, hashWords(sampleKey, l), scratch,
                                                    result.shadowRays);
     }
+    countShadingPoint(result.shadowRays);
     return result;
 }
 

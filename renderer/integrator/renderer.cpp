@@ -10,6 +10,7 @@
 #include "core/parallel.h"
 #include "integrator/direct_lighting.h"
 #include "integrator/pixel_sampler.h"
+#include "integrator/tile_order.h"
 #include "math/hash.h"
 #include "math/sobol2d.h"
 
@@ -147,34 +148,82 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
 
 }  // namespace
 
+namespace {
+
+// The cheap pre-pass of tile_order "cost": one camera sample at every fourth pixel of each row
+// and column of a tile (1/16 of its pixels at 1 spp), timed. Returns seconds per tile.
+std::vector<double> estimateTileCosts(const TileContext& full, const TileGrid& grid, const ParallelOptions& parallel) {
+    RenderSettings quick = full.settings;
+    quick.spp = 1;
+    quick.adaptive.enabled = false;
+    const TileContext c{full.scene, full.accel, full.camera, quick, StratumGrid::forSpp(1), full.film};
+    std::vector<double> cost(grid.count());
+    parallelForWorkers(
+        grid.count(),
+        [&](size_t t, int) {
+            const ScopedFlushDenormals ftz;
+            const PixelBounds b = grid.bounds(t);
+            RayCounts rays;
+            ShadowScratch scratch;
+            const auto start = std::chrono::steady_clock::now();
+            for (int y = b.y0; y < b.y1; y += 4)
+                for (int x = b.x0; x < b.x1; x += 4) renderPixel(c, x, y, scratch, rays);
+            cost[t] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        },
+        parallel);
+    return cost;
+}
+
+}  // namespace
+
+TileGrid tileGridOf(const Film& film, const RenderSettings& settings) { return TileGrid(film.dataWindow(), settings.tileSize); }
+
 RenderStats renderImage(const RenderScene& scene, const Accel& accel, const PerspectiveCamera& camera,
-                        const RenderSettings& settings, Film& film, RenderProgress* progress) {
+                        const RenderSettings& settings, Film& film, const RenderOptions& options) {
     const auto start = std::chrono::steady_clock::now();
-    const PixelBounds window = film.dataWindow();
-    const int tile = std::max(1, settings.tileSize);
-    const int tilesX = (window.width() + tile - 1) / tile;
-    const int tilesY = (window.height() + tile - 1) / tile;
-    const size_t tileCount = size_t(tilesX) * size_t(tilesY);
-    if (progress) progress->tilesTotal = tileCount;
-
+    const TileGrid grid = tileGridOf(film, settings);
     const TileContext context{scene, accel, camera, settings, StratumGrid::forSpp(settings.spp), film};
-    std::vector<RayCounts> tileRays(tileCount);
-    parallelFor(tileCount, [&](size_t t) {
-        const ScopedFlushDenormals ftz;
-        const int x0 = window.x0 + int(t % size_t(tilesX)) * tile;
-        const int y0 = window.y0 + int(t / size_t(tilesX)) * tile;
-        RayCounts rays;
-        ShadowScratch scratch;
-        for (int y = y0; y < std::min(y0 + tile, window.y1); ++y)
-            for (int x = x0; x < std::min(x0 + tile, window.x1); ++x) film.set(x, y, renderPixel(context, x, y, scratch, rays));
-        tileRays[t] = rays;
-        if (progress) progress->tilesDone.fetch_add(1, std::memory_order_relaxed);
-    });
 
+    ScheduleOptions schedule;
+    schedule.parallel = {settings.partitioner, options.pinThreads};
+    schedule.observer = options.observer;
+    const TileScheduler scheduler(grid, schedule);
+    const std::vector<uint32_t> order =
+        orderTiles(grid, settings.tileOrder,
+                   settings.tileOrder == TileOrder::CostFirst ? estimateTileCosts(context, grid, schedule.parallel)
+                                                              : std::vector<double>());
+
+    const bool timePixels = hasAov(film.aovs(), Aov::Cost);
     RenderStats stats;
-    for (const RayCounts& r : tileRays) stats.rays += r;
+    stats.log = options.resume ? *options.resume : TileLog(grid.count());
+    CHECK_EQ(stats.log.tiles.size(), grid.count());
+    scheduler.run(
+        order,
+        [&](size_t t, RayCounts& rays) {
+            const ScopedFlushDenormals ftz;
+            const PixelBounds b = grid.bounds(t);
+            ShadowScratch scratch;
+            for (int y = b.y0; y < b.y1; ++y) {
+                if (scheduler.abandoning()) return false;
+                for (int x = b.x0; x < b.x1; ++x) {
+                    if (!timePixels) {
+                        film.set(x, y, renderPixel(context, x, y, scratch, rays));
+                        continue;
+                    }
+                    const auto pixelStart = std::chrono::steady_clock::now();
+                    FilmPixel px = renderPixel(context, x, y, scratch, rays);
+                    px.cost = std::chrono::duration<float>(std::chrono::steady_clock::now() - pixelStart).count();
+                    film.set(x, y, px);
+                }
+            }
+            return true;
+        },
+        stats.log);
+
+    for (const WorkerTotals& w : stats.log.workers) stats.rays += w.rays;
     stats.samplesPerPixel = context.grid.count();
-    stats.meanSamplesPerPixel = double(stats.rays.camera) / double(std::max<size_t>(1, size_t(window.width()) * size_t(window.height())));
+    stats.meanSamplesPerPixel = double(stats.log.doneRays().camera) /
+                                double(std::max<size_t>(1, size_t(grid.window.width()) * size_t(grid.window.height())));
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     accel.checkErrors("rendering");
     return stats;

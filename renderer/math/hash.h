@@ -4,6 +4,7 @@
 // Stafford variant-13 finaliser, a bijection on 64 bits with full avalanche.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace penumbra {
@@ -18,6 +19,22 @@ constexpr uint64_t mix64(uint64_t z) {
 constexpr uint64_t hashWords(uint64_t a, uint64_t b) { return mix64(a ^ mix64(b + 0x9e3779b97f4a7c15ull)); }
 constexpr uint64_t hashWords(uint64_t a, uint64_t b, uint64_t c) { return hashWords(hashWords(a, b), c); }
 constexpr uint64_t hashWords(uint64_t a, uint64_t b, uint64_t c, uint64_t d) { return hashWords(hashWords(a, b, c), d); }
+
+// A 64-bit digest of `size` bytes (eight at a time through hashWords, then the tail and the
+// length): for fingerprints and checksums, not for random numbers.
+inline uint64_t hashBytes(const void* data, size_t size, uint64_t seed = 0) {
+    const unsigned char* p = static_cast<const unsigned char*>(data);
+    uint64_t h = seed;
+    size_t i = 0;
+    for (; i + 8 <= size; i += 8) {
+        uint64_t word = 0;
+        for (int b = 0; b < 8; ++b) word |= uint64_t(p[i + size_t(b)]) << (8 * b);
+        h = hashWords(h, word);
+    }
+    uint64_t tail = 0;
+    for (int b = 0; i < size; ++i, ++b) tail |= uint64_t(p[i]) << (8 * b);
+    return hashWords(h, tail, uint64_t(size));
+}
 
 // A uniform float in [0, 1) from the top 24 bits (exactly representable, never 1).
 constexpr float toUnitFloat(uint64_t bits) { return float(bits >> 40) * 0x1p-24f; }

@@ -18,6 +18,16 @@ const TypeSpec kRenderSpec{
          "random seed; every random number is a function of (pixel, sample, dimension, seed)"),
      Param::integer("tile_size").within(1, 1024).byDefault(16).means(
          "tile edge in pixels; tiles render in parallel; does not change the image"),
+     Param::choice("tile_order", {"scanline", "spiral", "morton", "hilbert", "cost"})
+         .byDefault("scanline")
+         .means("the order tiles start in: rows from the top-left, a spiral out from the centre, the Z-order or "
+                "Hilbert curve, or `cost`: the most expensive first, from a pre-pass of 1 sample at 1/16 of the pixels; "
+                "does not change the image"),
+     Param::choice("partitioner", {"simple", "auto", "static", "queue"})
+         .byDefault("simple")
+         .means("how tiles reach the threads: TBB's `parallel_for` with its simple (one task per tile, work "
+                "stealing), auto or static partitioner, or `queue`: each thread takes the next tile of the order "
+                "from one shared counter; does not change the image"),
      Param::object("shadow_samples", "render.shadow_samples").defaultIs("see below").means(
          "adaptive soft-shadow sampling of quad lights"),
      Param::choice("light_sampling", {"area", "solid_angle"})
@@ -93,6 +103,17 @@ void parseRender(Params& render, RenderSettings& r) {
     r.throughputCutoff = render.number("throughput_cutoff");
     r.seed = render.unsignedInteger("seed");
     r.tileSize = int(render.integer("tile_size"));
+    const std::string order = render.choice("tile_order");
+    r.tileOrder = order == "spiral"  ? TileOrder::Spiral
+                  : order == "morton"  ? TileOrder::Morton
+                  : order == "hilbert" ? TileOrder::Hilbert
+                  : order == "cost"    ? TileOrder::CostFirst
+                                       : TileOrder::Scanline;
+    const std::string partitioner = render.choice("partitioner");
+    r.partitioner = partitioner == "auto"     ? Partitioner::Auto
+                    : partitioner == "static" ? Partitioner::Static
+                    : partitioner == "queue"  ? Partitioner::Queue
+                                              : Partitioner::Simple;
     r.lightSampling = render.choice("light_sampling") == "area" ? LightSampling::Area : LightSampling::SolidAngle;
     r.shadow.ratioEstimator = render.choice("estimator") == "ratio";
     r.cameraSampling = render.choice("camera_sampling") == "sobol" ? CameraSampling::Sobol : CameraSampling::Stratified;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/parallel.h"
 #include "geometry/geometry.h"
 #include "geometry/instance_set.h"
 #include "lights/light.h"
@@ -40,12 +41,17 @@ struct AdaptiveSampling {
     float targetError = 0.02f;
 };
 
+// The order tiles start in (integrator/tile_order.h says what each means).
+enum class TileOrder { Scanline, Spiral, Morton, Hilbert, CostFirst };
+
 struct RenderSettings {
     int spp = 16;
     int maxDepth = 8;               // specular bounces followed
     float throughputCutoff = 1e-3f; // paths whose weight falls below this are not traced
     uint64_t seed = 0;
     int tileSize = 16;
+    TileOrder tileOrder = TileOrder::Scanline;
+    Partitioner partitioner = Partitioner::Simple;
     ShadowSampling shadow;
     LightSampling lightSampling = LightSampling::Area;
     CameraSampling cameraSampling = CameraSampling::Stratified;

@@ -1,0 +1,42 @@
+#include "app/signals.h"
+
+#include "core/interrupt.h"
+
+namespace penumbra {
+
+namespace {
+
+extern "C" void onInterruptSignal(int signal) { requestInterrupt(signal); }
+
+}  // namespace
+
+InterruptHandlers::InterruptHandlers() {
+    struct sigaction action {};
+    action.sa_handler = onInterruptSignal;
+    sigemptyset(&action.sa_mask);
+    // SA_RESTART: a signal during a write or a read resumes it instead of failing it with EINTR.
+    action.sa_flags = SA_RESTART;
+    sigaction(SIGINT, &action, &previousInt_);
+    sigaction(SIGTERM, &action, &previousTerm_);
+    // Threads inherit the mask of the thread that starts them: unblock here, before any worker exists.
+    sigset_t both;
+    sigemptyset(&both);
+    sigaddset(&both, SIGINT);
+    sigaddset(&both, SIGTERM);
+    pthread_sigmask(SIG_UNBLOCK, &both, nullptr);
+}
+
+InterruptHandlers::~InterruptHandlers() {
+    sigaction(SIGINT, &previousInt_, nullptr);
+    sigaction(SIGTERM, &previousTerm_, nullptr);
+}
+
+const char* signalName(int signal) {
+    switch (signal) {
+        case SIGINT: return "SIGINT";
+        case SIGTERM: return "SIGTERM";
+        default: return "a signal";
+    }
+}
+
+}  // namespace penumbra
