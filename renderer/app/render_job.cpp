@@ -90,10 +90,10 @@ RenderFingerprint fingerprintOf(const std::string& scenePath, const Options& opt
         geometry = hashBytes(b.positions, b.vertexCount * sizeof(Vec3), geometry);
         geometry = hashBytes(b.indices, b.primitiveCount * perPrimitive * sizeof(uint32_t), geometry);
     }
-    return {{"the Penumbra version", hashBytes(kVersion, std::strlen(kVersion))},
-            {"the scene file", hashBytes(text.data(), text.size())},
-            {"the scene-changing flags (--set, --spp, -o, ...)", hashBytes(flags.data(), flags.size())},
-            {"the geometry (a mesh file)", geometry}};
+    return {{"Penumbra version", hashBytes(kVersion, std::strlen(kVersion))},
+            {"scene file", hashBytes(text.data(), text.size())},
+            {"scene-changing flags (--set, --spp, --resolution, -o, ...)", hashBytes(flags.data(), flags.size())},
+            {"geometry (a mesh file changed)", geometry}};
 }
 
 const char* tileOrderName(TileOrder order) {

@@ -141,7 +141,7 @@ TileLog readCheckpoint(const std::string& path, const RenderFingerprint& fingerp
     for (const auto& [name, hash] : fingerprint) {
         const std::string storedName = r.getString();
         if (storedName != name) refuse("it was written by another version of Penumbra");
-        if (r.get<uint64_t>() != hash) refuse(name + " differs");
+        if (r.get<uint64_t>() != hash) refuse("not the same " + name);
     }
     int32_t v[7];
     for (int32_t& x : v) x = r.get<int32_t>();

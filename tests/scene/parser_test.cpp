@@ -140,7 +140,8 @@ TEST(Parser, CommentsAreAllowed) {
 TEST(Parser, UnknownKeyNamesPathAndAllowedKeys) {
     const std::string e = loadError(R"({"render": {"sppp": 4}})");
     EXPECT_EQ(e, "test.json: /render/sppp: unknown key \"sppp\" (did you mean \"spp\"?); allowed here: \"spp\", "
-                 "\"max_depth\", \"throughput_cutoff\", \"seed\", \"tile_size\", \"shadow_samples\", \"light_sampling\", "
+                 "\"max_depth\", \"throughput_cutoff\", \"seed\", \"tile_size\", \"tile_order\", \"partitioner\", "
+                 "\"shadow_samples\", \"light_sampling\", "
                  "\"estimator\", \"camera_sampling\", \"adaptive\", \"shape_storage\"");
 }
 
