@@ -163,6 +163,9 @@ add_test(NAME BulkSets.RenderAsTheirObjects
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bulk_sets.sh --penumbra $<TARGET_FILE:penumbra>)
 set_tests_properties(BulkSets.RenderAsTheirObjects PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# The scheduler model of tools/scaling reproduces hand-made cases exactly.
+add_test(NAME Scaling.Model COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/scaling/test_model.py)
+
 # Agreement with an independent renderer (Mitsuba 3's direct integrator) on diffuse scenes;
 # the script installs Mitsuba from PyPI into .venv-tools/ and exits 77 (skipped) where it cannot.
 add_test(NAME MitsubaAgreement

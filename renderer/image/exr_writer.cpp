@@ -10,6 +10,7 @@
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStdIO.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 #include <Imath/half.h>
 
 #include <algorithm>
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "image/aov.h"
 #include "image/atomic_file.h"
 
@@ -170,6 +172,14 @@ FilePixels filePixelsOf(const Film& film, const std::vector<Channel>& channels) 
     return pixels;
 }
 
+// Compressing the line blocks is most of a write; OpenEXR does it on a pool of its own threads
+// when it has one (the file's bytes are the same). As many as the render may use; 0 is none.
+int exrThreads() {
+    const int threads = parallelWorkers() > 1 ? parallelWorkers() : 0;
+    if (Imf::globalThreadCount() != threads) Imf::setGlobalThreadCount(threads);
+    return threads;
+}
+
 }  // namespace
 
 const char* exrCompressionNames() {
@@ -200,7 +210,7 @@ void writeExr(const std::string& path, const Film& film, const ImageMetadata& me
         // OutputFile writes the line offset table in its destructor, which swallows errors; a
         // failed write still leaves `out` failed, and writeFileAtomically checks that.
         Imf::StdOFStream exrOut(out, path.c_str());
-        Imf::OutputFile file(exrOut, header);
+        Imf::OutputFile file(exrOut, header, exrThreads());
         file.setFrameBuffer(pixels.frameBuffer);
         file.writePixels(window.height());
     });
