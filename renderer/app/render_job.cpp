@@ -42,7 +42,7 @@ namespace {
 // Loads the scene into `stats`'s scene figures.
 LoadedScene load(const std::string& scenePath, const Options& options, JobStats& stats) {
     stats.scene = scenePath;
-    stats.threads = options.threads > 0 ? options.threads : hardwareThreads();
+    stats.threads = parallelWorkers();  // -t beyond the hardware threads gets the hardware threads
     const auto start = std::chrono::steady_clock::now();
     LoadedScene loaded = loadScene(scenePath, options.overrides);
     stats.loadSeconds = secondsSince(start);

@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""What profiling costs while rendering: the render phase with the tracer's work counters compiled
+in (the normal build) against compiled out, and with --trace against without.
+
+    tools/profiling_bench.py [--rounds 7] [--baseline BINARY] [--scenes S...] [--set KEY=VALUE ...]
+
+Builds build-nocounters/ (Release, -DPENUMBRA_WORK_COUNTERS=OFF) beside build/, then renders each
+scene on 2 threads in rounds; a round runs every variant once, in turn, so a change of the
+machine's load hits all of them. Variants: `counters` (build/penumbra, the default), `no
+counters` (build-nocounters/penumbra), `counters + --trace` (the per-tile records are kept in
+every variant, the stats need them; --trace writes them out after the render, which the
+process's wall time shows), and with --baseline a binary to compare against (e.g. one built from
+the commit before the tile scheduler). Reports medians of the render phase and of the process's
+wall time, and each variant's median ratio to `no counters` over the rounds, to
+tools/reports/profiling_overhead.md. Holds /tmp/penumbra-measure.lock while timing.
+"""
+import argparse
+import fcntl
+import json
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+SCENES = ["scenes/default.json", "scenes/cones.json", "scenes/specular.json", "scenes/large.json"]
+
+
+def build_without_counters():
+    folder = ROOT / "build-nocounters"
+    if not (folder / "build.ninja").exists():
+        subprocess.run(["cmake", "-S", ROOT, "-B", folder, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
+                        "-DPENUMBRA_WORK_COUNTERS=OFF"], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(["cmake", "--build", folder, "--target", "penumbra", "--", "-j2"], check=True, stdout=subprocess.DEVNULL)
+    return str(folder / "penumbra")
+
+
+def run(binary, scene, extra, overrides):
+    with tempfile.TemporaryDirectory() as tmp:
+        cmd = [binary, scene, "-q", "-t", "2", "-o", f"{tmp}/o.exr", f"--stats={tmp}/s.json", "--set", "output.preview=null"]
+        for o in overrides:
+            cmd += ["--set", o]
+        cmd += [a.replace("TMP", tmp) for a in extra]
+        start = time.perf_counter()
+        subprocess.run(cmd, check=True, cwd=ROOT)
+        wall = time.perf_counter() - start
+        return json.loads(Path(f"{tmp}/s.json").read_text())["seconds"]["render"], wall
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--rounds", type=int, default=7)
+    parser.add_argument("--baseline")
+    parser.add_argument("--scenes", nargs="+", default=SCENES)
+    parser.add_argument("--set", action="append", default=[])
+    args = parser.parse_args()
+    variants = [("no counters", build_without_counters(), []),
+                ("counters", str(ROOT / "build" / "penumbra"), []),
+                ("counters + --trace", str(ROOT / "build" / "penumbra"), ["--trace", "TMP/t.json"])]
+    if args.baseline:
+        variants.append(("baseline", args.baseline, []))
+    results = {}
+    with open("/tmp/penumbra-measure.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        load = " ".join(Path("/proc/loadavg").read_text().split()[:3])
+        for scene in args.scenes:
+            for _ in range(args.rounds):
+                for name, binary, extra in variants:
+                    results.setdefault((scene, name), []).append(run(binary, scene, extra, args.set))
+            print(f"profiling_bench: {scene} done", file=sys.stderr)
+    lines = ["# What profiling costs while rendering", "",
+             f"Command: `tools/profiling_bench.py {' '.join(sys.argv[1:])}`, "
+             f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; 2 threads, {args.rounds} rounds (each runs every "
+             f"variant once, in turn); load average before: {load}.", "",
+             "Render phase (`seconds.render`) and process wall time, medians; ratio: median over the rounds of the "
+             "variant's render time over `no counters`' in the same round.", "",
+             "| scene | variant | render s | process s | ratio to no counters |", "|---|---|---:|---:|---:|"]
+    for scene in args.scenes:
+        base = results[(scene, "no counters")]
+        for name, _, _ in variants:
+            r = results[(scene, name)]
+            ratio = statistics.median(a[0] / b[0] for a, b in zip(r, base))
+            lines.append(f"| `{Path(scene).stem}` | {name} | {statistics.median(x[0] for x in r):.3f} | "
+                         f"{statistics.median(x[1] for x in r):.3f} | {ratio:.4f} |")
+    out = ROOT / "tools" / "reports" / "profiling_overhead.md"
+    out.write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
