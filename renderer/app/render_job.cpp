@@ -11,6 +11,7 @@
 #include "core/memory.h"
 #include "core/parallel.h"
 #include "core/version.h"
+#include "geometry/instance_set.h"
 #include "image/exr_writer.h"
 #include "image/preview.h"
 #include "integrator/checkpoint.h"
@@ -76,24 +77,38 @@ JobStats checkSceneFile(const std::string& scenePath, const Options& options) {
 
 namespace {
 
-// What a checkpoint must match to be resumed: anything that could change a pixel.
+// What a checkpoint must match to be resumed: anything that could change a pixel. Files the scene
+// names (meshes, bulk sets) enter through what the geometry holds: mesh vertices and indices,
+// and every analytic primitive's and instance's bounds.
 RenderFingerprint fingerprintOf(const std::string& scenePath, const Options& options, const RenderScene& scene) {
     const std::string text = readInputFile(scenePath, "scene file");
     std::string flags;
     for (const std::string& o : options.overrides) flags += o + '\0';
     uint64_t geometry = 0;
+    auto hashBounds = [&](const Bounds3& b) { geometry = hashBytes(&b, sizeof b, geometry); };
     for (const std::unique_ptr<Geometry>& g : scene.geometries) {
         geometry = hashBytes(g->kind(), std::strlen(g->kind()), hashWords(geometry, g->primitiveCount()));
-        if (g->representation() == Representation::Analytic) continue;  // from the scene text itself
-        const IndexedBuffers b = static_cast<const NativeGeometry&>(*g).buffers();
-        const size_t perPrimitive = g->representation() == Representation::Triangles ? 3 : 4;
-        geometry = hashBytes(b.positions, b.vertexCount * sizeof(Vec3), geometry);
-        geometry = hashBytes(b.indices, b.primitiveCount * perPrimitive * sizeof(uint32_t), geometry);
+        switch (g->representation()) {
+            case Representation::Triangles:
+            case Representation::Quads: {
+                const IndexedBuffers b = static_cast<const NativeGeometry&>(*g).buffers();
+                const size_t perPrimitive = g->representation() == Representation::Triangles ? 3 : 4;
+                geometry = hashBytes(b.positions, b.vertexCount * sizeof(Vec3), geometry);
+                geometry = hashBytes(b.indices, b.primitiveCount * perPrimitive * sizeof(uint32_t), geometry);
+                break;
+            }
+            case Representation::Analytic:
+                for (uint32_t p = 0; p < g->primitiveCount(); ++p) hashBounds(static_cast<const AnalyticGeometry&>(*g).bounds(p));
+                break;
+            case Representation::Instances:
+                for (uint32_t i = 0; i < g->primitiveCount(); ++i) hashBounds(static_cast<const InstanceSet&>(*g).bounds(i));
+                break;
+        }
     }
     return {{"Penumbra version", hashBytes(kVersion, std::strlen(kVersion))},
             {"scene file", hashBytes(text.data(), text.size())},
             {"scene-changing flags (--set, --spp, --resolution, -o, ...)", hashBytes(flags.data(), flags.size())},
-            {"geometry (a mesh file changed)", geometry}};
+            {"geometry (a mesh or bulk file changed)", geometry}};
 }
 
 const char* tileOrderName(TileOrder order) {
