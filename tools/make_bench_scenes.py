@@ -55,7 +55,7 @@ def main():
 {{
   "film":   {{"width": 960, "height": 540}},
   "camera": {{"position": [0, 5.5, -13], "look_at": [0, 0, -1.5], "vfov": 45}},
-  "render": {{"spp": 8}},
+  "render": {{"spp": 4}},
   "output": {{"path": "out/large.exr", "preview": "out/large.png"}},
   "materials": {{
     "floor":  {{"type": "matte", "color": [0.7, 0.7, 0.68]}},
