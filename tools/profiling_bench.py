@@ -75,15 +75,16 @@ def main():
              f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; 2 threads, {args.rounds} rounds (each runs every "
              f"variant once, in turn); load average before: {load}.", "",
              "Render phase (`seconds.render`) and process wall time, medians; ratio: median over the rounds of the "
-             "variant's render time over `no counters`' in the same round.", "",
-             "| scene | variant | render s | process s | ratio to no counters |", "|---|---|---:|---:|---:|"]
+             "variant's render time (process time) over `no counters`' in the same round.", "",
+             "| scene | variant | render s | process s | render ratio | process ratio |", "|---|---|---:|---:|---:|---:|"]
     for scene in args.scenes:
         base = results[(scene, "no counters")]
         for name, _, _ in variants:
             r = results[(scene, name)]
             ratio = statistics.median(a[0] / b[0] for a, b in zip(r, base))
+            wall_ratio = statistics.median(a[1] / b[1] for a, b in zip(r, base))
             lines.append(f"| `{Path(scene).stem}` | {name} | {statistics.median(x[0] for x in r):.3f} | "
-                         f"{statistics.median(x[1] for x in r):.3f} | {ratio:.4f} |")
+                         f"{statistics.median(x[1] for x in r):.3f} | {ratio:.4f} | {wall_ratio:.4f} |")
     out = ROOT / "tools" / "reports" / "profiling_overhead.md"
     out.write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
