@@ -2,7 +2,7 @@
 """What profiling costs while rendering: the render phase with the tracer's work counters compiled
 in (the normal build) against compiled out, and with --trace against without.
 
-    tools/profiling_bench.py [--rounds 7] [--baseline BINARY] [--scenes S...] [--set KEY=VALUE ...]
+    tools/profiling_bench.py [--rounds 7] [--baseline BINARY] [--trace-only] [--scenes S...] [--set KEY=VALUE ...]
 
 Builds build-nocounters/ (Release, -DPENUMBRA_WORK_COUNTERS=OFF) beside build/, then renders each
 scene on 2 threads in rounds; a round runs every variant once, in turn, so a change of the
@@ -12,11 +12,13 @@ every variant, the stats need them; --trace writes them out after the render, wh
 process's wall time shows), and with --baseline a binary to compare against (e.g. one built from
 the commit before the tile scheduler). Reports medians of the render phase and of the process's
 wall time, and each variant's median ratio to `no counters` over the rounds, to
-tools/reports/profiling_overhead.md. Holds /tmp/penumbra-measure.lock while timing.
+tools/reports/profiling_overhead.md. --trace-only leaves out `no counters` (no second build; the
+ratios are then to `counters`). Holds /tmp/penumbra-measure.lock while timing.
 """
 import argparse
 import fcntl
 import json
+import resource
 import statistics
 import subprocess
 import sys
@@ -43,10 +45,13 @@ def run(binary, scene, extra, overrides):
         for o in overrides:
             cmd += ["--set", o]
         cmd += [a.replace("TMP", tmp) for a in extra]
+        cpu = resource.getrusage(resource.RUSAGE_CHILDREN)
         start = time.perf_counter()
         subprocess.run(cmd, check=True, cwd=ROOT)
         wall = time.perf_counter() - start
-        return json.loads(Path(f"{tmp}/s.json").read_text())["seconds"]["render"], wall
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpu = after.ru_utime + after.ru_stime - cpu.ru_utime - cpu.ru_stime
+        return json.loads(Path(f"{tmp}/s.json").read_text())["seconds"]["render"], wall, cpu
 
 
 def main():
@@ -55,10 +60,12 @@ def main():
     parser.add_argument("--baseline")
     parser.add_argument("--scenes", nargs="+", default=SCENES)
     parser.add_argument("--set", action="append", default=[])
+    parser.add_argument("--trace-only", action="store_true")
     args = parser.parse_args()
-    variants = [("no counters", build_without_counters(), []),
-                ("counters", str(ROOT / "build" / "penumbra"), []),
-                ("counters + --trace", str(ROOT / "build" / "penumbra"), ["--trace", "TMP/t.json"])]
+    variants = [] if args.trace_only else [("no counters", build_without_counters(), [])]
+    variants += [("counters", str(ROOT / "build" / "penumbra"), []),
+                 ("counters + --trace", str(ROOT / "build" / "penumbra"), ["--trace", "TMP/t.json"])]
+    reference = variants[0][0]
     if args.baseline:
         variants.append(("baseline", args.baseline, []))
     results = {}
@@ -75,16 +82,19 @@ def main():
              f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; 2 threads, {args.rounds} rounds (each runs every "
              f"variant once, in turn); load average before: {load}.", "",
              "Render phase (`seconds.render`) and process wall time, medians; ratio: median over the rounds of the "
-             "variant's render time (process time) over `no counters`' in the same round.", "",
-             "| scene | variant | render s | process s | render ratio | process ratio |", "|---|---|---:|---:|---:|---:|"]
+             f"variant's render time (process wall time, process CPU time) over `{reference}`' in the same round. On a "
+             "loaded machine the CPU time (user + system, all threads) varies least: waiting for a core is not in it.", "",
+             f"| scene | variant | render s | process s | render ratio to {reference} | process ratio | CPU ratio |",
+             "|---|---|---:|---:|---:|---:|---:|"]
     for scene in args.scenes:
-        base = results[(scene, "no counters")]
+        base = results[(scene, reference)]
         for name, _, _ in variants:
             r = results[(scene, name)]
             ratio = statistics.median(a[0] / b[0] for a, b in zip(r, base))
             wall_ratio = statistics.median(a[1] / b[1] for a, b in zip(r, base))
+            cpu_ratio = statistics.median(a[2] / b[2] for a, b in zip(r, base))
             lines.append(f"| `{Path(scene).stem}` | {name} | {statistics.median(x[0] for x in r):.3f} | "
-                         f"{statistics.median(x[1] for x in r):.3f} | {ratio:.4f} | {wall_ratio:.4f} |")
+                         f"{statistics.median(x[1] for x in r):.3f} | {ratio:.4f} | {wall_ratio:.4f} | {cpu_ratio:.4f} |")
     out = ROOT / "tools" / "reports" / "profiling_overhead.md"
     out.write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
