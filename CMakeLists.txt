@@ -70,6 +70,13 @@ if(PENUMBRA_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# -DPENUMBRA_WORK_COUNTERS=OFF compiles the tracer's per-thread counters out (core/work_counters.h),
+# only to measure what they cost (tools/profiling_bench.sh).
+option(PENUMBRA_WORK_COUNTERS "Count the tracer's work per thread (--stats)" ON)
+if(NOT PENUMBRA_WORK_COUNTERS)
+  add_compile_definitions(PENUMBRA_WORK_COUNTERS=0)
+endif()
+
 # One static library per module of renderer/, named penumbra_<module>. Its link list IS the
 # dependency direction: a module sees the headers of itself and of the modules it links, and no
 # others — its include root (build/include/<module>) holds only a link to its own folder, so
@@ -121,6 +128,17 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/include/app)
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/renderer/app ${CMAKE_CURRENT_BINARY_DIR}/include/app/app SYMBOLIC)
 target_include_directories(penumbra PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include/app)
 target_link_libraries(penumbra PRIVATE penumbra_integrator CLI11::CLI11 fmt::fmt)
+# `penumbra bench` renders scenes compiled into the binary, so every machine renders the same ones.
+foreach(_bench shadows:cones specular:specular large:large)
+  string(REPLACE ":" ";" _pair ${_bench})
+  list(GET _pair 0 _kind)
+  list(GET _pair 1 _file)
+  string(TOUPPER ${_kind} _kind)
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/scenes/${_file}.json PENUMBRA_BENCH_${_kind})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/${_file}.json)
+endforeach()
+configure_file(renderer/app/bench_scenes.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/bench_scenes.cpp @ONLY)
+target_sources(penumbra PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/bench_scenes.cpp)
 
 enable_testing()
 include(GoogleTest)
@@ -165,6 +183,9 @@ foreach(_engine dask slurm)
   add_test(NAME Farm.${_engine} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/farm/run.sh ${_engine} --penumbra $<TARGET_FILE:penumbra>)
   set_tests_properties(Farm.${_engine} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS "farm")
 endforeach()
+
+# The scheduler model of tools/scaling reproduces hand-made cases exactly.
+add_test(NAME Scaling.Model COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/scaling/test_model.py)
 
 # Agreement with an independent renderer (Mitsuba 3's direct integrator) on diffuse scenes;
 # the script installs Mitsuba from PyPI into .venv-tools/ and exits 77 (skipped) where it cannot.

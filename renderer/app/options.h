@@ -23,6 +23,14 @@ struct Options {
     bool describeMarkdown = false;       // --describe-markdown
     bool merge = false;                  // penumbra merge FILES... -o OUT: put tiles and spp parts together
     std::vector<std::string> mergeInputs;
+    std::string traceFile;               // --trace: Chrome trace-event JSON of the whole run
+    bool pinThreads = false;             // --pin-threads: worker w on the w-th allowed CPU
+    std::string embreeConfig;            // --embree-config: passed to rtcNewDevice
+    bool resume = false;                 // --resume: continue from the checkpoint beside the output
+    bool bench = false;                  // `penumbra bench`: the benchmark (app/bench.h), scenes optional
+    int benchRepeats = 3;                // timed renders per scene
+    int benchWarmup = 1;                 // untimed renders first
+    std::string benchJson;               // --json FILE ("-": stdout)
 };
 
 // Returns the parsed options; exits the process with status 0 after --help or --version, and

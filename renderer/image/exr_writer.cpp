@@ -12,6 +12,7 @@
 #include <OpenEXR/ImfStdIO.h>
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfVecAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 #include <Imath/half.h>
 
 #include <algorithm>
@@ -25,6 +26,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "image/aov.h"
 #include "image/atomic_file.h"
 #include "image/exr_layout.h"
@@ -130,6 +132,17 @@ Imf::Header headerFor(const Film& film, const std::vector<ExrChannelSource>& cha
     Imf::addWorldToCamera(header, toImathMatrix(meta.worldToCamera));
     Imf::addWorldToNDC(header, toImathMatrix(meta.worldToNDC));
     Imf::addCapDate(header, captureDate());
+    if (meta.tilesTotal > 0) {
+        header.insert("penumbra:tileSize", Imf::IntAttribute(meta.tileSize));
+        header.insert("penumbra:tilesTotal", Imf::IntAttribute(int(meta.tilesTotal)));
+        header.insert("penumbra:tilesDoneCount", Imf::IntAttribute(int(meta.tilesDoneCount)));
+        header.insert("penumbra:partial", Imf::IntAttribute(meta.tilesDoneCount < meta.tilesTotal ? 1 : 0));
+        if (meta.tilesDoneCount < meta.tilesTotal) {
+            header.insert("penumbra:tilesDone", Imf::StringAttribute(meta.tilesDone));
+            header.insert("penumbra:progress", Imf::FloatAttribute(float(double(meta.tilesDoneCount) / double(meta.tilesTotal))));
+        }
+        if (!meta.interruptedBy.empty()) header.insert("penumbra:interruptedBy", Imf::StringAttribute(meta.interruptedBy));
+    }
     // The DWA quantisation level is a header field OpenEXR uses but does not store; recorded,
     // as OpenImageIO did, so a reader can tell how lossy the file is.
     if (compression == Imf::DWAA_COMPRESSION || compression == Imf::DWAB_COMPRESSION)
@@ -162,6 +175,14 @@ FilePixels filePixelsOf(const Imath::Box2i& window, const std::vector<ExrChannel
         pixels.frameBuffer.insert(c.name.c_str(), Imf::Slice::Make(Imf::HALF, converted.data(), window));
     }
     return pixels;
+}
+
+// Compressing the line blocks is most of a write; OpenEXR does it on a pool of its own threads
+// when it has one (the file's bytes are the same). As many as the render may use; 0 is none.
+int exrThreads() {
+    const int threads = parallelWorkers() > 1 ? parallelWorkers() : 0;
+    if (Imf::globalThreadCount() != threads) Imf::setGlobalThreadCount(threads);
+    return threads;
 }
 
 }  // namespace
@@ -197,7 +218,7 @@ void writeExrFile(const std::string& path, const Imf::Header& header, const std:
         // OutputFile writes the line offset table in its destructor, which swallows errors; a
         // failed write still leaves `out` failed, and writeFileAtomically checks that.
         Imf::StdOFStream exrOut(out, path.c_str());
-        Imf::OutputFile file(exrOut, header);
+        Imf::OutputFile file(exrOut, header, exrThreads());
         file.setFrameBuffer(pixels.frameBuffer);
         file.writePixels(window.max.y - window.min.y + 1);
     });

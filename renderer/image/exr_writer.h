@@ -14,8 +14,12 @@
 // OpenImageIO calls DateTime); pixelAspectRatio 1, screenWindowCenter (0,0), screenWindowWidth 1;
 // for dwaa/dwab, dwaCompressionLevel (45, OpenEXR's default); which part of which image the file
 // holds: penumbra:sceneHash, penumbra:sampleRange and, in a tile, penumbra:tile and
-// penumbra:tiledWindow (image/exr_layout.h), what penumbra merge checks and assembles.
-// The pixels are byte for byte those OpenImageIO 2.4 wrote before.
+// penumbra:tiledWindow (image/exr_layout.h), what penumbra merge checks and assembles. When the
+// metadata has tiles: penumbra:tileSize, penumbra:tilesTotal, penumbra:tilesDoneCount,
+// penumbra:partial (int 0/1), and for a partial image penumbra:tilesDone (ranges),
+// penumbra:progress (float, done/total); penumbra:interruptedBy (the signal) after an
+// interruption (scenes/README.md). The files are byte for byte those OpenImageIO 2.4 wrote
+// before, capDate and renderTime aside.
 #pragma once
 
 #include <string>

@@ -4,8 +4,8 @@
 // Stafford variant-13 finaliser, a bijection on 64 bits with full avalanche.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <string_view>
 
 namespace penumbra {
@@ -21,20 +21,22 @@ constexpr uint64_t hashWords(uint64_t a, uint64_t b) { return mix64(a ^ mix64(b 
 constexpr uint64_t hashWords(uint64_t a, uint64_t b, uint64_t c) { return hashWords(hashWords(a, b), c); }
 constexpr uint64_t hashWords(uint64_t a, uint64_t b, uint64_t c, uint64_t d) { return hashWords(hashWords(a, b, c), d); }
 
-// A 64-bit fingerprint of a byte string (eight bytes at a time, then the tail and the length),
-// for telling files apart: not cryptographic, and not the same as any published hash.
-inline uint64_t hashBytes(std::string_view bytes, uint64_t seed = 0) {
-    uint64_t h = hashWords(seed, bytes.size());
+// A 64-bit digest of `size` bytes (eight at a time through hashWords, then the tail and the
+// length): for fingerprints and checksums, not for random numbers.
+inline uint64_t hashBytes(const void* data, size_t size, uint64_t seed = 0) {
+    const unsigned char* p = static_cast<const unsigned char*>(data);
+    uint64_t h = seed;
     size_t i = 0;
-    for (; i + 8 <= bytes.size(); i += 8) {
-        uint64_t word;
-        std::memcpy(&word, bytes.data() + i, 8);
+    for (; i + 8 <= size; i += 8) {
+        uint64_t word = 0;
+        for (int b = 0; b < 8; ++b) word |= uint64_t(p[i + size_t(b)]) << (8 * b);
         h = hashWords(h, word);
     }
     uint64_t tail = 0;
-    if (i < bytes.size()) std::memcpy(&tail, bytes.data() + i, bytes.size() - i);
-    return hashWords(h, tail);
+    for (int b = 0; i < size; ++i, ++b) tail |= uint64_t(p[i]) << (8 * b);
+    return hashWords(h, tail, uint64_t(size));
 }
+inline uint64_t hashBytes(std::string_view bytes, uint64_t seed = 0) { return hashBytes(bytes.data(), bytes.size(), seed); }
 
 // A uniform float in [0, 1) from the top 24 bits (exactly representable, never 1).
 constexpr float toUnitFloat(uint64_t bits) { return float(bits >> 40) * 0x1p-24f; }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/parallel.h"
 #include "geometry/geometry.h"
 #include "geometry/instance_set.h"
 #include "lights/light.h"
@@ -40,6 +41,9 @@ struct AdaptiveSampling {
     float targetError = 0.02f;
 };
 
+// The order tiles start in (integrator/tile_order.h says what each means).
+enum class TileOrder { Scanline, Spiral, Morton, Hilbert, CostFirst };
+
 struct RenderSettings {
     int spp = 16;
     int maxDepth = 8;               // specular bounces followed
@@ -47,6 +51,8 @@ struct RenderSettings {
     int specularSplits = 8;         // two-lobe hits along a path that follow both lobes; then one, by roulette
     uint64_t seed = 0;
     int tileSize = 16;
+    TileOrder tileOrder = TileOrder::Scanline;
+    Partitioner partitioner = Partitioner::Simple;
     ShadowSampling shadow;
     LightSampling lightSampling = LightSampling::Area;
     CameraSampling cameraSampling = CameraSampling::Stratified;
