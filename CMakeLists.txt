@@ -172,6 +172,12 @@ if(benchmark_FOUND)
     add_executable(penumbra_bench ${_bench_sources})
     target_link_libraries(penumbra_bench PRIVATE penumbra_integrator benchmark::benchmark)
   endif()
+  # Bump mapping's cost per shading point (tools/bump_bench.sh).
+  file(GLOB _bump_bench_sources CONFIGURE_DEPENDS tools/bench/bump/*.cpp)
+  if(_bump_bench_sources)
+    add_executable(bump_bench ${_bump_bench_sources})
+    target_link_libraries(bump_bench PRIVATE penumbra_textures benchmark::benchmark)
+  endif()
 endif()
 
 # The integrator against bare Embree tracing the same ray workload, and 1 -> 2 thread scaling

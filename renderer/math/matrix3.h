@@ -10,6 +10,8 @@ struct Matrix3 {
     Vec3 rows[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 
     Vec3 apply(const Vec3& v) const { return {dot(rows[0], v), dot(rows[1], v), dot(rows[2], v)}; }
+    // Mᵀ·v: takes a gradient back through the map (∇(f∘M) = Mᵀ·∇f).
+    Vec3 applyTranspose(const Vec3& v) const { return rows[0] * v.x + rows[1] * v.y + rows[2] * v.z; }
 };
 
 }  // namespace penumbra

@@ -117,6 +117,12 @@ Vec3 Transform::vector(const Vec3& v) const {
             a[2][0] * v.x + a[2][1] * v.y + a[2][2] * v.z};
 }
 
+Vec3 Transform::vectorTransposed(const Vec3& v) const {
+    const auto& a = m_.m;
+    return {a[0][0] * v.x + a[1][0] * v.y + a[2][0] * v.z, a[0][1] * v.x + a[1][1] * v.y + a[2][1] * v.z,
+            a[0][2] * v.x + a[1][2] * v.y + a[2][2] * v.z};
+}
+
 Vec3 Transform::normal(const Vec3& n) const {
     const auto& a = mInv_.m;  // transpose of the inverse
     return {a[0][0] * n.x + a[1][0] * n.y + a[2][0] * n.z, a[0][1] * n.x + a[1][1] * n.y + a[2][1] * n.z,

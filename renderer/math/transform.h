@@ -40,6 +40,9 @@ class Transform {
     Vec3 point(const Vec3& p) const;   // homogeneous divide applied when w != 1
     Vec3 vector(const Vec3& v) const;
     Vec3 normal(const Vec3& n) const;  // by the inverse transpose; not normalised
+    // By the transpose of the linear part: a gradient of f in the destination space becomes the
+    // gradient of f∘(this map) in the source space (the chain rule).
+    Vec3 vectorTransposed(const Vec3& v) const;
     // True when the linear part flips orientation (negative determinant).
     bool swapsHandedness() const;
 

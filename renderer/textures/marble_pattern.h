@@ -58,7 +58,8 @@ class MarblePattern : public Pattern {
     explicit MarblePattern(const MarbleParams& params);
 
     float value(const Vec3& p) const override;
-    Vec3 gradient(const Vec3& p) const;
+    bool hasGradient() const override { return true; }
+    Vec3 gradient(const Vec3& p) const override;
     const MarbleParams& params() const { return params_; }
 
   private:

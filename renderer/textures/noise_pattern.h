@@ -38,7 +38,8 @@ class NoisePattern : public Pattern {
     explicit NoisePattern(const NoisePatternParams& params);
 
     float value(const Vec3& p) const override;
-    Vec3 gradient(const Vec3& p) const;
+    bool hasGradient() const override { return true; }
+    Vec3 gradient(const Vec3& p) const override;
     float bound() const { return fbm_.bound(); }
     const NoisePatternParams& params() const { return params_; }
 

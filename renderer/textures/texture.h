@@ -27,6 +27,12 @@ class Texture {
           rampBias_(rampBias) {}
 
     float value(const Vec3& pObject) const { return pattern_->value(textureFromObject_.point(pObject)); }
+    bool hasGradient() const { return pattern_->hasGradient(); }
+    // ∇ of value() with respect to pObject, where the pattern has a gradient: by the chain rule
+    // Mᵀ·∇f(textureFromObject(pObject)), M the linear part of textureFromObject.
+    Vec3 gradient(const Vec3& pObject) const {
+        return textureFromObject_.vectorTransposed(pattern_->gradient(textureFromObject_.point(pObject)));
+    }
     Color color(const Vec3& pObject) const { return ramp_.at(rampGain_ * value(pObject) + rampBias_); }
 
   private:

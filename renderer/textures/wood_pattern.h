@@ -46,7 +46,8 @@ class WoodPattern : public Pattern {
     explicit WoodPattern(const WoodParams& params);
 
     float value(const Vec3& p) const override;
-    Vec3 gradient(const Vec3& p) const;
+    bool hasGradient() const override { return true; }
+    Vec3 gradient(const Vec3& p) const override;
     const WoodParams& params() const { return params_; }
 
   private:

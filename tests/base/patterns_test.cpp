@@ -311,6 +311,14 @@ TEST(Patterns, EvaluateThroughTheBaseClass) {
     patterns.push_back(std::make_unique<WoodPattern>(WoodParams()));
     patterns.push_back(std::make_unique<CheckerPattern>());
     for (const auto& pattern : patterns) EXPECT_TRUE(std::isfinite(pattern->value(Vec3(0.3f, -1.7f, 2.2f))));
+    // Noise, marble and wood have analytic gradients, given through the base class too; the
+    // checker (a step function) has none.
+    const Vec3 p(0.3f, -1.7f, 2.2f);
+    EXPECT_EQ(patterns[0]->gradient(p), static_cast<const NoisePattern&>(*patterns[0]).gradient(p));
+    EXPECT_EQ(patterns[1]->gradient(p), static_cast<const MarblePattern&>(*patterns[1]).gradient(p));
+    EXPECT_EQ(patterns[2]->gradient(p), static_cast<const WoodPattern&>(*patterns[2]).gradient(p));
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(patterns[size_t(i)]->hasGradient());
+    EXPECT_FALSE(patterns[3]->hasGradient());
 }
 
 // ---- colour ramp ----
