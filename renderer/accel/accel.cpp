@@ -16,10 +16,78 @@
 #include "accel/instance_adapter.h"
 #include "core/check.h"
 #include "core/error.h"
+#include "geometry/plane_crossing.h"
 
 namespace penumbra {
 
 namespace {
+
+// Embree's intersect context with the rays of the call beside it: the filter reads what ray
+// `id` leaves from rays[id]. Embree hands the filter back the very context it was given, and the
+// instance adapter passes it on into the prototype's scene with the ray's id.
+struct SpawnContext {
+    RTCIntersectContext embree;
+    const Ray* rays;
+};
+
+// A native geometry's vertices and indices as Embree reads them: the filter's user data.
+struct NativeBuffers {
+    const Vec3* positions;
+    const uint32_t* indices;
+    unsigned corners;  // 3 (triangles) or 4 (quads)
+
+    Vec3 vertex(unsigned prim, unsigned corner) const { return positions[indices[corners * size_t(prim) + corner]]; }
+};
+
+// For rays spawned at a surface: drops the hits on native (flat) primitives that exact
+// arithmetic says are not there — the primitive the ray leaves, which it cannot meet again, and
+// any other whose plane lies behind the origin (reachesPlaneAhead), as a neighbour across a
+// shared edge does while Embree's float test, rounding relative to that neighbour's vertices,
+// may still find it. The ray tested is the one traced, in the space of the scene it is traced in
+// (object space inside an instance), so the plane and the origin are compared where Embree
+// compared them. Analytic geometry never comes here (its callbacks run no filter): a refracted
+// ray meets its own solid again.
+void dropFalseHits(const RTCFilterFunctionNArguments* args) {
+    const Ray* rays = reinterpret_cast<const SpawnContext*>(args->context)->rays;
+    const auto* buffers = static_cast<const NativeBuffers*>(args->geometryUserPtr);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const PrimitiveRef& leaving = rays[RTCRayN_id(args->ray, args->N, i)].leaving;
+        if (leaving.isNone()) continue;
+        const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
+        if (RTCHitN_geomID(args->hit, args->N, i) == leaving.geomID && prim == leaving.primID &&
+            RTCHitN_instID(args->hit, args->N, i, 0) == leaving.instID) {
+            args->valid[i] = 0;
+            continue;
+        }
+        // The triangle hit; Embree splits a quad into (v0, v1, v3) where u + v <= 1 and (v2, v3, v1).
+        unsigned a = 0, b = 1, c = 2;
+        if (buffers->corners == 4) {
+            const bool second = RTCHitN_u(args->hit, args->N, i) + RTCHitN_v(args->hit, args->N, i) > 1;
+            a = second ? 2 : 0;
+            b = second ? 3 : 1;
+            c = second ? 1 : 3;
+        }
+        const Vec3 o(RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i),
+                     RTCRayN_org_z(args->ray, args->N, i));
+        const Vec3 d(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
+                     RTCRayN_dir_z(args->ray, args->N, i));
+        if (!reachesPlaneAhead(o, d, buffers->vertex(prim, a), buffers->vertex(prim, b), buffers->vertex(prim, c)))
+            args->valid[i] = 0;
+    }
+}
+
+// A context for `count` rays, ray i of Embree's calls being rays[i] (RTCRay::id): it runs
+// dropFalseHits when one of them was spawned at a surface.
+void initContext(SpawnContext& context, const Ray* rays, int count) {
+    rtcInitIntersectContext(&context.embree);
+    context.rays = rays;
+    for (int i = 0; i < count; ++i)
+        if (!rays[i].leaving.isNone()) {
+            context.embree.filter = &dropFalseHits;
+            return;
+        }
+}
 
 // The first error Embree reported on any thread. Embree calls the error function on the thread
 // whose call failed, so it is written under a lock; `any` lets the hot path look without one.
@@ -50,6 +118,7 @@ struct Accel::Impl {
     std::vector<const Geometry*> geometries;  // by Embree geometry id: the index in the list
     std::map<const Prototype*, RTCScene> prototypes;  // each instanced prototype's scene, built once
     std::vector<std::unique_ptr<InstanceBinding>> bindings;  // in instance-number order
+    std::vector<std::unique_ptr<NativeBuffers>> nativeBuffers;
     uint64_t instanceCount = 0;
     std::atomic<int64_t> bytes{0};
     EmbreeErrors errors;
@@ -71,8 +140,9 @@ struct Accel::Impl {
     RTCScene newScene() {
         RTCScene scene = rtcNewScene(device);
         // ROBUST: watertight triangle and quad tests, so rays through shared edges and the light
-        // quad's diagonal never slip through.
-        rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+        // quad's diagonal never slip through. CONTEXT_FILTER_FUNCTION: for spawned rays,
+        // dropFalseHits (initContext), also inside instances.
+        rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
         errors.check("creating a scene");
         return scene;
     }
@@ -83,18 +153,22 @@ struct Accel::Impl {
         const IndexedBuffers b = g.buffers();
         RTCGeometry geom = rtcNewGeometry(device, type);
         errors.check("creating a geometry");
+        const Vec3* positions = b.positions;
         if (b.vertexCapacity > b.vertexCount) {
             rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, b.positions, 0, sizeof(Vec3),
                                        b.vertexCount);
         } else {
-            auto* vertices = static_cast<float*>(
+            auto* vertices = static_cast<Vec3*>(
                 rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(Vec3), b.vertexCount));
             errors.check("allocating a vertex buffer");
-            std::copy_n(&b.positions[0].x, 3 * b.vertexCount, vertices);
+            std::copy_n(b.positions, b.vertexCount, vertices);
+            positions = vertices;
         }
         rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, indexFormat, b.indices, 0, perPrimitive * sizeof(uint32_t),
                                    b.primitiveCount);
         errors.check("sharing geometry buffers");
+        nativeBuffers.push_back(std::make_unique<NativeBuffers>(NativeBuffers{positions, b.indices, unsigned(perPrimitive)}));
+        rtcSetGeometryUserData(geom, nativeBuffers.back().get());
         return geom;
     }
 
@@ -200,13 +274,13 @@ const Geometry& Accel::geometry(uint32_t geomID) const { return *impl_->geometri
 void Accel::checkErrors(const char* step) const { impl_->errors.check(step); }
 
 bool Accel::intersect(const Ray& ray, HitRecord& hit) const {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+    SpawnContext context;
+    initContext(context, &ray, 1);
     RTCRayHit rh;
     fillRay(ray, kAllMask, rh.ray);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(impl_->rtcScene, &context, &rh);
+    rtcIntersect1(impl_->rtcScene, &context.embree, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
     hit.t = rh.ray.tfar;
     hit.u = rh.hit.u;
@@ -219,11 +293,11 @@ bool Accel::intersect(const Ray& ray, HitRecord& hit) const {
 }
 
 bool Accel::occluded(const Ray& ray) const {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+    SpawnContext context;
+    initContext(context, &ray, 1);
     RTCRay r;
     fillRay(ray, kSurfaceMask, r);
-    rtcOccluded1(impl_->rtcScene, &context, &r);
+    rtcOccluded1(impl_->rtcScene, &context.embree, &r);
     return r.tfar == -std::numeric_limits<float>::infinity();
 }
 
@@ -232,8 +306,9 @@ namespace {
 // Traces up to N rays as one Embree packet of width N (4, 8 or 16); lanes past `count` are
 // masked off by `valid`.
 template <int N, typename Packet, typename Trace>
-void occludedPacket(RTCScene scene, RTCIntersectContext& context, const Ray* rays, int count, uint8_t* blocked,
+void occludedPacket(RTCScene scene, SpawnContext& context, const Ray* rays, int count, uint8_t* blocked,
                     Trace trace) {
+    context.rays = rays;
     alignas(64) int valid[N];
     alignas(64) Packet packet;
     for (int i = 0; i < N; ++i) {
@@ -252,7 +327,7 @@ void occludedPacket(RTCScene scene, RTCIntersectContext& context, const Ray* ray
         packet.id[i] = unsigned(i);
         packet.flags[i] = 0;
     }
-    trace(valid, scene, &context, &packet);
+    trace(valid, scene, &context.embree, &packet);
     for (int i = 0; i < count; ++i) blocked[i] = packet.tfar[i] == -std::numeric_limits<float>::infinity() ? 1 : 0;
 }
 
@@ -260,8 +335,8 @@ void occludedPacket(RTCScene scene, RTCIntersectContext& context, const Ray* ray
 
 void Accel::occluded(const Ray* rays, int count, uint8_t* blocked) const {
     DCHECK_GE(count, 0);
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+    SpawnContext context;
+    initContext(context, rays, count);
     // Shadow rays of one shading point toward one light are coherent: packets let Embree
     // traverse them together. The packet width follows the count so few lanes idle.
     RTCScene scene = impl_->rtcScene;
@@ -290,6 +365,7 @@ SurfaceHit Accel::surfaceHit(const Ray& ray, const HitRecord& rec) const {
     hit.u = rec.u;
     hit.v = rec.v;
     hit.wo = -normalize(ray.d);
+    hit.primitive = {rec.geomID, rec.primID, rec.instID};
     if (rec.instID == RTC_INVALID_GEOMETRY_ID) {
         DCHECK_LT(rec.geomID, impl_->geometries.size());
         geometry(rec.geomID).surfaceHit(ray, rec, hit);

@@ -8,6 +8,14 @@
 // closest hit. Emitter geometry (the quad lights' quads) is visible to camera and
 // reflection rays but not to shadow rays: a light does not shadow itself or other lights, as
 // in Cycles. Rays are in world space; t is in units of |ray.d|.
+// A ray spawned at a surface (Ray::leaving set, SurfaceHit::spawnRay) starts within rounding of
+// it. On triangles and quads Embree's float test can then find what is not there: the primitive
+// the ray leaves, or a neighbour across a shared edge. Such a ray never meets the flat primitive
+// it leaves, and meets another one only if, in exact arithmetic, the primitive's plane lies
+// ahead of its origin (an Embree intersection filter; geometry/plane_crossing.h). So origins
+// need no offset beyond the rounding of the hit point, and a shadow ray from a floor far from
+// the origin still meets a disk 2⁻⁴ above it (tests/render/contact_shadow_test.cpp). Analytic
+// shapes keep their own exact tests.
 #pragma once
 
 #include <cstddef>

@@ -9,7 +9,8 @@
 
 namespace penumbra {
 
-inline void fillRay(const Ray& ray, unsigned mask, RTCRay& r) {
+// `id` names the ray among those of the call (Accel's spawned-ray filter reads it).
+inline void fillRay(const Ray& ray, unsigned mask, RTCRay& r, unsigned id = 0) {
     r.org_x = ray.o.x;
     r.org_y = ray.o.y;
     r.org_z = ray.o.z;
@@ -20,7 +21,7 @@ inline void fillRay(const Ray& ray, unsigned mask, RTCRay& r) {
     r.tfar = ray.tMax;
     r.time = 0;
     r.mask = mask;
-    r.id = 0;
+    r.id = id;
     r.flags = 0;
 }
 

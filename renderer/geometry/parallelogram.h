@@ -4,9 +4,6 @@
 // returns exactly this (u, v) parameterisation.
 #pragma once
 
-#include <algorithm>
-
-#include "geometry/planar_error.h"
 #include "math/float_error.h"
 #include "math/vec3.h"
 
@@ -18,12 +15,13 @@ struct Parallelogram {
     Vec3 point(float u, float v) const { return corner + edgeU * u + edgeV * v; }
     Vec3 normal() const { return normalize(cross(edgeU, edgeV)); }
     float area() const { return length(cross(edgeU, edgeV)); }
-    // Absolute error bound of point(u, v) as a spawn point: three products and two sums per
-    // axis, widened to what Embree's re-test of the quad needs (geometry/planar_error.h).
+    // Absolute error bound of point(u, v), per axis: (corner + edgeU·u) + edgeV·v rounds four
+    // times, so γ(2)·|p| for the two sums and γ(3)·(|edgeU·u| + |edgeV·v|) for the terms — the
+    // quad's own coordinates. Embree's quad (vertex(i), rounded) may lie off the parallelogram by
+    // its vertices' rounding; only rays leaving the quad could see that, and the tracer drops
+    // their hits on it (accel/accel.h).
     Vec3 pointError(float u, float v) const {
-        float scale = 0;
-        for (int i = 0; i < 4; ++i) scale = std::max(scale, maxComponent(abs(vertex(i))));
-        return max((abs(corner) + abs(edgeU * u) + abs(edgeV * v)) * gamma(3), planarPrimitiveError(scale));
+        return abs(point(u, v)) * gamma(2) + (abs(edgeU * u) + abs(edgeV * v)) * gamma(3);
     }
     // Vertices in Embree's quad order.
     Vec3 vertex(int i) const {

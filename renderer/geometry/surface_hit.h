@@ -6,10 +6,12 @@
 // per axis and is what secondary rays are offset by. pObject is the point in the object's own
 // space (where textures live, so they stick to the object), objectFromWorld the linear part of
 // that map (for texture-space derivatives in bump mapping); dpdu, dpdv are world tangents.
+// `primitive` is the primitive hit, which rays spawned here name as the one they leave.
 #pragma once
 
 #include <cstdint>
 
+#include "geometry/ray.h"
 #include "math/float_error.h"
 #include "math/matrix3.h"
 #include "math/vec3.h"
@@ -30,9 +32,18 @@ struct SurfaceHit {
     bool frontFace = true;
     uint32_t material = 0;  // index into RenderScene::materials
     int32_t light = -1;     // index into RenderScene::lights when the surface emits
+    PrimitiveRef primitive;
 
     // Origin for a ray leaving this hit in direction w (on the side w points to).
     Vec3 spawnOrigin(const Vec3& w) const { return offsetRayOrigin(p, pError, ng, w); }
+    // The ray leaving this hit in direction w, over (0, ∞).
+    Ray spawnRay(const Vec3& w) const {
+        Ray ray;
+        ray.o = spawnOrigin(w);
+        ray.d = w;
+        ray.leaving = primitive;
+        return ray;
+    }
 };
 
 // Turns ng toward the viewer and ns into ng's hemisphere; frontFace remembers whether the side

@@ -89,6 +89,7 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
             ray.d = ls.pLight - ray.o;  // t = 1 at the light; emitters never block shadow rays
             ray.tMin = 0;
             ray.tMax = 1;
+            ray.leaving = hit.primitive;
             scratch.slot[i] = traced++;
         }
         if (traced > 0) accel.occluded(scratch.rays, traced, scratch.blocked);
@@ -194,10 +195,8 @@ Color estimateDeltaLight(const Light& light, const Accel& accel, const SurfaceHi
     light.sample(hit.p, 1, &none, &none, &ls);
     const Color contribution = bsdf.f(hit.wo, ls.wi) * ls.weight * std::abs(dot(hit.ns, ls.wi));
     if (contribution.isBlack()) return {};
-    Ray ray;
-    ray.o = hit.spawnOrigin(ls.wi);
+    Ray ray = hit.spawnRay(ls.wi);
     ray.d = ls.pLight - ray.o;
-    ray.tMin = 0;
     ray.tMax = 1;
     ++shadowRays;
     return accel.occluded(ray) ? Color() : contribution;

@@ -74,9 +74,7 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
             const DeltaLobe& lobe = bsdf.delta(i);
             const float next = throughput * lobe.weight.maxComponent();
             if (!(next >= c.settings.throughputCutoff)) continue;
-            Ray bounce;
-            bounce.o = hit.spawnOrigin(lobe.wi);
-            bounce.d = lobe.wi;
+            const Ray bounce = hit.spawnRay(lobe.wi);
             ++(lobe.transmission ? state.rays.refraction : state.rays.reflection);
             L += lobe.weight * radiance(c, bounce, depth + 1, next, hashWords(key, uint64_t(i) + 1), state, nullptr);
         }

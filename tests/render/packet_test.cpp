@@ -1,6 +1,7 @@
 // HARD_CASES.md case 25: the same rays through Embree's single-ray and packet entry points
 // give identical answers, for every geometry kind the renderer uses (triangles, quads and the
-// analytic user geometry of scenes/cones.json), in every packet width Accel picks (1, 4, 8, 16).
+// analytic user geometry of scenes/cones.json), in every packet width Accel picks (1, 4, 8, 16),
+// also when the lanes of a packet are spawned at different primitives.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -44,6 +45,45 @@ TEST(Packets, OccludedAgreesWithSingleRays) {
         EXPECT_GT(blockedCount, total / 20) << file;  // the rays do meet geometry
         EXPECT_LT(blockedCount, total) << file;
     }
+}
+
+// Rays spawned at a surface carry the primitive they leave, and a packet holds rays leaving
+// different primitives (or none): each lane skips its own. Rays from just below a floor quad
+// straight up through it, claiming to leave it or nothing, mixed in every width: those that
+// leave it pass, the others are blocked by it, in packets as singly.
+TEST(Packets, EachLaneSkipsThePrimitiveItLeaves) {
+    const LoadedScene s = loadSceneFromText(
+        R"({"objects": [{"type": "quad", "corner": [-5, 0, -5], "edge_u": [0, 0, 10], "edge_v": [10, 0, 0]}]})",
+        "floor.json", ".");
+    const Accel accel(s.scene.geometries);
+    HitRecord floor;
+    Ray down;
+    down.o = {0.5f, 1, 0.5f};
+    down.d = {0, -1, 0};
+    ASSERT_TRUE(accel.intersect(down, floor));
+    SampleStream rng(hashWords(25, 2));
+    int wrong = 0;
+    for (int batch = 0; batch < 200; ++batch) {
+        const int n = 1 + batch % 32;
+        Ray rays[32];
+        bool leaves[32];
+        for (int i = 0; i < n; ++i) {
+            rays[i].o = {rng.next() * 8 - 4, -1e-3f, rng.next() * 8 - 4};
+            rays[i].d = {0, 1, 0};
+            rays[i].tMax = 1;
+            leaves[i] = rng.next() < 0.5f;
+            if (leaves[i]) rays[i].leaving = {floor.geomID, floor.primID};
+        }
+        uint8_t blocked[32];
+        accel.occluded(rays, n, blocked);
+        for (int i = 0; i < n; ++i) {
+            wrong += bool(blocked[i]) == leaves[i];
+            wrong += accel.occluded(rays[i]) == leaves[i];
+            HitRecord hit;
+            wrong += accel.intersect(rays[i], hit) == leaves[i];
+        }
+    }
+    EXPECT_EQ(wrong, 0);
 }
 
 }  // namespace

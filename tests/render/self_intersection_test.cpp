@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "accel/accel.h"
 #include "geometry/quad_set.h"
@@ -35,11 +36,8 @@ bool spawnedRayHitsItself(const Accel& accel, uint32_t prim, float u, float v, c
     Ray incoming;
     incoming.d = -w;
     const SurfaceHit hit = accel.surfaceHit(incoming, record);
-    Ray ray;
-    ray.o = hit.spawnOrigin(w);
-    ray.d = w;
     HitRecord again;
-    return accel.intersect(ray, again) && again.primID == prim;
+    return accel.intersect(hit.spawnRay(w), again) && again.primID == prim;
 }
 
 // Random triangles of sizes 1e-3 … 10 scattered within `spread` of the origin; from random
@@ -93,6 +91,84 @@ TEST(SelfIntersection, QuadsNeverHitThemselves) {
             }
         EXPECT_EQ(selfHits, 0) << "spread " << spread;
     }
+}
+
+// Flat tessellated planes: a grid of 16×16 cells, two triangles each, sharing vertices and edges,
+// in a plane through an exact lattice, so every vertex is an exact float and the plane is flat,
+// float for float (normals with small integer components, cells of 2^-10 … 2^3 in-plane
+// lattice steps, at the origin and 2^10 and 2^16 away on each axis). From points on it, a third
+// of them within a few ulps of an edge, rays to random directions on either side must not meet
+// the plane again: neither the triangle they leave nor a neighbour across an edge, which a float
+// test of that neighbour can find when the origin is within its rounding of the plane.
+TEST(SelfIntersection, TessellatedPlanesNeverHitThemselves) {
+    const Vec3d normals[] = {{0, 1, 0}, {1, 2, 3}, {3, -1, 2}, {1, 1, 1}, {4, -3, 1}, {0, 1, 7}, {5, 2, -1}, {2, -7, 3}};
+    int planes = 0, totalSelfHits = 0;
+    for (int e : {0, 10, 16})
+        for (int scaleExponent : {-10, -3, 3})
+            for (const Vec3d& n : normals) {
+                const double o = e == 0 ? 0.0 : std::ldexp(1.0, e);
+                const Vec3d offset(o, -o, o);
+                // In-plane lattice vectors with integer components: n × axis and n × (n × axis).
+                const Vec3d axis = std::abs(n.x) < std::abs(n.y) ? Vec3d(1, 0, 0) : Vec3d(0, 1, 0);
+                const Vec3d e1 = cross(n, axis), e2 = cross(n, e1);
+                const double scale = std::ldexp(1.0, scaleExponent);
+                const int cells = 16;
+                auto mesh = std::make_unique<TriangleMesh>();
+                bool exact = true;
+                for (int i = 0; i <= cells; ++i)
+                    for (int j = 0; j <= cells; ++j) {
+                        const Vec3d p = offset + (e1 * double(i - cells / 2) + e2 * double(j - cells / 2)) * scale;
+                        exact = exact && Vec3d(Vec3(p)) == p;
+                        mesh->positions.push_back(Vec3(p));
+                    }
+                if (!exact) continue;  // not flat in float at this offset and scale
+                ++planes;
+                for (int i = 0; i < cells; ++i)
+                    for (int j = 0; j < cells; ++j) {
+                        const uint32_t a = uint32_t(i * (cells + 1) + j), b = a + 1, c = a + uint32_t(cells + 1), d = c + 1;
+                        for (uint32_t v : {a, b, d, a, d, c}) mesh->indices.push_back(v);
+                    }
+                const uint32_t triangles = uint32_t(mesh->triangleCount());
+                RenderScene scene;
+                scene.geometries.push_back(std::move(mesh));
+                const Accel accel(scene.geometries);
+                SampleStream rng(hashWords(29, uint64_t(e), uint64_t(scaleExponent + 100), uint64_t(planes)));
+                int selfHits = 0;
+                const int rays = 20000;
+                for (int r = 0; r < rays; ++r) {
+                    const uint32_t prim = std::min(uint32_t(rng.next() * float(triangles)), triangles - 1);
+                    float u = rng.next(), v = rng.next();
+                    if (u + v > 1) {
+                        u = 1 - u;
+                        v = 1 - v;
+                    }
+                    // A third on an edge (u = 0, v = 0 or u + v = 1), up to 3 ulps inside.
+                    const float nudge = float(int(rng.next() * 4)) * 6e-8f;
+                    switch (r % 9) {
+                        case 0: u = nudge; break;
+                        case 1: v = nudge; break;
+                        case 2: v = std::max(0.0f, 1 - u - nudge); break;
+                        default: break;
+                    }
+                    HitRecord record;
+                    record.geomID = 0;
+                    record.primID = prim;
+                    record.u = u;
+                    record.v = v;
+                    const Vec3 w = randomDirection(rng);
+                    Ray incoming;
+                    incoming.d = -w;
+                    const SurfaceHit hit = accel.surfaceHit(incoming, record);
+                    HitRecord again;
+                    selfHits += accel.intersect(hit.spawnRay(w), again);
+                }
+                totalSelfHits += selfHits;
+                EXPECT_EQ(selfHits, 0) << "normal (" << n.x << ", " << n.y << ", " << n.z << "), offset 2^" << e
+                                       << ", lattice step 2^" << scaleExponent << ": " << selfHits << " of " << rays
+                                       << " rays met the plane again";
+            }
+    EXPECT_GE(planes, 50);
+    std::printf("%d planes, %d rays, %d met their plane again\n", planes, planes * 20000, totalSelfHits);
 }
 
 const char* kLightScene = R"({
