@@ -1,7 +1,8 @@
 // Contact shadows wherever the scene is placed: objects at gaps of 2⁰ … 2⁻¹³ units above a floor
 // (flat plates, disks, upright cones standing on their base cap, thin rods, spheres) under a point
 // light, placed at the origin, moved by exact offsets of 2¹⁰ … 2²⁰ on each axis, moved 1e5 along an
-// oblique axis, tilted, and on a floor 4096 units wide. Every floor point sampled in an object's
+// oblique axis, tilted, on a floor 4096 units wide, and as a prototype moved by one instance by
+// exact offsets of 2¹⁰, 2¹⁵, 2²⁰ (spawned rays filtered inside the prototype). Every floor point sampled in an object's
 // umbra must be in shadow, and every point of a window between the objects lit, for each gap that
 // the placement represents: the gap's coordinates are exact in float there (or, where the placement
 // rounds, the gap is at least 8 ulps of them) and at least 4 ulps of them — a secondary ray cannot
@@ -9,6 +10,8 @@
 // (Embree's quads) or 4096 triangles of a mesh whose shared edges run through the windows. Floor
 // points are found as a renderer finds them: a ray from below meets the floor, Accel::surfaceHit
 // builds the hit, the shadow ray is hit.spawnRay toward the light, as direct lighting makes it.
+// Under each object, rays spawned between it and the floor (up from the floor, down from the
+// object: the analytic shapes' own offsets) must meet the other surface.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,13 +39,16 @@ const Vec3d kLight(0.25, 40, -0.5);  // in the scene's own frame: the floor is y
 
 // Where a scene in its own frame (floor y = 0, objects above) is put in the world: rotated by
 // `degrees` about `axis`, then moved by `offset`; every world coordinate is then rounded to float.
-struct Placement {
+struct ScenePlacement {
     std::string name;
     Vec3d offset;
     Vec3d axis{0, 1, 0};
     double degrees = 0;
     double floorHalfSize = 16;
     bool exact = true;  // a pure translation by a power of two: coordinates exact where representable
+    // Floor and objects in a prototype at the origin, moved by one instance (its matrix (1 | offset))
+    // rather than written moved; the quad floor only.
+    bool instanced = false;
 
     Vec3d vector(const Vec3d& v) const {
         // Rodrigues' rotation, in double.
@@ -116,10 +122,10 @@ std::string vec(const Vec3& v) {
     return text;
 }
 
-std::string sceneText(const Placement& at, bool quadFloor) {
+// The floor (a quad, if quadFloor) and the objects, as JSON objects separated by commas.
+std::string objectsText(const ScenePlacement& at, bool quadFloor) {
     const Vec3d up = at.vector({0, 1, 0});
     std::ostringstream s;
-    s << R"({"lights": [{"type": "point", "position": )" << vec(at.world(kLight)) << R"(, "intensity": 1}], "objects": [)";
     const double h = at.floorHalfSize;
     if (quadFloor)
         s << R"({"type": "quad", "corner": )" << vec(at.world({-h, 0, -h})) << R"(, "edge_u": )"
@@ -149,13 +155,29 @@ std::string sceneText(const Placement& at, bool quadFloor) {
         }
         s << ",";
     }
-    s.seekp(-1, std::ios_base::cur);
-    s << "]}";
+    std::string text = s.str();
+    text.pop_back();  // the last comma
+    return text;
+}
+
+std::string sceneText(const ScenePlacement& at, bool quadFloor) {
+    std::ostringstream s;
+    s << R"({"lights": [{"type": "point", "position": )" << vec(at.world(kLight)) << R"(, "intensity": 1}], )";
+    if (!at.instanced) {
+        s << R"("objects": [)" << objectsText(at, quadFloor) << "]}";
+        return s.str();
+    }
+    const Vec3 t(at.offset);
+    char matrix[160];
+    std::snprintf(matrix, sizeof matrix, "[1, 0, 0, %.9g, 0, 1, 0, %.9g, 0, 0, 1, %.9g]", double(t.x), double(t.y),
+                  double(t.z));
+    s << R"("prototypes": {"contact": {"objects": [)" << objectsText(ScenePlacement{"origin", {0, 0, 0}}, quadFloor)
+      << R"(]}}, "objects": [{"type": "instance", "prototype": "contact", "matrix": )" << matrix << "}]}";
     return s.str();
 }
 
 // The floor as a mesh: 2·64·64 triangles over the same square, vertices shared.
-std::unique_ptr<TriangleMesh> floorMesh(const Placement& at) {
+std::unique_ptr<TriangleMesh> floorMesh(const ScenePlacement& at) {
     auto mesh = std::make_unique<TriangleMesh>();
     const int n = 64;
     const double h = at.floorHalfSize;
@@ -169,22 +191,49 @@ std::unique_ptr<TriangleMesh> floorMesh(const Placement& at) {
     return mesh;
 }
 
-// The floor: a geometry set, and its only primitive there or none (the mesh: all of it).
+// The floor: a geometry set, and its only primitive there or none (the mesh: all of it); when
+// instanced, the set's index in its prototype.
 struct Floor {
     const Geometry* geometry;
     uint32_t prim;
+    uint32_t inPrototype = PrimitiveRef::kNone;
+
+    bool is(const Accel& accel, const HitRecord& record) const {
+        if (inPrototype != PrimitiveRef::kNone) {
+            if (record.instID == PrimitiveRef::kNone || record.geomID != inPrototype) return false;
+        } else if (record.instID != PrimitiveRef::kNone || &accel.geometry(record.geomID) != geometry) {
+            return false;
+        }
+        return prim == PrimitiveRef::kNone || record.primID == prim;
+    }
 };
+
+// The contact both ways at the floor point under an object's lowest point: a ray spawned up from
+// the floor meets the object, and one spawned down from there meets the floor again, as light
+// bouncing between them does — neither offset may skip the other surface.
+bool contactSeenBothWays(const Accel& accel, const ScenePlacement& at, const Floor& floor, const Occluder& o) {
+    const Vec3 up(at.vector({0, 1, 0}));
+    Ray below;
+    below.o = at.world(o.foot - Vec3d(0, 1, 0));
+    below.d = up;
+    below.tMax = 2;
+    HitRecord record;
+    if (!accel.intersect(below, record) || !floor.is(accel, record)) return false;
+    const Ray fromFloor = accel.surfaceHit(below, record).spawnRay(up);
+    if (!accel.intersect(fromFloor, record) || floor.is(accel, record)) return false;
+    const Ray fromObject = accel.surfaceHit(fromFloor, record).spawnRay(-up);
+    return accel.intersect(fromObject, record) && floor.is(accel, record);
+}
 
 // Whether the floor point (x, z) of the scene frame is in shadow: -1 when the ray from below
 // does not meet the floor there.
-int shadowed(const Accel& accel, const Placement& at, const Vec3& light, const Floor& floor, double x, double z) {
+int shadowed(const Accel& accel, const ScenePlacement& at, const Vec3& light, const Floor& floor, double x, double z) {
     Ray up;
     up.o = at.world({x, -1, z});
     up.d = Vec3(at.vector({0, 1, 0}));
     up.tMax = 2;
     HitRecord record;
-    if (!accel.intersect(up, record) || &accel.geometry(record.geomID) != floor.geometry) return -1;
-    if (floor.prim != PrimitiveRef::kNone && record.primID != floor.prim) return -1;
+    if (!accel.intersect(up, record) || !floor.is(accel, record)) return -1;
     const SurfaceHit hit = accel.surfaceHit(up, record);
     Ray shadow = hit.spawnRay(light - hit.p);
     shadow.d = light - shadow.o;
@@ -194,7 +243,7 @@ int shadowed(const Accel& accel, const Placement& at, const Vec3& light, const F
 
 // Whether `at` represents the gap of `o`: its points exact, or the gap at least 8 ulps of them
 // where the placement rounds; and the gap at least 4 ulps of them.
-bool represents(const Placement& at, const Occluder& o) {
+bool represents(const ScenePlacement& at, const Occluder& o) {
     const double ulp = at.ulp(o.lowest());
     bool exact = at.representable(o.foot);
     for (const Vec3d& p : o.points()) exact = exact && at.representable(p);
@@ -202,13 +251,17 @@ bool represents(const Placement& at, const Occluder& o) {
 }
 
 struct Tally {
-    int umbraSamples = 0, umbraLit = 0, litSamples = 0, litShadowed = 0, misses = 0, gapsTested = 0;
+    int umbraSamples = 0, umbraLit = 0, litSamples = 0, litShadowed = 0, misses = 0, gapsTested = 0, contactsLost = 0;
 };
 
-Tally run(const Placement& at, bool quadFloor) {
+Tally run(const ScenePlacement& at, bool quadFloor) {
     LoadedScene s = loadSceneFromText(sceneText(at, quadFloor), "contact.json", ".");
     Floor floor{nullptr, PrimitiveRef::kNone};
-    if (quadFloor) {
+    if (at.instanced) {
+        const GeometryList& inPrototype = s.scene.prototypes.at(0)->geometries;
+        for (size_t i = 0; i < inPrototype.size(); ++i)
+            if (std::string(inPrototype[i]->kind()) == "quads") floor = {inPrototype[i].get(), 0, uint32_t(i)};
+    } else if (quadFloor) {
         for (const auto& g : s.scene.geometries)
             if (std::string(g->kind()) == "quads") floor = {g.get(), 0};  // the scene's first quad
     } else {
@@ -224,6 +277,10 @@ Tally run(const Placement& at, bool quadFloor) {
     for (const Occluder& o : occluders()) {
         if (!represents(at, o)) continue;
         ++tally.gapsTested;
+        const bool contact = contactSeenBothWays(accel, at, floor, o);
+        tally.contactsLost += !contact;
+        EXPECT_TRUE(contact) << at.name << (quadFloor ? ", quad floor: " : ", mesh floor: ") << name(o.kind) << " 2^-"
+                             << o.gapIndex << " above the floor: a ray between them skipped the other surface";
         // The window's centre on the sampling grid, so some points lie on the mesh's edges; the
         // rod's across its shadow, 4 ulps wide at 2^18, stays where it is.
         const Vec3d w = o.window(), exact = o.shadowCentre();
@@ -260,36 +317,43 @@ Tally run(const Placement& at, bool quadFloor) {
     return tally;
 }
 
-std::vector<Placement> placements() {
-    std::vector<Placement> all;
+std::vector<ScenePlacement> placements() {
+    std::vector<ScenePlacement> all;
     all.push_back({"origin", {0, 0, 0}});
     for (int e = 10; e <= 20; e += 2) {
         const double o = std::ldexp(1.0, e);
         all.push_back({"offset 2^" + std::to_string(e), {o, o, o}});
     }
     const double far = 1e5 / std::sqrt(3.0);
-    Placement oblique{"1e5 along (1,1,-1)", {far, far, -far}};
+    ScenePlacement oblique{"1e5 along (1,1,-1)", {far, far, -far}};
     oblique.exact = false;
     all.push_back(oblique);
-    Placement tilted{"tilted 37 degrees, 1e5 along (1,1,-1)", {far, far, -far}, {1, 0.3, -2}, 37};
+    ScenePlacement tilted{"tilted 37 degrees, 1e5 along (1,1,-1)", {far, far, -far}, {1, 0.3, -2}, 37};
     tilted.exact = false;
     all.push_back(tilted);
-    Placement wide{"floor 4096 wide at the origin", {0, 0, 0}};
+    ScenePlacement wide{"floor 4096 wide at the origin", {0, 0, 0}};
     wide.floorHalfSize = 2048;
     all.push_back(wide);
+    for (int e = 10; e <= 20; e += 5) {
+        const double o = std::ldexp(1.0, e);
+        ScenePlacement instance{"instanced, offset 2^" + std::to_string(e), {o, o, -o}};
+        instance.instanced = true;
+        all.push_back(instance);
+    }
     return all;
 }
 
 TEST(ContactShadow, EveryUmbraPointShadowedAndEveryLitPointLit) {
     for (bool quadFloor : {true, false})
-        for (const Placement& at : placements()) {
+        for (const ScenePlacement& at : placements()) {
+            if (at.instanced && !quadFloor) continue;
             const Tally t = run(at, quadFloor);
             // At 2^20 (ulp 1/8) gaps of 1 and 1/2 count (the rod's axis, 1/16 above them, rounds:
             // only its gap of 1), at the origin all fourteen.
             EXPECT_GE(t.gapsTested, 9) << at.name;
-            std::printf("%-40s %s floor: %3d objects, %6d umbra points (%d lit), %5d lit points (%d shadowed)\n",
-                        at.name.c_str(), quadFloor ? "quad" : "mesh", t.gapsTested, t.umbraSamples, t.umbraLit,
-                        t.litSamples, t.litShadowed);
+            std::printf("%-40s %s floor: %3d objects (%d contacts lost), %6d umbra points (%d lit), %5d lit points (%d shadowed)\n",
+                        at.name.c_str(), quadFloor ? "quad" : "mesh", t.gapsTested, t.contactsLost, t.umbraSamples,
+                        t.umbraLit, t.litSamples, t.litShadowed);
         }
 }
 

@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "accel/accel.h"
 #include "math/hash.h"
@@ -47,14 +48,8 @@ TEST(Packets, OccludedAgreesWithSingleRays) {
     }
 }
 
-// Rays spawned at a surface carry the primitive they leave, and a packet holds rays leaving
-// different primitives (or none): each lane skips its own. Rays from just below a floor quad
-// straight up through it, claiming to leave it or nothing, mixed in every width: those that
-// leave it pass, the others are blocked by it, in packets as singly.
-TEST(Packets, EachLaneSkipsThePrimitiveItLeaves) {
-    const LoadedScene s = loadSceneFromText(
-        R"({"objects": [{"type": "quad", "corner": [-5, 0, -5], "edge_u": [0, 0, 10], "edge_v": [10, 0, 0]}]})",
-        "floor.json", ".");
+void expectEachLaneSkipsItsPrimitive(const std::string& sceneText) {
+    const LoadedScene s = loadSceneFromText(sceneText, "floor.json", ".");
     const Accel accel(s.scene.geometries);
     HitRecord floor;
     Ray down;
@@ -72,7 +67,7 @@ TEST(Packets, EachLaneSkipsThePrimitiveItLeaves) {
             rays[i].d = {0, 1, 0};
             rays[i].tMax = 1;
             leaves[i] = rng.next() < 0.5f;
-            if (leaves[i]) rays[i].leaving = {floor.geomID, floor.primID};
+            if (leaves[i]) rays[i].leaving = {floor.geomID, floor.primID, floor.instID};
         }
         uint8_t blocked[32];
         accel.occluded(rays, n, blocked);
@@ -83,7 +78,21 @@ TEST(Packets, EachLaneSkipsThePrimitiveItLeaves) {
             wrong += accel.intersect(rays[i], hit) == leaves[i];
         }
     }
-    EXPECT_EQ(wrong, 0);
+    EXPECT_EQ(wrong, 0) << sceneText;
+}
+
+// Rays spawned at a surface carry the primitive they leave, and a packet holds rays leaving
+// different primitives (or none): each lane skips its own. Rays from just below a floor quad
+// straight up through it, claiming to leave it or nothing, mixed in every width: those that
+// leave it pass, the others are blocked by it, in packets as singly; the floor placed directly
+// and as a prototype's, by an instance (whose rays into object space keep their lane's id).
+TEST(Packets, EachLaneSkipsThePrimitiveItLeaves) {
+    const std::string floorQuad = R"({"type": "quad", "corner": [-5, 0, -5], "edge_u": [0, 0, 10], "edge_v": [10, 0, 0]})";
+    for (const std::string& scene :
+         {R"({"objects": [)" + floorQuad + "]}",
+          R"({"prototypes": {"floor": {"objects": [)" + floorQuad +
+              R"(]}}, "objects": [{"type": "instance", "prototype": "floor", "matrix": [1, 0, 0, 0.5, 0, 1, 0, 0, 0, 0, 1, -0.25]}]})"})
+        expectEachLaneSkipsItsPrimitive(scene);
 }
 
 }  // namespace

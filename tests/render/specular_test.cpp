@@ -52,9 +52,9 @@ TEST(Specular, AbsorptionIsBeerLambert) {
     // One unit of glass that transmits 0.5 per unit at density 1, density 2: factor 0.25.
     const std::string scene = slabScene(R"({"type": "glass", "ior": 1.5, "absorption": 0.5, "density": 2})");
     const double R = 0.04;
-    // Tolerance: the two spawn offsets (≈ gamma(16)·20 each, geometry/planar_error.h) shorten
-    // the 1-unit inside path by ~4e-5, which changes 0.5^(2·d) by ~6e-5 relative.
-    EXPECT_NEAR(centreValue(renderText(scene, {"render.max_depth=2"})), (1 - R) * (1 - R) * 0.25, 1e-4 * 0.25);
+    // Tolerance: the two spawn offsets (the rounding of the quads' hit points, parallelogram.h)
+    // shorten the 1-unit inside path by ~1e-6 at most, which changes 0.5^(2·d) by ~1e-6 relative.
+    EXPECT_NEAR(centreValue(renderText(scene, {"render.max_depth=2"})), (1 - R) * (1 - R) * 0.25, 1e-5 * 0.25);
 }
 
 TEST(Specular, IndexOneGlassIsInvisible) {
