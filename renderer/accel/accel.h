@@ -14,8 +14,9 @@
 // it leaves, and meets another one only if, in exact arithmetic, the primitive's plane lies
 // ahead of its origin (an Embree intersection filter; geometry/plane_crossing.h). So origins
 // need no offset beyond the rounding of the hit point, and a shadow ray from a floor far from
-// the origin still meets a disk 2⁻⁴ above it (tests/render/contact_shadow_test.cpp). Analytic
-// shapes keep their own exact tests.
+// the origin still meets a disk 2⁻⁴ above it (tests/render/contact_shadow_test.cpp). Inside an
+// instance the filter sees the ray in the prototype's object space, where Embree tested it, and
+// the primitive left is named with its instance. Analytic shapes keep their own exact tests.
 #pragma once
 
 #include <cstddef>
