@@ -112,9 +112,7 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
             const int i = follow.lobe[k];
             const DeltaLobe& lobe = bsdf.delta(i);
             const Color weight = follow.scale[k] == 1.0f ? lobe.weight : lobe.weight * follow.scale[k];
-            Ray bounce;
-            bounce.o = hit.spawnOrigin(lobe.wi);
-            bounce.d = lobe.wi;
+            const Ray bounce = hit.spawnRay(lobe.wi);
             ++(lobe.transmission ? state.rays.refraction : state.rays.reflection);
             L += weight * radiance(c, bounce, depth + 1, throughput * lobe.weight.maxComponent(), childSplits,
                                    hashWords(key, uint64_t(i) + 1), state, nullptr);
