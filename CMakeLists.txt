@@ -187,6 +187,11 @@ endforeach()
 # The scheduler model of tools/scaling reproduces hand-made cases exactly.
 add_test(NAME Scaling.Model COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/scaling/test_model.py)
 
+# A full disk at every point of a write: complete outputs or an error that leaves the old ones
+# (tools/test_full_disk.sh mounts a small tmpfs; skipped, exit 77, where it cannot).
+add_test(NAME Outputs.FullDisk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_full_disk.sh --penumbra $<TARGET_FILE:penumbra>)
+set_tests_properties(Outputs.FullDisk PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+
 # Agreement with an independent renderer (Mitsuba 3's direct integrator) on diffuse scenes;
 # the script installs Mitsuba from PyPI into .venv-tools/ and exits 77 (skipped) where it cannot.
 add_test(NAME MitsubaAgreement

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/options.h"
+#include "app/output_check.h"
 #include "core/error.h"
 #include "core/version.h"
 
@@ -133,7 +134,8 @@ Options parseCommandLine(int argc, char** argv) {
         const std::string a = argv[i];
         if (a.rfind("--stats=", 0) == 0) {
             args.push_back("--stats");
-            args.push_back("--stats-file=" + a.substr(8));
+            args.push_back("--stats-file");
+            args.push_back(a.substr(8));
         } else {
             args.push_back(a);
         }
@@ -148,6 +150,19 @@ Options parseCommandLine(int argc, char** argv) {
         if (o.scenes.empty() && !o.describeRequested && !o.describeMarkdown && !o.bench)
             throw CLI::RequiredError("scenes");
         if (o.resume && o.check) throw CLI::ValidationError("--resume", "renders; --check renders nothing");
+        if (app.count("--outfile") && o.outfile.empty()) usage("-o", "needs a file name (an .exr)");
+        if (app.count("--stats-file") && o.statsFile.empty())
+            usage("--stats", "=FILE needs a file name (or give --stats alone for standard output)");
+        // The run's own files (written at the end, even when scenes fail) checked against what
+        // the command line names; each scene's outputs are checked when it is loaded.
+        for (const auto& [flag, file] : {std::pair{"--stats", o.statsFile}, std::pair{"--trace", o.traceFile}}) {
+            if (file.empty() || file == "-") continue;
+            for (const std::string& other : {o.outfile, preview, o.traceFile == file ? std::string() : o.traceFile})
+                if (!other.empty() && sameFile(file, other))
+                    usage(flag, "\"" + excerpt(file, 60) + "\" is also another output of this run");
+            for (const std::string& scene : o.scenes)
+                if (sameFile(file, scene)) usage(flag, "\"" + excerpt(file, 60) + "\" is a scene file of this run");
+        }
         if (!o.outfile.empty() && o.scenes.size() > 1)
             usage("-o", "names one output file; with several scenes each uses its output.path");
         if (app.count("--pixelbounds") && app.count("--cropwindow"))

@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 
 #include <cstdio>
+#include <system_error>
 #include <fstream>
 
 #include "app/bench.h"
@@ -32,17 +33,15 @@ void writeStats(const Options& options, const std::vector<std::string>& jsons) {
         text += "]";
     }
     if (options.statsFile.empty() || options.statsFile == "-") {
-        fmt::print("{}\n", text);
+        // Checked: a full or closed stdout must not lose the stats with status 0.
+        if (std::fputs((text + "\n").c_str(), stdout) < 0 || std::fflush(stdout) != 0)
+            throw Error("standard output: cannot write the stats");
         return;
     }
-    std::ofstream out(options.statsFile);
-    out << text << "\n";
-    if (!out) throw Error(options.statsFile + ": cannot write the stats file");
+    writeFileAtomically(options.statsFile, [&](std::ofstream& out) { out << text << "\n"; });
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
     const InterruptHandlers handlers;  // first, before any thread exists
     const Options options = parseCommandLine(argc, argv);
     if (options.merge) return mergeCommand(options);
@@ -53,10 +52,11 @@ int main(int argc, char** argv) {
     int failures = 0;
     std::vector<std::string> stats;
     std::vector<JobStats> traced;
+    std::vector<std::string> outputs;  // of the scenes so far: a later one may not replace them
     for (const std::string& scene : options.scenes) {
         if (interruptRequested()) break;
         try {
-            JobStats job = options.check ? checkSceneFile(scene, options) : renderSceneFile(scene, options);
+            JobStats job = options.check ? checkSceneFile(scene, options) : renderSceneFile(scene, options, &outputs);
             if (!options.quiet) (options.check ? printCheckSummary : printSummary)(job);
             stats.push_back(statsJson(job));
             if (!options.traceFile.empty()) traced.push_back(std::move(job));
@@ -85,4 +85,16 @@ int main(int argc, char** argv) {
         return 128 + signal;
     }
     return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+// A stderr that cannot be written (a full disk, /dev/full) must not turn a message into a
+// crash: fmt throws then, and the run ends with status 1 instead.
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const std::system_error&) {
+        return 1;
+    }
 }

@@ -6,6 +6,7 @@
 
 #include "accel/accel.h"
 #include "app/memory_check.h"
+#include "app/output_check.h"
 #include "app/progress.h"
 #include "app/signals.h"
 #include "core/file.h"
@@ -13,6 +14,7 @@
 #include "core/parallel.h"
 #include "core/version.h"
 #include "geometry/instance_set.h"
+#include "image/atomic_file.h"
 #include "image/exr_writer.h"
 #include "image/preview.h"
 #include "integrator/checkpoint.h"
@@ -135,13 +137,16 @@ const char* partitionerName(Partitioner p) {
 
 }  // namespace
 
-JobStats renderSceneFile(const std::string& scenePath, const Options& options) {
+JobStats renderSceneFile(const std::string& scenePath, const Options& options, std::vector<std::string>* claimedOutputs) {
     JobStats stats;
     auto start = std::chrono::steady_clock::now();
     const LoadedScene loaded = load(scenePath, options, stats);
     stats.phases.push_back({"load", start, stats.loadSeconds});
     const RenderScene& scene = loaded.scene;
     checkRenderFitsMemory(loaded, scenePath);
+    std::vector<std::string> ownClaims;
+    checkOutputs(loaded, scenePath, checkpointPathFor(loaded.output.path), partialPathFor(loaded.output.path), options,
+                 claimedOutputs ? *claimedOutputs : ownClaims);
 
     start = std::chrono::steady_clock::now();
     const Accel accel(scene.geometries, options.embreeConfig);
@@ -218,19 +223,25 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options) {
     meta.tilesDoneCount = stats.tiles.doneCount();
     meta.tilesDone = stats.tiles.doneRanges();
     if (stats.interruptSignal) meta.interruptedBy = signalName(stats.interruptSignal);
-    writeExr(loaded.output.path, film, meta, loaded.output.exr);
-    stats.exrPath = loaded.output.path;
-    if (!loaded.output.preview.empty()) {
-        writePreview(loaded.output.preview, film, preview);
-        stats.previewPath = loaded.output.preview;
-    }
+    // The EXR, the preview and the checkpoint are staged and committed together: any failure
+    // before the commit leaves every existing output as it was (image/atomic_file.h).
+    // An interrupted render's image is partial: it goes beside the output, never over it.
+    OutputStage outputs;
+    const std::string exrPath = stats.interruptSignal ? partialPathFor(loaded.output.path) : loaded.output.path;
+    writeExr(exrPath, film, meta, loaded.output.exr, &outputs);
+    if (!loaded.output.preview.empty()) writePreview(loaded.output.preview, film, preview, &outputs);
+    if (stats.interruptSignal)
+        writeCheckpoint(checkpoint, fingerprintOf(scenePath, options, scene), film, stats.grid, stats.tiles, &outputs);
+    outputs.commit();
+    stats.exrPath = exrPath;
+    stats.previewPath = loaded.output.preview;
     if (stats.interruptSignal) {
-        writeCheckpoint(checkpoint, fingerprintOf(scenePath, options, scene), film, stats.grid, stats.tiles);
         stats.checkpointPath = checkpoint;
     } else {
-        // The image is complete: a checkpoint beside it belongs to no image any more.
+        // The image is complete: a checkpoint or partial image beside it belongs to no image any more.
         std::error_code ignored;
         std::filesystem::remove(checkpoint, ignored);
+        std::filesystem::remove(partialPathFor(loaded.output.path), ignored);
     }
     stats.writeSeconds = secondsSince(start);
     stats.phases.push_back({"write", start, stats.writeSeconds});

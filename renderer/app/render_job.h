@@ -58,7 +58,10 @@ struct JobStats {
     double mraysPerSecond() const { return renderSeconds > 0 ? double(rays.total()) / renderSeconds / 1e6 : 0; }
 };
 
-JobStats renderSceneFile(const std::string& scenePath, const Options& options);
+// `claimedOutputs`: the files earlier scenes of the batch wrote (app/output_check.h); this
+// scene's are added. Null: a scene on its own.
+JobStats renderSceneFile(const std::string& scenePath, const Options& options,
+                         std::vector<std::string>* claimedOutputs = nullptr);
 // --check: load and check the scene (every key, every mesh and bulk file), render nothing.
 JobStats checkSceneFile(const std::string& scenePath, const Options& options);
 

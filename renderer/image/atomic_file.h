@@ -1,20 +1,44 @@
-// Writing an output file so that readers never see a half-written one: the content goes to a
-// temporary file in the destination's folder (same file system, so the rename is atomic) and
-// is renamed onto the destination only after it was written completely. Internal to the image
-// module; both the EXR and the preview writer use it.
+// Writing output files so that readers never see a half-written one, and a scene's outputs
+// change together or not at all. Each file's content goes to a temporary file in its
+// destination's folder (same file system, so the rename is atomic), is flushed, fsynced and
+// closed — every step checked, so a full disk at any point is an error — and is renamed onto
+// the destination only when every file of the set was written. Internal to the image module and
+// its callers' output code; the EXR, preview, stats, trace and checkpoint writers use it.
 #pragma once
 
 #include <fstream>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace penumbra {
 
-// Creates the missing parent folders of `path`, opens a temp file beside it (binary), calls
-// write(out) on it, closes it and renames it onto `path` (replacing an existing file). The
-// temp name keeps `path`'s extension last, so a leftover still opens as what it is. On any
-// failure (opening, an exception from `write`, a stream left failed, closing, renaming) the
-// temp file is removed and penumbra::Error naming `path` is thrown.
-void writeFileAtomically(const std::string& path, const std::function<void(std::ofstream& out)>& write);
+// A set of files written as one. stage() writes one completely into its temporary file (or
+// throws penumbra::Error naming the destination, its temporary removed); commit() renames them
+// all into place in staging order. Destroying a set that was not committed removes its
+// temporaries, so an exception anywhere between the first stage() and commit() leaves every
+// existing destination byte for byte as it was.
+class OutputStage {
+  public:
+    OutputStage() = default;
+    OutputStage(const OutputStage&) = delete;
+    OutputStage& operator=(const OutputStage&) = delete;
+    ~OutputStage();
+
+    // Creates the missing parent folders of `path` and writes write(out) into a temporary beside
+    // it (a short name, ".penumbra-XXXXXX", so any legal file name works).
+    void stage(const std::string& path, const std::function<void(std::ofstream& out)>& write);
+    void commit();
+
+  private:
+    struct Staged {
+        std::string path, temp;
+    };
+    std::vector<Staged> staged_;
+};
+
+// One file on its own: stage and commit. With `stage`, only staged there (committed with it).
+void writeFileAtomically(const std::string& path, const std::function<void(std::ofstream& out)>& write,
+                         OutputStage* stage = nullptr);
 
 }  // namespace penumbra

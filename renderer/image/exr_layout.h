@@ -20,6 +20,8 @@
 
 namespace penumbra {
 
+class OutputStage;
+
 inline constexpr const char* kSceneHashAttribute = "penumbra:sceneHash";
 inline constexpr const char* kSampleRangeAttribute = "penumbra:sampleRange";
 inline constexpr const char* kTileAttribute = "penumbra:tile";
@@ -44,6 +46,7 @@ struct ExrChannelSource {
 // Writes `header` (whose channel list names exactly `channels`) and the pixels atomically
 // (image/atomic_file.h); half channels are the floats rounded to nearest even. Throws
 // penumbra::Error naming `path`.
-void writeExrFile(const std::string& path, const Imf::Header& header, const std::vector<ExrChannelSource>& channels);
+void writeExrFile(const std::string& path, const Imf::Header& header, const std::vector<ExrChannelSource>& channels,
+                  OutputStage* stage = nullptr);
 
 }  // namespace penumbra

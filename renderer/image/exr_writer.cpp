@@ -202,26 +202,28 @@ std::vector<std::string> exrCompressions() {
     return names;
 }
 
-void writeExr(const std::string& path, const Film& film, const ImageMetadata& meta, const ExrOptions& options) {
+void writeExr(const std::string& path, const Film& film, const ImageMetadata& meta, const ExrOptions& options,
+              OutputStage* stage) {
     const Imf::Compression compression = compressionNamed(path, options.compression);
     const PixelBounds& window = film.dataWindow();
     if (window.width() <= 0 || window.height() <= 0) throw Error(excerpt(path, 100) + ": the film's data window is empty");
 
     const std::vector<ExrChannelSource> channels = channelsOf(film, options.beautyFormat);
-    writeExrFile(path, headerFor(film, channels, meta, compression), channels);
+    writeExrFile(path, headerFor(film, channels, meta, compression), channels, stage);
 }
 
-void writeExrFile(const std::string& path, const Imf::Header& header, const std::vector<ExrChannelSource>& channels) {
+void writeExrFile(const std::string& path, const Imf::Header& header, const std::vector<ExrChannelSource>& channels,
+                  OutputStage* stage) {
     const Imath::Box2i& window = header.dataWindow();
     const FilePixels pixels = filePixelsOf(window, channels);
     writeFileAtomically(path, [&](std::ofstream& out) {
         // OutputFile writes the line offset table in its destructor, which swallows errors; a
-        // failed write still leaves `out` failed, and writeFileAtomically checks that.
+        // failed write still leaves `out` failed, and the stage checks that (and flush, close, fsync).
         Imf::StdOFStream exrOut(out, path.c_str());
         Imf::OutputFile file(exrOut, header, exrThreads());
         file.setFrameBuffer(pixels.frameBuffer);
         file.writePixels(window.max.y - window.min.y + 1);
-    });
+    }, stage);
 }
 
 }  // namespace penumbra

@@ -29,14 +29,18 @@
 
 namespace penumbra {
 
+class OutputStage;
+
 // The compression names ExrOptions::compression accepts, comma-separated, for messages, and as
 // a list (the scene format's table of `output.compression`).
 const char* exrCompressionNames();
 std::vector<std::string> exrCompressions();
 
-// Writes atomically (temp file + rename), creating missing parent folders. Throws
-// penumbra::Error naming `path` on an unknown compression or any I/O failure; `path` is then
-// left as it was.
-void writeExr(const std::string& path, const Film& film, const ImageMetadata& meta, const ExrOptions& options);
+// Writes atomically (temp file + rename), creating missing parent folders; with `stage`, only
+// stages the file there (image/atomic_file.h), to be committed with the scene's other outputs.
+// Throws penumbra::Error naming `path` on an unknown compression or any I/O failure; `path` is
+// then left as it was.
+void writeExr(const std::string& path, const Film& film, const ImageMetadata& meta, const ExrOptions& options,
+              OutputStage* stage = nullptr);
 
 }  // namespace penumbra

@@ -124,7 +124,7 @@ void checkPreview(const std::string& path, const PreviewOptions& opts) {
     checkDisplayView(config, source, opts);
 }
 
-void writePreview(const std::string& path, const Film& film, const PreviewOptions& opts) {
+void writePreview(const std::string& path, const Film& film, const PreviewOptions& opts, OutputStage* stage) {
     const std::string format = previewFormat(path);
     if (format.empty()) throw Error(excerpt(path, 80) + ": unknown preview format (allowed extensions: .png, .jpg, .jpeg)");
     const PixelBounds& window = film.dataWindow();
@@ -150,7 +150,7 @@ void writePreview(const std::string& path, const Film& film, const PreviewOption
                                                  ? encodeJpeg(window.width(), window.height(), bytes.data(), kJpegQuality)
                                                  : encodePng(window.width(), window.height(), bytes.data());
         out.write(reinterpret_cast<const char*>(encoded.data()), std::streamsize(encoded.size()));
-    });
+    }, stage);
 }
 
 }  // namespace penumbra

@@ -13,6 +13,8 @@
 
 namespace penumbra {
 
+class OutputStage;
+
 struct PreviewOptions {
     std::string ocioConfigPath;  // empty: $OCIO if set, else the builtin config
     std::string display = "sRGB";
@@ -20,9 +22,9 @@ struct PreviewOptions {
 };
 
 // Format by extension: .png, .jpg or .jpeg (any case). Writes atomically (temp file + rename),
-// creating missing parent folders. Throws penumbra::Error on an unreadable config, an unknown
+// creating missing parent folders; with `stage`, only stages it there (image/atomic_file.h). Throws penumbra::Error on an unreadable config, an unknown
 // display or view (the message lists those available), or any I/O failure.
-void writePreview(const std::string& path, const Film& film, const PreviewOptions& opts);
+void writePreview(const std::string& path, const Film& film, const PreviewOptions& opts, OutputStage* stage = nullptr);
 
 // The same checks writePreview makes before writing (extension, config, display, view), so a
 // render can fail before it starts rather than after.

@@ -92,8 +92,14 @@ std::string boundsText(const PixelBounds& b) {
 
 std::string checkpointPathFor(const std::string& exrPath) { return exrPath + ".checkpoint"; }
 
+std::string partialPathFor(const std::string& exrPath) {
+    const size_t dot = exrPath.rfind('.'), slash = exrPath.find_last_of('/');
+    const bool hasExtension = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+    return hasExtension ? exrPath.substr(0, dot) + ".partial" + exrPath.substr(dot) : exrPath + ".partial";
+}
+
 void writeCheckpoint(const std::string& path, const RenderFingerprint& fingerprint, const Film& film,
-                     const TileGrid& grid, const TileLog& log) {
+                     const TileGrid& grid, const TileLog& log, OutputStage* stage) {
     Bytes b;
     b.text().append(kMagic, sizeof kMagic);
     b.put(uint32_t(fingerprint.size()));
@@ -119,7 +125,8 @@ void writeCheckpoint(const std::string& path, const RenderFingerprint& fingerpri
             }
     }
     b.put(hashBytes(b.text().data(), b.text().size()));
-    writeFileAtomically(path, [&](std::ofstream& out) { out.write(b.text().data(), std::streamsize(b.text().size())); });
+    writeFileAtomically(path, [&](std::ofstream& out) { out.write(b.text().data(), std::streamsize(b.text().size())); },
+                        stage);
 }
 
 TileLog readCheckpoint(const std::string& path, const RenderFingerprint& fingerprint, Film& film, const TileGrid& grid) {

@@ -21,15 +21,21 @@
 
 namespace penumbra {
 
+class OutputStage;
+
 // Named parts, each a hash; a checkpoint resumes only under the same parts, in the same order.
 using RenderFingerprint = std::vector<std::pair<std::string, uint64_t>>;
 
 // The conventional place: beside the EXR, "out.exr" → "out.exr.checkpoint".
 std::string checkpointPathFor(const std::string& exrPath);
+// Where an interrupted render's partial image goes, so that it never replaces an existing
+// (complete) output: "out.exr" → "out.partial.exr".
+std::string partialPathFor(const std::string& exrPath);
 
-// Writes atomically (image/atomic_file.h); throws Error naming `path` on failure.
+// Writes atomically (image/atomic_file.h), or only stages it in `stage`; throws Error naming
+// `path` on failure.
 void writeCheckpoint(const std::string& path, const RenderFingerprint& fingerprint, const Film& film,
-                     const TileGrid& grid, const TileLog& log);
+                     const TileGrid& grid, const TileLog& log, OutputStage* stage = nullptr);
 
 // Reads `path` for a render of `film` (empty, of the size, window and AOVs it will have) over
 // `grid` under `fingerprint`: restores the done tiles' pixels into the film and returns a log

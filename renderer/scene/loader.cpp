@@ -134,6 +134,10 @@ class SceneLoader final : public SceneJsonHandler {
         out_.scene.prototypes.push_back(std::move(made));
     }
 
+  public:
+    const std::vector<std::filesystem::path>& inputs() const { return builder_.inputs(); }
+
+  private:
     LoadedScene& out_;
     const std::string& file_;
     SceneBuilder builder_;
@@ -167,6 +171,7 @@ LoadedScene loadSceneFromText(std::string_view text, const std::string& file, co
         out.file = file;
         SceneLoader loader(out, file, baseDir);
         readSceneJson(text, file, overrides, buffered, loader);
+        for (const std::filesystem::path& p : loader.inputs()) out.inputFiles.push_back(p.string());
         return out;
     };
     LoadedScene scene;

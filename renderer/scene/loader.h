@@ -43,6 +43,7 @@ struct LoadedScene {
     FilmSettings film;
     RenderSettings render;
     OutputSettings output;
+    std::vector<std::string> inputFiles;  // the files it read besides the scene file (meshes, .npy sets)
 };
 
 // `overrides` are "key.path=value" strings as given to --set, applied in order before

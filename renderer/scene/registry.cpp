@@ -93,7 +93,8 @@ Axis parseAxis(Params& object) {
 
 std::filesystem::path SceneBuilder::resolve(const std::string& path) const {
     const std::filesystem::path p(path);
-    return p.is_absolute() ? p : baseDir_ / p;
+    root_.inputs_.push_back(p.is_absolute() ? p : baseDir_ / p);
+    return root_.inputs_.back();
 }
 
 void SceneBuilder::addMaterial(const std::string& name, std::unique_ptr<Material> material) {

@@ -44,8 +44,10 @@ class SceneBuilder {
     RenderScene& scene() { return scene_; }
     // The "render" section, parsed before any light or object.
     const RenderSettings& settings() const { return settings_; }
-    // Resolves a relative path against the scene file's folder.
+    // Resolves a relative path against the scene file's folder, and records it as a file the
+    // scene reads (meshes, .npy sets: inputs() — no output may overwrite one).
     std::filesystem::path resolve(const std::string& path) const;
+    const std::vector<std::filesystem::path>& inputs() const { return root_.inputs_; }
     // The optional "material" key (materialParam()): a name from "materials", or the default grey matte.
     uint32_t material(Params& object);
     // The scene material a name (a JSON string) refers to.
@@ -80,6 +82,7 @@ class SceneBuilder {
     RenderScene& scene_;
     const RenderSettings& settings_;
     std::filesystem::path baseDir_;
+    std::vector<std::filesystem::path> inputs_;  // of the root builder only
     SceneBuilder& root_;  // owner of the material and prototype lookups (itself at the top level)
     GeometryList& geometries_;
     Prototype* prototype_ = nullptr;

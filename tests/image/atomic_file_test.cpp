@@ -1,4 +1,5 @@
-// writeFileAtomically: the destination only ever holds a complete file, the old one or the new.
+// writeFileAtomically and OutputStage: a destination only ever holds a complete file, the old
+// one or the new, and a set of outputs changes together or not at all.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -35,8 +36,7 @@ TEST(AtomicFile, WritesThroughATempFileBesideTheTarget) {
         out << "new";
     });
     ASSERT_EQ(seen.size(), 1u);
-    EXPECT_EQ(seen[0].rfind("out.exr.", 0), 0u) << seen[0];  // says which file it belongs to
-    EXPECT_EQ(fs::path(seen[0]).extension(), ".exr");        // and still opens as one
+    EXPECT_EQ(seen[0].rfind(".penumbra-", 0), 0u) << seen[0];  // short: any legal target name works
     EXPECT_EQ(contents(path), "new");
     EXPECT_EQ(folder.entries(), std::vector<std::string>{"out.exr"});
 }
@@ -82,6 +82,50 @@ TEST(AtomicFile, ReplacesTheOldFile) {
     writeFileAtomically(path, [](std::ofstream& out) { out << "new"; });
     EXPECT_EQ(contents(path), "new");
     EXPECT_EQ(folder.entries(), std::vector<std::string>{"out.png"});
+}
+
+TEST(AtomicFile, ALongestLegalNameWorks) {
+    TempFolder folder;
+    const std::string path = folder.file(std::string(251, 'a') + ".exr");  // 255 bytes, NAME_MAX
+    writeFileAtomically(path, [](std::ofstream& out) { out << "new"; });
+    EXPECT_EQ(contents(path), "new");
+}
+
+TEST(AtomicFile, RefusesToReplaceADeviceOrAFolder) {
+    TempFolder folder;
+    fs::create_directory(folder.file("d.exr"));
+    EXPECT_THROW(writeFileAtomically(folder.file("d.exr"), [](std::ofstream& out) { out << "x"; }), Error);
+    if (fs::exists("/dev/null"))
+        EXPECT_THROW(writeFileAtomically("/dev/null", [](std::ofstream& out) { out << "x"; }), Error);
+    EXPECT_TRUE(fs::is_character_file("/dev/null"));
+    EXPECT_EQ(folder.entries(), std::vector<std::string>{"d.exr"});
+}
+
+TEST(OutputStage, AFailedLaterFileLeavesEveryEarlierDestinationAsItWas) {
+    TempFolder folder;
+    std::ofstream(folder.file("out.exr")) << "old image";
+    std::ofstream(folder.file("p.png")) << "old preview";
+    {
+        OutputStage stage;
+        stage.stage(folder.file("out.exr"), [](std::ofstream& out) { out << "new image"; });
+        EXPECT_THROW(stage.stage(folder.file("p.png"), [](std::ofstream& out) { out.setstate(std::ios::badbit); }), Error);
+    }  // not committed
+    EXPECT_EQ(contents(folder.file("out.exr")), "old image");
+    EXPECT_EQ(contents(folder.file("p.png")), "old preview");
+    EXPECT_EQ(folder.entries(), (std::vector<std::string>{"out.exr", "p.png"}));
+}
+
+TEST(OutputStage, CommitPutsEveryFileInPlace) {
+    TempFolder folder;
+    std::ofstream(folder.file("out.exr")) << "old image";
+    OutputStage stage;
+    stage.stage(folder.file("out.exr"), [](std::ofstream& out) { out << "new image"; });
+    stage.stage(folder.file("sub/p.png"), [](std::ofstream& out) { out << "new preview"; });
+    EXPECT_EQ(contents(folder.file("out.exr")), "old image");  // nothing moves before commit
+    stage.commit();
+    EXPECT_EQ(contents(folder.file("out.exr")), "new image");
+    EXPECT_EQ(contents(folder.file("sub/p.png")), "new preview");
+    EXPECT_EQ(folder.entries(), (std::vector<std::string>{"out.exr", "sub"}));
 }
 
 }  // namespace

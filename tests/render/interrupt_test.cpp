@@ -84,8 +84,9 @@ class Interrupt : public testing::Test {
         return status;
     }
 
+    // The partial image of output `out` ("out.exr" → "out.partial.exr") and its checkpoint.
     void expectPartial(const std::string& out, const char* signalName) const {
-        auto in = OIIO::ImageInput::open(path(out));
+        auto in = OIIO::ImageInput::open(path(out.substr(0, out.size() - 4) + ".partial.exr"));
         ASSERT_TRUE(in) << "no partial EXR";
         const OIIO::ImageSpec& spec = in->spec();
         EXPECT_EQ(spec.get_int_attribute("penumbra:partial", -1), 1);
@@ -123,9 +124,12 @@ constexpr double kPromptly = 5.0;
 
 TEST_F(Interrupt, SigintWritesAPartialExrAndACheckpoint) {
     double seconds = 0;
+    std::ofstream(path("out.exr")) << "an earlier, complete image";
     EXPECT_EQ(interrupt("out.exr", SIGINT, false, seconds), 130) << readText(path("stderr.txt"));
     EXPECT_LT(seconds, kPromptly);
     expectPartial("out.exr", "SIGINT");
+    // The partial image goes beside the output: an existing one is never replaced by it.
+    EXPECT_EQ(readText(path("out.exr")), "an earlier, complete image");
     EXPECT_NE(readText(path("stderr.txt")).find("interrupted by SIGINT"), std::string::npos) << readText(path("stderr.txt"));
 }
 
@@ -149,6 +153,7 @@ TEST_F(Interrupt, ResumeEndsWithTheUninterruptedImageBitForBit) {
     ASSERT_EQ(run(args("resumed.exr", {"--resume", "-t", "2"})), 0) << readText(path("stderr.txt"));
     EXPECT_NE(readText(path("stderr.txt")).find("resumed from"), std::string::npos);
     EXPECT_FALSE(fs::exists(path("resumed.exr.checkpoint")));  // consumed
+    EXPECT_FALSE(fs::exists(path("resumed.partial.exr")));     // replaced by the complete image
     ASSERT_EQ(run(args("full.exr", {"-t", "2"})), 0);
     const Image resumed = readImage(path("resumed.exr")), full = readImage(path("full.exr"));
     ASSERT_EQ(resumed.spec.nchannels, 14);  // R G B A Z N.XYZ albedo.RGB samples spp error
@@ -163,7 +168,7 @@ TEST_F(Interrupt, ResumeEndsWithTheUninterruptedImageBitForBit) {
 TEST_F(Interrupt, ACheckpointOfAnotherSceneOrOtherSettingsIsRefused) {
     double seconds = 0;
     ASSERT_EQ(interrupt("out.exr", SIGINT, false, seconds), 130);
-    const std::string partial = readText(path("out.exr"));
+    const std::string partial = readText(path("out.partial.exr"));
     EXPECT_EQ(run(args("out.exr", {"--resume", "--set", "render.spp=64"})), 1);
     EXPECT_NE(readText(path("stderr.txt")).find("out.exr.checkpoint: the checkpoint is of another render (not the same "
                                                 "scene-changing flags"),
@@ -175,7 +180,7 @@ TEST_F(Interrupt, ACheckpointOfAnotherSceneOrOtherSettingsIsRefused) {
     EXPECT_EQ(run(other), 1);
     EXPECT_NE(readText(path("stderr.txt")).find("(not the same scene file)"), std::string::npos) << readText(path("stderr.txt"));
     // Refused before rendering: the partial image and its checkpoint are as they were.
-    EXPECT_EQ(readText(path("out.exr")), partial);
+    EXPECT_EQ(readText(path("out.partial.exr")), partial);
     EXPECT_TRUE(fs::exists(path("out.exr.checkpoint")));
 }
 
