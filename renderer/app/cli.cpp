@@ -136,6 +136,10 @@ Options parseCommandLine(int argc, char** argv) {
             args.push_back("--stats");
             args.push_back("--stats-file");
             args.push_back(a.substr(8));
+        } else if ((a == "-t" || a == "--nthreads" || a == "--spp" || a == "--seed") && i + 1 < argc) {
+            // The value verbatim, even "-1": CLI11 would take it for a flag and report a count
+            // of arguments instead of the bad number (which wholeNumber below names).
+            args.push_back((a == "-t" ? "--nthreads" : a) + "=" + argv[++i]);
         } else {
             args.push_back(a);
         }

@@ -63,12 +63,19 @@ void checkOutputs(const LoadedScene& scene, const std::string& scenePath, const 
         for (const auto& [what, input] : inputs)
             if (input == id) throw Error(name + ": " + outputs[i].what + " would overwrite " + what);
     }
-    // The batch: a later scene must not replace an earlier one's image.
+    // The batch: a later scene must not replace another scene's image (the same scene twice
+    // writes the same image twice, which loses nothing). Claims are "output\nscene" pairs.
+    const std::string sceneId = identity(scenePath);
+    for (const Output& o : outputs) {
+        if (!o.ofThisScene) continue;
+        const std::string id = identity(o.path) + "\n";
+        for (const std::string& c : claimed)
+            if (c.compare(0, id.size(), id) == 0 && c.substr(id.size()) != sceneId)
+                throw Error(excerpt(o.path, 100) + ": " + o.what + " is an output of another scene rendered before in this run (" +
+                            excerpt(c.substr(id.size()), 100) + ")");
+    }
     for (const Output& o : outputs)
-        if (o.ofThisScene && std::find(claimed.begin(), claimed.end(), identity(o.path)) != claimed.end())
-            throw Error(excerpt(o.path, 100) + ": " + o.what + " is an output of a scene rendered before in this run");
-    for (const Output& o : outputs)
-        if (o.ofThisScene) claimed.push_back(identity(o.path));
+        if (o.ofThisScene) claimed.push_back(identity(o.path) + "\n" + sceneId);
 }
 
 }  // namespace penumbra

@@ -19,7 +19,7 @@ namespace penumbra {
 bool sameFile(const std::string& a, const std::string& b);
 
 // Throws penumbra::Error naming the offending outputs. `claimed` holds the batch's outputs so
-// far; this scene's are appended on success.
+// far (with the scene that wrote each); this scene's are appended on success.
 void checkOutputs(const LoadedScene& scene, const std::string& scenePath, const std::string& checkpointPath,
                   const std::string& partialPath, const Options& options, std::vector<std::string>& claimed);
 

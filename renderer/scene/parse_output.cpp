@@ -28,6 +28,18 @@ void parseOutput(Params& output, OutputSettings& o, const std::string& sceneStem
     o.path = output.has("path") ? output.string("path") : sceneStem + ".exr";
     if (o.path.empty()) output.value("path")->fail("path must not be empty");
     o.preview = output.has("preview") ? output.string("preview") : std::string();
+    // Longer names than file systems take (NAME_MAX 255 per component, PATH_MAX 4096) would only
+    // fail at the end of the render, without the key.
+    for (const auto& [key, p] : {std::pair<const char*, const std::string&>{"path", o.path}, {"preview", o.preview}}) {
+        bool tooLong = p.size() >= 4096;
+        for (size_t start = 0; start < p.size() && !tooLong;) {
+            const size_t slash = std::min(p.find('/', start), p.size());
+            tooLong = slash - start > 255;
+            start = slash + 1;
+        }
+        if (tooLong && output.has(key))
+            output.value(key)->fail("file name too long for file systems (255 bytes per name, 4096 in all)");
+    }
     if (const auto v = output.value("aovs")) {
         const std::vector<std::string> names = aovNames();
         for (size_t i = 0; i < v->size(); ++i) {
