@@ -11,6 +11,7 @@
 #include "app/output_check.h"
 #include "core/error.h"
 #include "core/version.h"
+#include "image/aov.h"
 
 namespace penumbra {
 
@@ -99,7 +100,9 @@ Options parseCommandLine(int argc, char** argv) {
     app.add_option("--spp-split", sppSplit, "Render only part k of K of each pixel's samples (render.spp_split)");
     app.add_option("--resolution", resolution, "Film size WxH (film.width, film.height)");
     app.add_option("--preview", preview, "Write a display-referred PNG/JPEG preview through OpenColorIO");
-    app.add_option("--aovs", aovs, "AOVs to write: depth, normal, albedo, samples, spp, error")->delimiter(',');
+    std::string aovList;
+    for (const std::string& name : aovNames()) aovList += (aovList.empty() ? "" : ", ") + name;
+    app.add_option("--aovs", aovs, "AOVs to write: " + aovList)->delimiter(',');
     app.add_option("--set", sets, "Override a scene key: key.path=value (value is JSON or a string)");
     app.add_option("--ocio", o.ocioConfig, "OpenColorIO config for previews (default: $OCIO, else built-in)");
     app.add_flag("--stats", o.stats, "Write statistics as JSON to stdout, or to FILE with --stats=FILE");

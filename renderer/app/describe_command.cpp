@@ -19,7 +19,8 @@ TextTable aovTableText(bool markdown) {
     TextTable t{{"AOV", "channels", "type", "spp parts merged as", "content"}, {}};
     for (const AovInfo& a : aovTable()) {
         std::string channels;
-        for (const char* c : a.channels) channels += (channels.empty() ? "" : ",") + std::string(c);
+        for (size_t c = 0; c < a.channels.size(); ++c)
+            channels += (channels.empty() ? "" : ",") + aovChannelName(a, c, "<group>");
         t.rows.push_back({markdown ? "`" + std::string(a.name) + "`" : a.name, markdown ? "`" + channels + "`" : channels,
                           a.type == ChannelType::Float ? "float" : "half", partsMergeName(a.partsMerge), a.meaning});
     }

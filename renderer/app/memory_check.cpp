@@ -25,10 +25,12 @@ MemoryEstimate estimateRenderMemory(const LoadedScene& scene) {
     const PixelBounds& window = scene.film.window;
     const size_t pixels = size_t(std::max(0, window.width())) * size_t(std::max(0, window.height()));
     MemoryEstimate e;
-    e.film = pixels * Film::bytesPerPixel(scene.output.aovs);
+    const size_t groups = scene.scene.lightGroupNames.size();
+    e.film = pixels * Film::bytesPerPixel(scene.output.aovs, groups);
     size_t channels = 4;  // RGBA
     for (const AovInfo& a : aovTable())
-        if (hasAov(scene.output.aovs, a.aov) && a.type == ChannelType::Half) channels += a.channels.size();
+        if (hasAov(scene.output.aovs, a.aov) && a.type == ChannelType::Half)
+            channels += a.channels.size() * (a.perLightGroup ? groups : 1);
     e.conversion = pixels * channels * 2;
     if (!scene.output.preview.empty()) e.conversion += pixels * (4 * sizeof(float) + 3);
     for (const std::unique_ptr<Geometry>& g : scene.scene.geometries)

@@ -162,7 +162,7 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options, s
     stats.cropY0 = filmSettings.window.y0;
     stats.cropY1 = filmSettings.window.y1;
     const PerspectiveCamera camera(loaded.camera, filmSettings.width, filmSettings.height);
-    Film film(filmSettings.width, filmSettings.height, filmSettings.window, loaded.output.aovs);
+    Film film(filmSettings.width, filmSettings.height, filmSettings.window, loaded.output.aovs, scene.lightGroupNames);
     stats.grid = tileGridOf(film, loaded.render);
     stats.tileOrder = tileOrderName(loaded.render.tileOrder);
     stats.partitioner = partitionerName(loaded.render.partitioner);
@@ -223,6 +223,7 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options, s
     meta.tilesDoneCount = stats.tiles.doneCount();
     meta.tilesDone = stats.tiles.doneRanges();
     if (stats.interruptSignal) meta.interruptedBy = signalName(stats.interruptSignal);
+    if (hasAov(film.aovs(), Aov::CryptoMaterial)) meta.cryptomatte.push_back({"CryptoMaterial", scene.materialNames});
     // The EXR, the preview and the checkpoint are staged and committed together: any failure
     // before the commit leaves every existing output as it was (image/atomic_file.h).
     // An interrupted render's image is partial: it goes beside the output, never over it.

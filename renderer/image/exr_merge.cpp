@@ -195,10 +195,8 @@ struct MergedChannel {
 };
 
 PartsMerge ruleOf(const std::string& channel) {
-    for (const AovInfo& aov : aovTable())
-        for (const char* c : aov.channels)
-            if (channel == c) return aov.partsMerge;
-    return PartsMerge::Mean;  // R, G, B, A
+    const AovInfo* aov = aovOfChannel(channel);
+    return aov ? aov->partsMerge : PartsMerge::Mean;  // R, G, B, A
 }
 
 // Pooled mean luminance and M2 (sum of squared deviations) per pixel, Chan et al.'s pairwise
@@ -250,6 +248,7 @@ void accumulate(const Part& part, const std::vector<ExrChannelPixels>& pixels, i
                     // total is normalised at the end.
                     case PartsMerge::Direction: o[x] += std::round((a ? a[x] : 1.0f) * float(m)) * in[x]; break;
                     case PartsMerge::StandardError: break;  // pooled below
+                    case PartsMerge::Refused: break;        // refused before any pixel is read
                 }
         }
     }
@@ -338,6 +337,10 @@ MergeReport mergeExrFiles(const std::vector<std::string>& inputs, const std::str
     std::vector<MergedChannel> merged;
     for (auto it = parts[0].header.channels().begin(); it != parts[0].header.channels().end(); ++it) {
         const PartsMerge rule = ruleOf(it.name());
+        if (rule == PartsMerge::Refused && !copy)
+            throw Error(output + ": not written, channel " + it.name() + " (AOV " + aovOfChannel(it.name())->name +
+                        ") cannot be merged from spp parts (a nearest hit, a ranked id or a ratio is no mean of the "
+                        "parts'); render it without render.spp_split (tiles merge), or leave it out of output.aovs");
         const float start = rule == PartsMerge::Minimum && !copy ? std::numeric_limits<float>::infinity() : 0.0f;
         merged.push_back({it.name(), it.channel().type, rule, std::vector<float>(pixelCount, start)});
     }

@@ -7,6 +7,9 @@
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfMultiPartOutputFile.h>
+#include <OpenEXR/ImfOutputPart.h>
+#include <OpenEXR/ImfPartType.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStdIO.h>
@@ -29,6 +32,7 @@
 #include "core/parallel.h"
 #include "image/aov.h"
 #include "image/atomic_file.h"
+#include "image/cryptomatte.h"
 #include "image/exr_layout.h"
 
 namespace penumbra {
@@ -81,22 +85,40 @@ std::string captureDate() {
     return text;
 }
 
-// The film's channels: names, types in the file and where their values are in the film.
-std::vector<ExrChannelSource> channelsOf(const Film& film, PixelFormat beautyFormat) {
+// The film's channels: names, types in the file and where their values are in the film; and
+// the part of a multi-part file each goes to (`part`: 0 the beauty, then one per AOV).
+std::vector<ExrChannelSource> channelsOf(const Film& film, PixelFormat beautyFormat, std::vector<size_t>& partOf) {
     const Imf::PixelType beauty = beautyFormat == PixelFormat::Float ? Imf::FLOAT : Imf::HALF;
     const float* rgb = &film.rgbBuffer()[0].r;
     std::vector<ExrChannelSource> ch = {{"R", beauty, rgb + 0, 3},
                                {"G", beauty, rgb + 1, 3},
                                {"B", beauty, rgb + 2, 3},
                                {"A", beauty, film.alphaBuffer().data(), 1}};
+    partOf.assign(4, 0);
+    size_t part = 0;
     for (const AovInfo& aov : aovTable()) {
         if (!hasAov(film.aovs(), aov.aov)) continue;
-        const FilmChannels data = film.channels(aov.aov);
-        for (size_t c = 0; c < aov.channels.size(); ++c)
-            ch.push_back({aov.channels[c], aov.type == ChannelType::Float ? Imf::FLOAT : Imf::HALF, data.first + c,
-                          data.stride});
+        ++part;
+        const int groups = aov.perLightGroup ? int(film.lightGroups().size()) : 1;
+        for (int g = 0; g < groups; ++g) {
+            const FilmChannels data = film.channels(aov.aov, g);
+            const std::string group = aov.perLightGroup ? film.lightGroups()[size_t(g)] : std::string();
+            for (size_t c = 0; c < aov.channels.size(); ++c) {
+                ch.push_back({aovChannelName(aov, c, group), aov.type == ChannelType::Float ? Imf::FLOAT : Imf::HALF,
+                              data.first + c, data.stride});
+                partOf.push_back(part);
+            }
+        }
     }
     return ch;
+}
+
+// The part names of a multi-part file, indexed as channelsOf's parts.
+std::vector<std::string> partNames(const Film& film) {
+    std::vector<std::string> names = {"rgba"};
+    for (const AovInfo& aov : aovTable())
+        if (hasAov(film.aovs(), aov.aov)) names.push_back(aov.name);
+    return names;
 }
 
 std::string hex16(uint64_t value) {
@@ -147,6 +169,13 @@ Imf::Header headerFor(const Film& film, const std::vector<ExrChannelSource>& cha
     // as OpenImageIO did, so a reader can tell how lossy the file is.
     if (compression == Imf::DWAA_COMPRESSION || compression == Imf::DWAB_COMPRESSION)
         header.insert("dwaCompressionLevel", Imf::FloatAttribute(header.dwaCompressionLevel()));
+    for (const CryptomatteLayer& layer : meta.cryptomatte) {
+        const std::string prefix = "cryptomatte/" + cryptomatteKey(layer.name) + "/";
+        header.insert(prefix + "name", Imf::StringAttribute(layer.name));
+        header.insert(prefix + "hash", Imf::StringAttribute("MurmurHash3_32"));
+        header.insert(prefix + "conversion", Imf::StringAttribute("uint32_to_float32"));
+        header.insert(prefix + "manifest", Imf::StringAttribute(cryptomatteManifest(layer.names)));
+    }
     return header;
 }
 
@@ -185,6 +214,35 @@ int exrThreads() {
     return threads;
 }
 
+// One part per layer: the beauty ("rgba"), then each AOV in a part named as the AOV, every part
+// with the same header attributes (OpenEXR requires the display window and the like to agree).
+void writeMultiPart(const std::string& path, const Film& film, const std::vector<ExrChannelSource>& channels,
+                    const std::vector<size_t>& partOf, const ImageMetadata& meta, Imf::Compression compression,
+                    OutputStage* stage) {
+    const std::vector<std::string> names = partNames(film);
+    std::vector<Imf::Header> headers;
+    std::vector<FilePixels> pixels;
+    for (size_t part = 0; part < names.size(); ++part) {
+        std::vector<ExrChannelSource> own;
+        for (size_t c = 0; c < channels.size(); ++c)
+            if (partOf[c] == part) own.push_back(channels[c]);
+        Imf::Header header = headerFor(film, own, meta, compression);
+        header.setName(names[part]);
+        header.setType(Imf::SCANLINEIMAGE);
+        headers.push_back(header);
+        pixels.push_back(filePixelsOf(header.dataWindow(), own));
+    }
+    writeFileAtomically(path, [&](std::ofstream& out) {
+        Imf::StdOFStream exrOut(out, path.c_str());
+        Imf::MultiPartOutputFile file(exrOut, headers.data(), int(headers.size()));
+        for (size_t part = 0; part < headers.size(); ++part) {
+            Imf::OutputPart output(file, int(part));
+            output.setFrameBuffer(pixels[part].frameBuffer);
+            output.writePixels(film.dataWindow().height());
+        }
+    }, stage);
+}
+
 }  // namespace
 
 const char* exrCompressionNames() {
@@ -208,7 +266,9 @@ void writeExr(const std::string& path, const Film& film, const ImageMetadata& me
     const PixelBounds& window = film.dataWindow();
     if (window.width() <= 0 || window.height() <= 0) throw Error(excerpt(path, 100) + ": the film's data window is empty");
 
-    const std::vector<ExrChannelSource> channels = channelsOf(film, options.beautyFormat);
+    std::vector<size_t> partOf;
+    const std::vector<ExrChannelSource> channels = channelsOf(film, options.beautyFormat, partOf);
+    if (options.multiPart) return writeMultiPart(path, film, channels, partOf, meta, compression, stage);
     writeExrFile(path, headerFor(film, channels, meta, compression), channels, stage);
 }
 

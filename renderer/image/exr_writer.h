@@ -4,7 +4,9 @@
 // film's floats rounded to nearest even. Channels:
 //   R,G,B,A        half (default) or float (ExrOptions::beautyFormat)
 //   then each AOV the film holds, in the order, with the channel names and types, of
-//   image/aov.h's table (Z; N.X,N.Y,N.Z; albedo.R,G,B; samples.Y; spp.Y; error.Y).
+//   image/aov.h's table (Z; N.X,N.Y,N.Z; albedo.R,G,B; samples.Y; spp.Y; error.Y; the compositing
+//   layers diffuse_direct.R,G,B …; a per-light-group AOV once per group of the film, in its order,
+//   "{}" in its channel names replaced by the group's name: light_key.R).
 // Display window = the full image [0,fullWidth) × [0,fullHeight); data window = the film's
 // (EXR stores both as inclusive boxes, max = end - 1).
 // Header: Software; penumbra:renderTime (float, seconds); penumbra:spp (int); penumbra:seed

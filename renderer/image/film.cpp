@@ -1,11 +1,16 @@
 #include "image/film.h"
 
+#include <algorithm>
+
 #include "core/check.h"
+#include "image/aov.h"
 
 namespace penumbra {
 
-Film::Film(int fullWidth, int fullHeight, const PixelBounds& dataWindow, AovSet aovs)
-    : fullWidth_(fullWidth), fullHeight_(fullHeight), window_(dataWindow), aovs_(aovs) {
+Film::Film(int fullWidth, int fullHeight, const PixelBounds& dataWindow, AovSet aovs,
+           std::vector<std::string> lightGroups)
+    : fullWidth_(fullWidth), fullHeight_(fullHeight), window_(dataWindow), aovs_(aovs),
+      lightGroups_(std::move(lightGroups)) {
     const size_t n = size_t(window_.width()) * size_t(window_.height());
     rgb_.resize(n);
     alpha_.resize(n);
@@ -16,9 +21,13 @@ Film::Film(int fullWidth, int fullHeight, const PixelBounds& dataWindow, AovSet 
     if (hasAov(aovs, Aov::Spp)) spp_.resize(n);
     if (hasAov(aovs, Aov::Error)) error_.resize(n);
     if (hasAov(aovs, Aov::Cost)) cost_.resize(n);
+    for (const AovInfo& a : aovTable())
+        if (a.layer && hasAov(aovs, a.aov))
+            layerFloats_ += a.channels.size() * (a.perLightGroup ? lightGroups_.size() : 1);
+    layers_.resize(n * layerFloats_);
 }
 
-size_t Film::bytesPerPixel(AovSet aovs) {
+size_t Film::bytesPerPixel(AovSet aovs, size_t lightGroups) {
     size_t bytes = sizeof(Color) + sizeof(float);  // rgb_, alpha_
     if (hasAov(aovs, Aov::Depth)) bytes += sizeof(float);
     if (hasAov(aovs, Aov::Normal)) bytes += sizeof(Vec3);
@@ -26,10 +35,26 @@ size_t Film::bytesPerPixel(AovSet aovs) {
     if (hasAov(aovs, Aov::Samples)) bytes += sizeof(float);
     if (hasAov(aovs, Aov::Spp)) bytes += sizeof(float);
     if (hasAov(aovs, Aov::Error)) bytes += sizeof(float);
+    for (const AovInfo& a : aovTable())
+        if (a.layer && hasAov(aovs, a.aov)) bytes += sizeof(float) * a.channels.size() * (a.perLightGroup ? lightGroups : 1);
     return bytes;
 }
 
-FilmChannels Film::channels(Aov aov) const {
+int Film::layerOffset(Aov aov, int group) const {
+    size_t offset = 0;
+    for (const AovInfo& a : aovTable()) {
+        if (!a.layer || !hasAov(aovs_, a.aov)) continue;
+        if (a.aov == aov) return int(offset + size_t(group) * a.channels.size());
+        offset += a.channels.size() * (a.perLightGroup ? lightGroups_.size() : 1);
+    }
+    return -1;
+}
+
+void Film::setLayers(int x, int y, const float* values) {
+    std::copy(values, values + layerFloats_, layers_.begin() + std::ptrdiff_t(index(x, y) * layerFloats_));
+}
+
+FilmChannels Film::channels(Aov aov, int group) const {
     // Color and Vec3 are plain float triples, so their buffers are read as strided floats.
     static_assert(sizeof(Color) == 3 * sizeof(float) && sizeof(Vec3) == 3 * sizeof(float));
     switch (aov) {
@@ -40,7 +65,10 @@ FilmChannels Film::channels(Aov aov) const {
         case Aov::Spp: return {spp_.data(), 1};
         case Aov::Error: return {error_.data(), 1};
         case Aov::Cost: return {cost_.data(), 1};
+        default: break;
     }
+    const int offset = layerOffset(aov, group);
+    if (offset >= 0) return {layers_.data() + offset, layerFloats_};
     return {nullptr, 0};
 }
 

@@ -3,12 +3,16 @@
 // window [x0, x1) × [y0, y1) (the crop), row-major, top row first. Beauty is RGBA (alpha =
 // fraction of camera samples that hit geometry). AOV buffers exist only when requested, so an
 // unused AOV costs no memory. Each tile task writes only its own pixels: no locking.
+// The compositing AOVs (light paths, light groups, shadow) live in one interleaved buffer of
+// `layerFloats()` floats per pixel, in image/aov.h's table order, a per-light-group AOV once
+// per group in the scene's group order (the layout is layerOffset's).
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "image/cryptomatte.h"
 #include "math/color.h"
 #include "math/transform.h"
 #include "math/vec3.h"
@@ -23,6 +27,17 @@ enum class Aov : uint32_t {
     Spp = 1u << 4,      // "spp.Y": camera samples taken in the pixel (varies with adaptive sampling)
     Error = 1u << 5,    // "error.Y": standard error of the pixel's luminance estimate
     Cost = 1u << 6,     // "cost.Y": seconds the render thread spent on the pixel
+    // Compositing layers (interleaved buffer): radiance split by the path's first scattering.
+    DiffuseDirect = 1u << 7,   // direct light through diffuse lobes at the first hit
+    SpecularDirect = 1u << 8,  // direct light through glossy (Phong) lobes at the first hit
+    Reflection = 1u << 9,      // everything seen through a delta reflection at the first hit
+    Transmission = 1u << 10,   // everything seen through a refraction at the first hit
+    Emission = 1u << 11,       // lights seen directly
+    LightGroups = 1u << 12,    // the beauty per light group
+    Shadow = 1u << 13,         // per light group: shadowed and unshadowed direct light, the matte
+    Position = 1u << 14,       // "P.X,P.Y,P.Z": world-space position of the nearest sample's hit
+    MaterialId = 1u << 15,     // "material_id.Y": the nearest hit's material index
+    CryptoMaterial = 1u << 16, // Cryptomatte of the material names (image/cryptomatte.h)
 };
 using AovSet = uint32_t;
 constexpr bool hasAov(AovSet set, Aov aov) { return (set & uint32_t(aov)) != 0; }
@@ -70,19 +85,28 @@ struct FilmChannels {
 
 class Film {
   public:
-    Film(int fullWidth, int fullHeight, const PixelBounds& dataWindow, AovSet aovs);
-    // The bytes each pixel of a film with these AOVs holds (for estimates before allocating).
-    static size_t bytesPerPixel(AovSet aovs);
+    Film(int fullWidth, int fullHeight, const PixelBounds& dataWindow, AovSet aovs,
+         std::vector<std::string> lightGroups = {});
+    // The bytes each pixel of a film with these AOVs (and light groups) holds (for estimates
+    // before allocating).
+    static size_t bytesPerPixel(AovSet aovs, size_t lightGroups = 0);
 
     int fullWidth() const { return fullWidth_; }
     int fullHeight() const { return fullHeight_; }
     const PixelBounds& dataWindow() const { return window_; }
     AovSet aovs() const { return aovs_; }
+    const std::vector<std::string>& lightGroups() const { return lightGroups_; }
 
     // (x, y) in full-image pixel coordinates, inside the data window.
     void set(int x, int y, const FilmPixel& px);
     // Everything the film holds of pixel (x, y); AOVs it does not hold read as 0 (checkpoints).
     FilmPixel pixel(int x, int y) const;
+    // The compositing layers' layerFloats() values of one pixel (only when there are any).
+    void setLayers(int x, int y, const float* values);
+    size_t layerFloats() const { return layerFloats_; }
+    // Where a compositing AOV's first float sits in a pixel's layer values (group: its index
+    // among lightGroups(), 0 for an AOV that is not per group); -1 when the film lacks it.
+    int layerOffset(Aov aov, int group = 0) const;
     Color rgb(int x, int y) const { return rgb_[index(x, y)]; }
     float alpha(int x, int y) const { return alpha_[index(x, y)]; }
 
@@ -96,8 +120,8 @@ class Film {
     const std::vector<float>& sppBuffer() const { return spp_; }
     const std::vector<float>& errorBuffer() const { return error_; }
     const std::vector<float>& costBuffer() const { return cost_; }
-    // Any AOV's buffer as strided floats (only for an AOV the film holds).
-    FilmChannels channels(Aov aov) const;
+    // Any AOV's buffer as strided floats (only for an AOV the film holds; group as for layerOffset).
+    FilmChannels channels(Aov aov, int group = 0) const;
 
   private:
     size_t index(int x, int y) const { return size_t(y - window_.y0) * size_t(window_.width()) + size_t(x - window_.x0); }
@@ -114,6 +138,9 @@ class Film {
     std::vector<float> spp_;
     std::vector<float> error_;
     std::vector<float> cost_;
+    std::vector<std::string> lightGroups_;
+    size_t layerFloats_ = 0;
+    std::vector<float> layers_;
 };
 
 // What the EXR header records about how an image was made.
@@ -136,6 +163,7 @@ struct ImageMetadata {
     size_t tilesDoneCount = 0;
     std::string tilesDone;
     std::string interruptedBy;  // "SIGINT", "SIGTERM"; empty for a complete render
+    std::vector<CryptomatteLayer> cryptomatte;  // the names behind each Cryptomatte layer written
 };
 
 enum class PixelFormat { Half, Float };
@@ -143,6 +171,7 @@ enum class PixelFormat { Half, Float };
 struct ExrOptions {
     PixelFormat beautyFormat = PixelFormat::Half;
     std::string compression = "zip";
+    bool multiPart = false;  // one part per layer (the beauty first) instead of one part for all
 };
 
 }  // namespace penumbra

@@ -33,6 +33,7 @@ struct LightStream {
     ScrambledSobol2D points;
     int count = 0;
     Color visible[Bsdf::kMaxLobes];
+    Color* unoccluded = nullptr;  // per lobe, every sample's contribution, blocked or not: only when split
     LobeWeight weight[Bsdf::kMaxLobes];
     Color seenMin{INFINITY, INFINITY, INFINITY};
     Color seenMax{0, 0, 0};
@@ -62,7 +63,8 @@ float channelSum(const Color& c) { return c.r + c.g + c.b; }
 // Adds the samples of every range: light points for a whole batch at once, then their shadow
 // rays together, so one Embree packet call serves both streams of a light. The contrast is kept
 // only for the adaptive rule and the lobe weights only for the ratio estimator: per shadow ray,
-// a setting that is off costs nothing.
+// a setting that is off costs nothing; so does the split (kSplit), compiled out where unused.
+template <bool kSplit>
 void extend(std::initializer_list<SampleRange> ranges, const Light& light, const Accel& accel, const SurfaceHit& hit,
             const Bsdf& bsdf, const ShadowSampling& sampling, ShadowScratch& scratch, int& shadowRays) {
     const bool keepContrast = sampling.minSamples < sampling.maxSamples;
@@ -106,6 +108,9 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
             }
             if (visible)
                 for (int l = 0; l < lobes; ++l) stream.visible[l] += scratch.contribution[i][l];
+            if constexpr (kSplit)
+                if (stream.unoccluded && scratch.slot[i] >= 0)
+                    for (int l = 0; l < lobes; ++l) stream.unoccluded[l] += scratch.contribution[i][l];
             if (keepWeights)
                 for (int l = 0; l < lobes; ++l) stream.weight[l].add(channelSum(scratch.contribution[i][l]), visible);
         }
@@ -142,12 +147,20 @@ double visibleFraction(const LightStream& a, const LightStream& b, int first, in
 // samples; its visibility is then that of all lobes together, the best estimate of the
 // shadowing there is (and as consistent: the case's probability vanishes with more samples).
 // A lobe without a closed form (a fractional exponent, say) keeps the plain estimate.
+// A split gets each lobe's estimate by type and, when wanted, the unshadowed light: per lobe the
+// closed form where the estimate used it (the lit point's estimate times exactly 1), else the
+// plain mean without visibility — so both equal the estimate bit for bit where all is visible.
+template <bool kSplit>
 Color combine(const LightStream& a, const LightStream& b, const Light& light, const SurfaceHit& hit, const Bsdf& bsdf,
-              bool ratio) {
+              bool ratio, LightSplit* split) {
     const int lobes = bsdf.lobeCount();
-    Color estimate[Bsdf::kMaxLobes];
+    const bool unshadowed = kSplit && a.unoccluded;
+    Color estimate[Bsdf::kMaxLobes], unoccluded[Bsdf::kMaxLobes];
     for (int l = 0; l < lobes; ++l)
         estimate[l] = (a.visible[l] * a.inverseCount() + b.visible[l] * b.inverseCount()) * 0.5f;
+    if (unshadowed)
+        for (int l = 0; l < lobes; ++l)
+            unoccluded[l] = (a.unoccluded[l] * a.inverseCount() + b.unoccluded[l] * b.inverseCount()) * 0.5f;
     EmitterPolygon polygon;
     if (ratio && light.emittingPolygon(hit.p, polygon)) {
         const double allLobes = visibleFraction(a, b, 0, lobes);
@@ -156,12 +169,21 @@ Color combine(const LightStream& a, const LightStream& b, const Light& light, co
             if (fraction < 0) fraction = allLobes;
             double integral;
             const Lobe& lobe = bsdf.lobe(l);
-            if (fraction >= 0 && lobe.polygonIntegral(hit.p, polygon.vertices, polygon.count, integral))
+            if (fraction >= 0 && lobe.polygonIntegral(hit.p, polygon.vertices, polygon.count, integral)) {
                 estimate[l] = lobe.scale() * (polygon.radiance * float(integral)) * float(fraction);
+                if (unshadowed) unoccluded[l] = lobe.scale() * (polygon.radiance * float(integral));
+            }
         }
     }
     Color sum;
     for (int l = 0; l < lobes; ++l) sum += estimate[l];
+    if constexpr (kSplit) {
+        *split = LightSplit();
+        for (int l = 0; l < lobes; ++l) {
+            split->byType[size_t(bsdf.lobe(l).type())] += estimate[l];
+            if (unshadowed) split->unshadowed += unoccluded[l];
+        }
+    }
     return sum;
 }
 
@@ -173,51 +195,76 @@ Color combine(const LightStream& a, const LightStream& b, const Light& light, co
 // an unbiased estimate for every possible count, hence unbiased overall, and so is the
 // average of the two stream means. (Deciding A's count from A's own samples — the seed's
 // rule taken literally — would correlate count and values and bias the result.)
+template <bool kSplit>
 Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Bsdf& bsdf,
-                        const ShadowSampling& sampling, uint64_t lightKey, ShadowScratch& scratch, int& shadowRays) {
+                        const ShadowSampling& sampling, uint64_t lightKey, ShadowScratch& scratch, int& shadowRays,
+                        LightSplit* split, bool unshadowed) {
     DCHECK(sampling.minSamples >= 2 && sampling.minSamples % 2 == 0 && sampling.maxSamples >= sampling.minSamples);
     const int pilot = sampling.minSamples / 2;
     const int full = sampling.maxSamples / 2;
     LightStream a(hashWords(lightKey, 0xA)), b(hashWords(lightKey, 0xB));
-    extend({{&a, pilot}, {&b, pilot}}, light, accel, hit, bsdf, sampling, scratch, shadowRays);
+    Color unoccludedA[Bsdf::kMaxLobes], unoccludedB[Bsdf::kMaxLobes];
+    if constexpr (kSplit)
+        if (unshadowed) a.unoccluded = unoccludedA, b.unoccluded = unoccludedB;
+    extend<kSplit>({{&a, pilot}, {&b, pilot}}, light, accel, hit, bsdf, sampling, scratch, shadowRays);
     if (full > pilot) {
         const bool extendA = b.contrast() > sampling.tolerance;
         const bool extendB = a.contrast() > sampling.tolerance;
-        extend({{&a, extendA ? full : pilot}, {&b, extendB ? full : pilot}}, light, accel, hit, bsdf, sampling, scratch,
-               shadowRays);
+        extend<kSplit>({{&a, extendA ? full : pilot}, {&b, extendB ? full : pilot}}, light, accel, hit, bsdf, sampling,
+                       scratch, shadowRays);
     }
-    return combine(a, b, light, hit, bsdf, sampling.ratioEstimator);
+    return combine<kSplit>(a, b, light, hit, bsdf, sampling.ratioEstimator, split);
 }
 
+template <bool kSplit>
 Color estimateDeltaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Bsdf& bsdf,
-                         int& shadowRays) {
+                         int& shadowRays, LightSplit* split) {
     LightSample ls;
     const float none = 0;
     light.sample(hit.p, 1, &none, &none, &ls);
     const Color contribution = bsdf.f(hit.wo, ls.wi) * ls.weight * std::abs(dot(hit.ns, ls.wi));
+    if constexpr (kSplit) *split = LightSplit();
     if (contribution.isBlack()) return {};
     Ray ray = hit.spawnRay(ls.wi);
     ray.d = ls.pLight - ray.o;
     ray.tMax = 1;
     ++shadowRays;
-    return accel.occluded(ray) ? Color() : contribution;
+    const bool blocked = accel.occluded(ray);
+    if constexpr (kSplit) {
+        split->unshadowed = contribution;
+        if (!blocked)
+            for (int l = 0; l < bsdf.lobeCount(); ++l)
+                split->byType[size_t(bsdf.lobe(l).type())] +=
+                    bsdf.lobe(l).f(hit.wo, ls.wi) * ls.weight * std::abs(dot(hit.ns, ls.wi));
+    }
+    return blocked ? Color() : contribution;
 }
 
 }  // namespace
 
+template <bool kSplit>
 DirectLightingResult estimateDirectLighting(const RenderScene& scene, const Accel& accel, const SurfaceHit& hit,
                                             const Bsdf& bsdf, const ShadowSampling& sampling, uint64_t sampleKey,
-                                            ShadowScratch& scratch) {
+                                            ShadowScratch& scratch, const DirectSplit* split) {
     DirectLightingResult result;
     for (size_t l = 0; l < scene.lights.size(); ++l) {
         const Light& light = *scene.lights[l];
-        result.radiance += light.isDelta()
-                               ? estimateDeltaLight(light, accel, hit, bsdf, result.shadowRays)
-                               : estimateAreaLight(light, accel, hit, bsdf, sampling, hashWords(sampleKey, l), scratch,
-                                                   result.shadowRays);
+        LightSplit* lightSplit = kSplit ? &split->perLight[l] : nullptr;
+        result.radiance +=
+            light.isDelta()
+                ? estimateDeltaLight<kSplit>(light, accel, hit, bsdf, result.shadowRays, lightSplit)
+                : estimateAreaLight<kSplit>(light, accel, hit, bsdf, sampling, hashWords(sampleKey, l), scratch,
+                                            result.shadowRays, lightSplit, kSplit && split->unshadowed);
     }
     countShadingPoint(result.shadowRays);
     return result;
 }
+
+template DirectLightingResult estimateDirectLighting<false>(const RenderScene&, const Accel&, const SurfaceHit&,
+                                                            const Bsdf&, const ShadowSampling&, uint64_t, ShadowScratch&,
+                                                            const DirectSplit*);
+template DirectLightingResult estimateDirectLighting<true>(const RenderScene&, const Accel&, const SurfaceHit&,
+                                                           const Bsdf&, const ShadowSampling&, uint64_t, ShadowScratch&,
+                                                           const DirectSplit*);
 
 }  // namespace penumbra

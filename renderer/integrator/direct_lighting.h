@@ -1,7 +1,8 @@
 // Direct illumination of a shading point from every light (Whitted-style: no indirect
 // diffuse), through the non-delta lobes of its Bsdf. For each light the estimate is
 // Σ f(wo, wi)·|cos θi|·Le/pdf·V over its samples, kept per lobe.
-// Point lights take one shadow ray. Quad lights take adaptive, stratified shadow rays
+// With a split, each light's estimate is also kept per lobe type (the beauty is unchanged, bit
+// for bit: its sums are the same). Point lights take one shadow ray. Quad lights take adaptive, stratified shadow rays
 // (see estimateAreaLight in the .cpp for the sampling scheme and why it is unbiased).
 #pragma once
 
@@ -30,13 +31,29 @@ struct ShadowScratch {
     uint8_t blocked[kBatch];
 };
 
+// One light's part of the estimate, split for the compositing AOVs (integrator/layers.h).
+struct LightSplit {
+    Color byType[2];   // through the diffuse and the glossy lobes (indexed by LobeType)
+    Color unshadowed;  // all lobes without visibility: the closed form where the ratio estimator used one
+};
+
+// Where estimateDirectLighting puts its split: perLight[l] for scene.lights[l]; unshadowed only
+// when wanted (it costs a sum per sample).
+struct DirectSplit {
+    LightSplit* perLight;
+    bool unshadowed;
+};
+
 struct DirectLightingResult {
     Color radiance;         // reflected radiance toward wo, W·sr⁻¹·m⁻²
     int shadowRays = 0;     // rays traced for this estimate
 };
 
+// kSplit: with the split (instantiated for both; the beauty-only one has no trace of it).
+template <bool kSplit = false>
 DirectLightingResult estimateDirectLighting(const RenderScene& scene, const Accel& accel, const SurfaceHit& hit,
                                             const Bsdf& bsdf, const ShadowSampling& sampling,
-                                            uint64_t sampleKey, ShadowScratch& scratch);
+                                            uint64_t sampleKey, ShadowScratch& scratch,
+                                            const DirectSplit* split = nullptr);
 
 }  // namespace penumbra

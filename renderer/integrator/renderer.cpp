@@ -4,12 +4,14 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "core/check.h"
 #include "core/fpu.h"
 #include "core/parallel.h"
 #include "integrator/direct_lighting.h"
+#include "integrator/layers.h"
 #include "integrator/pixel_sampler.h"
 #include "integrator/tile_order.h"
 #include "math/hash.h"
@@ -27,6 +29,7 @@ struct TileContext {
     StratumGrid grid;
     int sampleBegin, sampleEnd;  // the samples of each pixel this render takes (render.spp_split)
     Film& film;
+    LayerLayout layers;
 };
 
 // Per camera sample: what the AOVs record about the first hit.
@@ -41,6 +44,7 @@ struct SampleState {
     ShadowScratch& scratch;
     RayCounts& rays;
     int shadowRays = 0;
+    LayerTally* layers = nullptr;  // the compositing layers, when the film has any
 };
 
 // Which delta lobes of a hit a path follows, and the factor each one's weight gets: both (×1) while
@@ -81,27 +85,44 @@ DeltaChoice chooseDeltaLobes(const Bsdf& bsdf, float throughput, float cutoff, i
 // far: a path below settings.throughputCutoff contributes too little to trace. `splitsLeft`: the
 // hits with two lobes where the path may still follow both (chooseDeltaLobes). Keys: the
 // sample's key, extended by the lobe index at each bounce, so every path gets its own numbers.
+// kLayers: the same paths, also tallied into state.layers along `path` (integrator/layers.h);
+// a render without compositing layers runs the instantiation without them (path null).
+template <bool kLayers>
 Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput, int splitsLeft, uint64_t key,
-               SampleState& state, FirstHit* first) {
+               SampleState& state, FirstHit* first, const LayerPath* path) {
     DCHECK_LE(depth, c.settings.maxDepth);
     HitRecord record;
     if (!c.accel.intersect(ray, record)) return {};
     SurfaceHit hit = c.accel.surfaceHit(ray, record);
     if (hit.light >= 0) {
         if (first) *first = {true, c.camera.depth(hit.p), hit.ns, Color()};
-        return c.scene.lights[size_t(hit.light)]->emitted(hit.wo);
+        if constexpr (kLayers)
+            if (first) state.layers->addFirstHit(first->depth, hit.p, -1);
+        const Color Le = c.scene.lights[size_t(hit.light)]->emitted(hit.wo);
+        if constexpr (kLayers) state.layers->addEmission(*path, hit.light, Le);
+        return Le;
     }
     const Material& material = *c.scene.materials[hit.material];
     material.applyBump(hit);
     if (first)
         *first = {true, c.camera.depth(hit.p), hit.ns,
                   hasAov(c.film.aovs(), Aov::Albedo) ? material.albedo(hit) : Color()};
+    if constexpr (kLayers)
+        if (first) state.layers->addFirstHit(first->depth, hit.p, int(hit.material));
     Color L;
     Bsdf bsdf;
     material.bsdf(hit, bsdf);  // textures evaluated once per hit
+    LayerPath here;
+    if constexpr (kLayers) {
+        here = *path;
+        if (!hit.frontFace) here.weight = here.weight * material.interiorTransmittance(hit.t * length(ray.d));
+    }
     if (bsdf.lobeCount() > 0) {
-        const DirectLightingResult direct =
-            estimateDirectLighting(c.scene, c.accel, hit, bsdf, c.settings.shadow, key, state.scratch);
+        DirectSplit split;
+        if constexpr (kLayers) split = state.layers->split(here);
+        const DirectLightingResult direct = estimateDirectLighting<kLayers>(
+            c.scene, c.accel, hit, bsdf, c.settings.shadow, key, state.scratch, kLayers ? &split : nullptr);
+        if constexpr (kLayers) state.layers->addDirect(here);
         L += direct.radiance;
         state.shadowRays += direct.shadowRays;
     }
@@ -114,8 +135,12 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
             const Color weight = follow.scale[k] == 1.0f ? lobe.weight : lobe.weight * follow.scale[k];
             const Ray bounce = hit.spawnRay(lobe.wi);
             ++(lobe.transmission ? state.rays.refraction : state.rays.reflection);
-            L += weight * radiance(c, bounce, depth + 1, throughput * lobe.weight.maxComponent(), childSplits,
-                                   hashWords(key, uint64_t(i) + 1), state, nullptr);
+            LayerPath onward;
+            if constexpr (kLayers)
+                onward = {here.weight * weight, depth + 1,
+                          depth > 0 ? here.firstBounce : lobe.transmission ? PathClass::Transmission : PathClass::Reflection};
+            L += weight * radiance<kLayers>(c, bounce, depth + 1, throughput * lobe.weight.maxComponent(), childSplits,
+                                            hashWords(key, uint64_t(i) + 1), state, nullptr, kLayers ? &onward : nullptr);
         }
     }
     // Hit from inside: the segment just travelled lay in this material (nested media are not
@@ -127,7 +152,10 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
 // Position of camera sample s inside the pixel: jittered strata of the grid (a new
 // stratification every grid.count() samples), or Owen-scrambled Sobol' points keyed by the
 // pixel — both pure functions of (pixel, s, seed).
-void cameraSampleOffset(const TileContext& c, uint64_t pixelKey, int s, SampleStream& stream, float& ox, float& oy) {
+// Inlined by force: with two instantiations of renderPixel calling it, GCC stops inlining it on
+// its own, which cost the beauty-only render 0.8 % more instructions (callgrind).
+[[gnu::always_inline]] inline void cameraSampleOffset(const TileContext& c, uint64_t pixelKey, int s,
+                                                      SampleStream& stream, float& ox, float& oy) {
     const float jx = stream.next(), jy = stream.next();
     if (c.settings.cameraSampling == CameraSampling::Sobol)
         sobol2D(uint32_t(s), pixelKey, ox, oy);
@@ -146,7 +174,8 @@ bool accumulate(Color& sum, const Color& L) {
     return true;
 }
 
-FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch, RayCounts& rays) {
+template <bool kLayers>
+FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch, RayCounts& rays, LayerTally* layers) {
     const AovSet aovs = c.film.aovs();
     const AdaptiveSampling& adaptive = c.settings.adaptive;
     const int round = c.grid.count();
@@ -158,7 +187,8 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
     px.depth = std::numeric_limits<float>::infinity();
     int hits = 0, s = begin;
     double sumY = 0, sumY2 = 0;  // luminance moments, for the error estimate and adaptivity
-    SampleState state{scratch, rays};
+    SampleState state{scratch, rays, 0, layers};
+    if constexpr (kLayers) layers->clear();
     for (int target = std::min(begin + round, end);; target = std::min(target + round, end)) {
         for (; s < target; ++s) {
             SampleStream stream(hashWords(pixelKey, uint64_t(s)));
@@ -167,8 +197,12 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
             const Ray ray = c.camera.generateRay(float(x) + ox, float(y) + oy);
             ++rays.camera;
             FirstHit first;
-            Color L = radiance(c, ray, 0, 1.0f, c.settings.specularSplits, stream.nextBits(), state, &first);
-            if (!accumulate(px.rgb, L)) {
+            const LayerPath camera;
+            Color L = radiance<kLayers>(c, ray, 0, 1.0f, c.settings.specularSplits, stream.nextBits(), state, &first,
+                                        kLayers ? &camera : nullptr);
+            const bool finite = accumulate(px.rgb, L);
+            if constexpr (kLayers) layers->endSample(finite);  // a dropped sample is dropped from the layers too
+            if (!finite) {
                 L = Color();
                 ++rays.nonFiniteSamples;
             }
@@ -216,7 +250,7 @@ std::vector<double> estimateTileCosts(const TileContext& full, const TileGrid& g
     RenderSettings quick = full.settings;
     quick.spp = 1;
     quick.adaptive.enabled = false;
-    const TileContext c{full.scene, full.accel, full.camera, quick, StratumGrid::forSpp(1), 0, 1, full.film};
+    const TileContext c{full.scene, full.accel, full.camera, quick, StratumGrid::forSpp(1), 0, 1, full.film, full.layers};
     std::vector<double> cost(grid.count());
     parallelForWorkers(
         grid.count(),
@@ -227,7 +261,7 @@ std::vector<double> estimateTileCosts(const TileContext& full, const TileGrid& g
             ShadowScratch scratch;
             const auto start = std::chrono::steady_clock::now();
             for (int y = b.y0; y < b.y1; y += 4)
-                for (int x = b.x0; x < b.x1; x += 4) renderPixel(c, x, y, scratch, rays);
+                for (int x = b.x0; x < b.x1; x += 4) renderPixel<false>(c, x, y, scratch, rays, nullptr);
             cost[t] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         },
         parallel);
@@ -245,7 +279,9 @@ RenderStats renderImage(const RenderScene& scene, const Accel& accel, const Pers
     const StratumGrid strata = StratumGrid::forSpp(settings.spp);
     // Part k of K: samples ⌊k·n/K⌋ … ⌊(k+1)·n/K⌋ − 1 of the grid's n.
     const long long n = strata.count(), k = settings.splitPart, parts = std::max(1, settings.splitParts);
-    const TileContext context{scene, accel, camera, settings, strata, int(n * k / parts), int(n * (k + 1) / parts), film};
+    const TileContext context{scene,  accel, camera, settings, strata, int(n * k / parts), int(n * (k + 1) / parts),
+                              film,   LayerLayout(film, scene)};
+    if (context.layers.any()) CHECK_EQ(scene.lightGroup.size(), scene.lights.size());
 
     ScheduleOptions schedule;
     schedule.parallel = {settings.partitioner, options.pinThreads};
@@ -266,17 +302,22 @@ RenderStats renderImage(const RenderScene& scene, const Accel& accel, const Pers
             const ScopedFlushDenormals ftz;
             const PixelBounds b = grid.bounds(t);
             ShadowScratch scratch;
+            std::optional<LayerTally> layers;
+            if (context.layers.any()) layers.emplace(context.layers, scene.lightGroup);
             for (int y = b.y0; y < b.y1; ++y) {
                 if (scheduler.abandoning()) return false;
                 for (int x = b.x0; x < b.x1; ++x) {
-                    if (!timePixels) {
-                        film.set(x, y, renderPixel(context, x, y, scratch, rays));
+                    if (!timePixels && !layers) {
+                        film.set(x, y, renderPixel<false>(context, x, y, scratch, rays, nullptr));
                         continue;
                     }
                     const auto pixelStart = std::chrono::steady_clock::now();
-                    FilmPixel px = renderPixel(context, x, y, scratch, rays);
-                    px.cost = std::chrono::duration<float>(std::chrono::steady_clock::now() - pixelStart).count();
+                    FilmPixel px = layers ? renderPixel<true>(context, x, y, scratch, rays, &*layers)
+                                          : renderPixel<false>(context, x, y, scratch, rays, nullptr);
+                    if (timePixels)
+                        px.cost = std::chrono::duration<float>(std::chrono::steady_clock::now() - pixelStart).count();
                     film.set(x, y, px);
+                    if (layers) film.setLayers(x, y, layers->average(int(px.spp)).data());
                 }
             }
             return true;

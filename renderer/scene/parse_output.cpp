@@ -17,6 +17,8 @@ const TypeSpec kOutputSpec{
      Param::string("preview").defaultIs("none").means(
          "a PNG or JPEG preview through OpenColorIO (`.png`, `.jpg`, `.jpeg`)"),
      Param::choice("format", {"half", "float"}).byDefault("half").means("pixel type of R, G, B, A"),
+     Param::choice("parts", {"one", "per_aov"}).byDefault("one").means(
+         "EXR parts: one for every channel, or the beauty (`rgba`) and one part per AOV, named as the AOV"),
      Param::choice("compression", exrCompressions())
          .byDefault("zip")
          .means("EXR compression (the first five are lossless)"),
@@ -44,6 +46,7 @@ void parseOutput(Params& output, OutputSettings& o, const std::string& sceneStem
     }
     o.exr.beautyFormat = output.choice("format") == "float" ? PixelFormat::Float : PixelFormat::Half;
     o.exr.compression = output.choice("compression");
+    o.exr.multiPart = output.choice("parts") == "per_aov";
     o.display = output.string("display");
     o.view = output.string("view");
 }

@@ -6,12 +6,13 @@ namespace penumbra {
 
 const TypeSpec kPointLightSpec{"light", "point", "isotropic point light, hard shadows",
                                {Param::vector("position").required().means("position"),
-                                Param::color("intensity").required().means("intensity I, W·sr⁻¹")}};
+                                Param::color("intensity").required().means("intensity I, W·sr⁻¹"),
+                                lightGroupParam()}};
 
 void parsePointLight(Params& object, SceneBuilder& builder) {
     const Vec3 position = object.vector("position");
     const Color intensity = object.color("intensity");
-    builder.scene().lights.push_back(std::make_unique<PointLight>(position, intensity));
+    builder.addLight(object, "point", std::make_unique<PointLight>(position, intensity));
 }
 
 }  // namespace penumbra

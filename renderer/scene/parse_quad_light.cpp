@@ -8,7 +8,8 @@ namespace penumbra {
 
 const TypeSpec kQuadLightSpec{
     "light", "quad", "parallelogram area light",
-    join({parallelogramParams(), {Param::color("radiance").required().means("emitted radiance L, W·sr⁻¹·m⁻²")}}),
+    join({parallelogramParams(),
+          {Param::color("radiance").required().means("emitted radiance L, W·sr⁻¹·m⁻²"), lightGroupParam()}}),
     "Emits on the side of `normalize(edge_u × edge_v)` only. It is Embree geometry: camera rays see it (its back "
     "is black). Lights do not cast shadows (shadow rays ignore them, as in Cycles), so a light never shadows "
     "itself or another light."};
@@ -18,7 +19,7 @@ void parseQuadLight(Params& object, SceneBuilder& builder) {
     const Color radiance = object.color("radiance");
     RenderScene& scene = builder.scene();
     builder.sharedGeometry<QuadSet>("light quads", true).add(shape, uint32_t(scene.lights.size()));
-    scene.lights.push_back(std::make_unique<QuadLight>(shape, radiance, builder.settings().lightSampling));
+    builder.addLight(object, "quad", std::make_unique<QuadLight>(shape, radiance, builder.settings().lightSampling));
 }
 
 }  // namespace penumbra

@@ -1,6 +1,8 @@
 #include "core/error.h"
 #include "scene/registry.h"
 
+#include <algorithm>
+
 #include "materials/matte.h"
 
 namespace penumbra {
@@ -71,6 +73,11 @@ std::vector<const TypeSpec*> allTypeSpecs() {
 const TypeSpec kTypeKeySpec{"section", "(typed entry)", "the key that names an entry's type",
                             {Param::string("type").required().means("the entry's type")}};
 
+Param lightGroupParam() {
+    return Param::string("group").defaultIs("`\"<type>_<index>\"` (e.g. `quad_0`)").means(
+        "light group for the `light_groups` and `shadow` AOVs: letters, digits and `_`; lights sharing it are one group");
+}
+
 Param materialParam() {
     return Param::string("material").defaultIs("grey matte").means("material name, from `materials`");
 }
@@ -102,6 +109,24 @@ void SceneBuilder::addMaterial(const std::string& name, std::unique_ptr<Material
     materialIndex_.emplace(name, uint32_t(scene_.materials.size()));
     scene_.materials.push_back(std::move(material));
     scene_.materialNames.push_back(name);
+}
+
+void SceneBuilder::addLight(Params& object, const char* type, std::unique_ptr<Light> light) {
+    const size_t index = scene_.lights.size();
+    std::string group = std::string(type) + "_" + std::to_string(index);
+    if (const std::optional<JsonValue> key = object.value("group")) {
+        group = key->string();
+        // The name becomes part of EXR channel names (light_<group>.R): a layer name every
+        // compositor reads, so nothing that separates layers or channels.
+        const bool valid = !group.empty() && std::all_of(group.begin(), group.end(), [](char ch) {
+            return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_';
+        });
+        if (!valid) key->fail("group \"" + excerpt(group) + "\" must be letters, digits and _ (it names EXR layers)");
+    }
+    const auto it = std::find(scene_.lightGroupNames.begin(), scene_.lightGroupNames.end(), group);
+    scene_.lightGroup.push_back(uint32_t(it - scene_.lightGroupNames.begin()));
+    if (it == scene_.lightGroupNames.end()) scene_.lightGroupNames.push_back(group);
+    scene_.lights.push_back(std::move(light));
 }
 
 uint32_t SceneBuilder::material(Params& object) {

@@ -53,6 +53,9 @@ class SceneBuilder {
     // The scene material a name (a JSON string) refers to.
     uint32_t materialNamed(const JsonValue& name);
     void addMaterial(const std::string& name, std::unique_ptr<Material> material);
+    // Adds a light of the given type with its light group: the optional "group" key
+    // (lightGroupParam()), by default "<type>_<index among the scene's lights>".
+    void addLight(Params& object, const char* type, std::unique_ptr<Light> light);
 
     // The prototype being built, or null at the top level.
     const Prototype* prototype() const { return prototype_; }
@@ -124,6 +127,7 @@ extern const TypeSpec kTransformSpec, kRotateSpec, kTextureSpec, kBumpSpec;
 // "type" of a typed entry, "material" of an object, "bump" of a material.
 extern const TypeSpec kTypeKeySpec;
 Param materialParam();
+Param lightGroupParam();
 Param bumpParam();
 
 // Parsers of the built-in types, one file each.

@@ -66,6 +66,10 @@ struct RenderScene {
     std::vector<std::unique_ptr<Material>> materials;
     std::vector<std::string> materialNames;
     std::vector<std::unique_ptr<Light>> lights;
+    // Light groups (a light's `group`): lightGroup[l] indexes lightGroupNames, in the order the
+    // groups first appear; every light is in exactly one, so the groups' beauties sum to the beauty.
+    std::vector<uint32_t> lightGroup;
+    std::vector<std::string> lightGroupNames;
     // Before `geometries`, which may hold instances of them (so they are destroyed after).
     std::vector<std::unique_ptr<Prototype>> prototypes;
     GeometryList geometries;  // registered with the tracer in this order

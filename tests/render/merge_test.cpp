@@ -251,3 +251,57 @@ TEST_F(Merge, TileAndSplitFlagsAreChecked) {
 
 }  // namespace
 }  // namespace penumbra
+
+namespace penumbra {
+namespace {
+
+// The compositing AOVs: tiles of every one merge bit for bit (copies); spp parts of the radiance
+// layers average to the whole render (half channels: within a few units of 2⁻¹¹); the AOVs whose
+// rule is "refused" (nearest-hit P and ids, ranked Cryptomatte, the shadow matte's ratio) stop an
+// spp merge with the channel named, and nothing is written.
+class MergeLayers : public Merge {
+  protected:
+    void renderLayers(const std::string& name, const std::string& aovs, const std::string& args) const {
+        const CliResult r = invoke(std::string(PENUMBRA_SOURCE_DIR) + "/scenes/seed.json -q -t 2 --resolution 48x36 --aovs " +
+                                   aovs + " " + args + " -o " + path(name));
+        ASSERT_EQ(r.status, 0) << r.err;
+    }
+};
+
+TEST_F(MergeLayers, TilesOfEveryLayerMergeBitForBit) {
+    const std::string all = "diffuse_direct,specular_direct,reflection,transmission,emission,light_groups,shadow,P,"
+                            "material_id,crypto_material";
+    renderLayers("whole.exr", all, "--spp 4");
+    renderLayers("t0.exr", all, "--spp 4 --tile 0/2");
+    renderLayers("t1.exr", all, "--spp 4 --tile 1/2");
+    const CliResult r = merge({"t0.exr", "t1.exr"}, "merged.exr");
+    ASSERT_EQ(r.status, 0) << r.err;
+    expectBitIdentical(readImage(path("whole.exr")), readImage(path("merged.exr")));
+}
+
+TEST_F(MergeLayers, SppPartsOfRadianceLayersAverageAndRankedIdsAreRefused) {
+    const std::string radiance = "diffuse_direct,specular_direct,reflection,transmission,emission,light_groups";
+    renderLayers("whole.exr", radiance, "--spp 16");
+    renderLayers("p0.exr", radiance, "--spp 16 --spp-split 0/2");
+    renderLayers("p1.exr", radiance, "--spp 16 --spp-split 1/2");
+    ASSERT_EQ(merge({"p0.exr", "p1.exr"}, "merged.exr").status, 0);
+    const Image whole = readImage(path("whole.exr")), merged = readImage(path("merged.exr"));
+    ASSERT_EQ(channelTypes(whole.spec), channelTypes(merged.spec));
+    for (size_t i = 0; i < whole.pixels.size(); ++i)
+        EXPECT_LE(std::abs(whole.pixels[i] - merged.pixels[i]), std::ldexp(1.0, -9) * std::abs(whole.pixels[i]) + 1e-7)
+            << whole.spec.channelnames[i % size_t(whole.spec.nchannels)];
+
+    for (const char* refused : {"crypto_material", "P", "material_id", "shadow"}) {
+        renderLayers("c0.exr", refused, "--spp 4 --spp-split 0/2");
+        renderLayers("c1.exr", refused, "--spp 4 --spp-split 1/2");
+        write("out.exr", "precious");
+        const CliResult r = merge({"c0.exr", "c1.exr"}, "out.exr");
+        EXPECT_EQ(r.status, 1) << refused;
+        EXPECT_NE(r.err.find(std::string("(AOV ") + refused + ") cannot be merged from spp parts"), std::string::npos)
+            << r.err;
+        EXPECT_EQ(read("out.exr"), "precious");
+    }
+}
+
+}  // namespace
+}  // namespace penumbra

@@ -11,7 +11,8 @@ Rendered renderText(const std::string& json, const std::vector<std::string>& ove
     const ThreadLimit limit(threads);
     const Accel accel(r.scene.scene.geometries);
     const PerspectiveCamera camera(r.scene.camera, r.scene.film.width, r.scene.film.height);
-    r.film = std::make_unique<Film>(r.scene.film.width, r.scene.film.height, r.scene.film.window, r.scene.output.aovs);
+    r.film = std::make_unique<Film>(r.scene.film.width, r.scene.film.height, r.scene.film.window, r.scene.output.aovs,
+                                    r.scene.scene.lightGroupNames);
     r.stats = renderImage(r.scene.scene, accel, camera, r.scene.render, *r.film);
     return r;
 }
