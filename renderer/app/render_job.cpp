@@ -10,6 +10,7 @@
 #include "app/progress.h"
 #include "app/signals.h"
 #include "core/file.h"
+#include "core/error.h"
 #include "core/memory.h"
 #include "core/parallel.h"
 #include "core/version.h"
@@ -181,6 +182,10 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options, s
     run.observer = &progress;
     TileLog restored;
     if (options.resume) {
+        // Checkpoints hold the film's own channels, not the compositing layers' buffer.
+        if (film.layerFloats() > 0)
+            throw Error(scenePath + ": --resume cannot restore the compositing AOVs (diffuse_direct … crypto_material) "
+                                    "yet; render without --resume, or without them in output.aovs");
         restored = readCheckpoint(checkpoint, fingerprintOf(scenePath, options, scene), film, stats.grid);
         run.resume = &restored;
         stats.tilesResumed = restored.doneCount();

@@ -309,3 +309,23 @@ TEST_F(CryptomatteRender, OiiotoolReadsTheChannels) {
 
 }  // namespace
 }  // namespace penumbra
+
+namespace penumbra {
+namespace {
+
+// Checkpoints do not hold the compositing layers yet: --resume refuses a render with them (a
+// resumed image would lack the layers of the tiles done before the interruption).
+TEST_F(CryptomatteRender, ResumeRefusesCompositingLayers) {
+    const std::string scene = (dir_ / "edge.json").string(), exr = (dir_ / "edge.exr").string();
+    const std::string err = (dir_ / "err.txt").string();
+    std::ofstream(scene) << edgeScene(1, "one");
+    const std::string command = std::string(PENUMBRA_BINARY) + " " + scene + " -o " + exr + " -q --resume 2> " + err;
+    EXPECT_NE(std::system(command.c_str()), 0);
+    std::ifstream in(err);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("--resume cannot restore the compositing AOVs"), std::string::npos) << text;
+    EXPECT_FALSE(std::filesystem::exists(exr));
+}
+
+}  // namespace
+}  // namespace penumbra
