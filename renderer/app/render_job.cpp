@@ -10,6 +10,7 @@
 #include "app/progress.h"
 #include "app/signals.h"
 #include "core/file.h"
+#include "core/error.h"
 #include "core/memory.h"
 #include "core/parallel.h"
 #include "core/version.h"
@@ -162,7 +163,7 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options, s
     stats.cropY0 = filmSettings.window.y0;
     stats.cropY1 = filmSettings.window.y1;
     const PerspectiveCamera camera(loaded.camera, filmSettings.width, filmSettings.height);
-    Film film(filmSettings.width, filmSettings.height, filmSettings.window, loaded.output.aovs);
+    Film film(filmSettings.width, filmSettings.height, filmSettings.window, loaded.output.aovs, scene.lightGroupNames);
     stats.grid = tileGridOf(film, loaded.render);
     stats.tileOrder = tileOrderName(loaded.render.tileOrder);
     stats.partitioner = partitionerName(loaded.render.partitioner);
@@ -181,6 +182,10 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options, s
     run.observer = &progress;
     TileLog restored;
     if (options.resume) {
+        // Checkpoints hold the film's own channels, not the compositing layers' buffer.
+        if (film.layerFloats() > 0)
+            throw Error(scenePath + ": --resume cannot restore the compositing AOVs (diffuse_direct … crypto_material) "
+                                    "yet; render without --resume, or without them in output.aovs");
         restored = readCheckpoint(checkpoint, fingerprintOf(scenePath, options, scene), film, stats.grid);
         run.resume = &restored;
         stats.tilesResumed = restored.doneCount();
@@ -223,6 +228,7 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options, s
     meta.tilesDoneCount = stats.tiles.doneCount();
     meta.tilesDone = stats.tiles.doneRanges();
     if (stats.interruptSignal) meta.interruptedBy = signalName(stats.interruptSignal);
+    if (hasAov(film.aovs(), Aov::CryptoMaterial)) meta.cryptomatte.push_back({"CryptoMaterial", scene.materialNames});
     // The EXR, the preview and the checkpoint are staged and committed together: any failure
     // before the commit leaves every existing output as it was (image/atomic_file.h).
     // An interrupted render's image is partial: it goes beside the output, never over it.
