@@ -74,15 +74,18 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
     const Vec3 originAbove = hit.spawnOrigin(hit.ng), originBelow = hit.spawnOrigin(-hit.ng);
     auto flush = [&] {
         light.sample(hit.p, pending, scratch.u, scratch.v, scratch.samples);
+        for (int i = 0; i < pending; ++i) {
+            const LightSample& ls = scratch.samples[i];
+            scratch.wi[i] = ls.wi;
+            scratch.weight[i] = ls.weight * std::abs(dot(hit.ns, ls.wi));
+        }
+        for (int l = 0; l < lobes; ++l)
+            bsdf.lobe(l).weightedF(hit.wo, pending, scratch.wi, scratch.weight, scratch.contribution[l]);
         int traced = 0;
         for (int i = 0; i < pending; ++i) {
             const LightSample& ls = scratch.samples[i];
-            const Color w = ls.weight * std::abs(dot(hit.ns, ls.wi));
             bool contributes = false;
-            for (int l = 0; l < lobes; ++l) {
-                scratch.contribution[i][l] = bsdf.lobe(l).f(hit.wo, ls.wi) * w;
-                contributes = contributes || !scratch.contribution[i][l].isBlack();
-            }
+            for (int l = 0; l < lobes; ++l) contributes = contributes || !scratch.contribution[l][i].isBlack();
             scratch.slot[i] = -1;
             if (!contributes) continue;  // behind the surface or the light
             Ray& ray = scratch.rays[traced];
@@ -105,9 +108,9 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
                 stream.seenMax = max(stream.seenMax, seen);
             }
             if (visible)
-                for (int l = 0; l < lobes; ++l) stream.visible[l] += scratch.contribution[i][l];
+                for (int l = 0; l < lobes; ++l) stream.visible[l] += scratch.contribution[l][i];
             if (keepWeights)
-                for (int l = 0; l < lobes; ++l) stream.weight[l].add(channelSum(scratch.contribution[i][l]), visible);
+                for (int l = 0; l < lobes; ++l) stream.weight[l].add(channelSum(scratch.contribution[l][i]), visible);
         }
         pending = 0;
     };

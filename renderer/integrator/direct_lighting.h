@@ -24,7 +24,9 @@ struct ShadowScratch {
     float u[kBatch], v[kBatch];
     LightStream* stream[kBatch];
     LightSample samples[kBatch];
-    Color contribution[kBatch][Bsdf::kMaxLobes];  // f·|cos|·Le/pdf per lobe, if the ray is not blocked
+    Vec3 wi[kBatch];                              // a sample's direction, contiguous for Lobe::weightedF
+    Color weight[kBatch];                         // |cos θi|·Le/pdf of a sample
+    Color contribution[Bsdf::kMaxLobes][kBatch];  // f·|cos|·Le/pdf per lobe, if the ray is not blocked
     int slot[kBatch];                       // ray index of a sample, -1 when it needs no ray
     Ray rays[kBatch];
     uint8_t blocked[kBatch];

@@ -12,12 +12,15 @@
 
 namespace penumbra {
 
-class LambertLobe final : public Lobe {
+class LambertLobe final : public LobeOf<LambertLobe> {
   public:
-    LambertLobe(const Color& kd, const Vec3& ns) : Lobe(LobeType::Diffuse), kd_(kd), ns_(ns) {}
+    LambertLobe(const Color& kd, const Vec3& ns) : LobeOf(LobeType::Diffuse), kd_(kd), ns_(ns) {}
 
-    Color f(const Vec3& wo, const Vec3& wi) const override {
-        return reflects(wo, wi) ? kd_ * float(1.0 / M_PI) : Color();
+    // Written so that everything but dot(ns, wi) is unconditional and loop-invariant in a batch.
+    Color value(const Vec3& wo, const Vec3& wi) const {
+        const Color f = kd_ * float(1.0 / M_PI);
+        const bool seen = dot(ns_, wo) > 0;
+        return seen && dot(ns_, wi) > 0 ? f : Color();
     }
     float pdf(const Vec3& wo, const Vec3& wi) const override {
         return reflects(wo, wi) ? dot(ns_, wi) * float(1.0 / M_PI) : 0.0f;

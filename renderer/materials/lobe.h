@@ -1,7 +1,10 @@
 // Lobe: one non-delta part of a BSDF at one hit — textures evaluated, frame fixed — that direct
 // lighting evaluates against light samples. Directions are unit and point away from the surface
 // (wo toward the viewer, wi toward the light); the shading normal ns faces wo.
-//  - f(wo, wi): the BSDF value, sr⁻¹, without the cosine.
+//  - f(wo, wi): the BSDF value, sr⁻¹, without the cosine; weightedF(wo, count, wi, weight, values)
+//    the same for a batch of directions, each value times its weight (values[i] =
+//    f(wo, wi[i])·weight[i]): one virtual call per lobe and batch of light samples, not one per
+//    shadow sample. A concrete lobe derives from LobeOf<itself> and writes its value once, inline.
 //  - sample(wo, u1, u2, wi) draws wi from (u1, u2) ∈ [0,1)² with density pdf(wo, wi) per unit
 //    solid angle (for tests and for transport that bounces off lobes; Whitted transport
 //    itself samples only lights).
@@ -28,6 +31,7 @@ class Lobe {
     LobeType type() const { return type_; }
 
     virtual Color f(const Vec3& wo, const Vec3& wi) const = 0;
+    virtual void weightedF(const Vec3& wo, int count, const Vec3* wi, const Color* weight, Color* values) const = 0;
     virtual float pdf(const Vec3& wo, const Vec3& wi) const = 0;
     // False when (u1, u2) maps to no direction above the surface.
     virtual bool sample(const Vec3& wo, float u1, float u2, Vec3& wi) const = 0;
@@ -44,6 +48,26 @@ class Lobe {
 
   private:
     LobeType type_;
+};
+
+// The per-direction and batched f of lobe L from L's inline `Color value(wo, wi) const`, so the
+// batch loop calls it directly (inlined) and both forms give the same bits.
+template <typename L>
+class LobeOf : public Lobe {
+  public:
+    Color f(const Vec3& wo, const Vec3& wi) const final { return self().value(wo, wi); }
+    void weightedF(const Vec3& wo, int count, const Vec3* wi, const Color* weight, Color* values) const final {
+        // Copies the stores to values cannot alias, so the lobe's constants stay in registers.
+        const L lobe = self();
+        const Vec3 out = wo;
+        for (int i = 0; i < count; ++i) values[i] = lobe.value(out, wi[i]) * weight[i];
+    }
+
+  protected:
+    using Lobe::Lobe;
+
+  private:
+    const L& self() const { return static_cast<const L&>(*this); }
 };
 
 }  // namespace penumbra

@@ -19,14 +19,14 @@
 
 namespace penumbra {
 
-class PhongLobe final : public Lobe {
+class PhongLobe final : public LobeOf<PhongLobe> {
   public:
     static constexpr int kMaxClosedFormExponent = 1024;
 
     PhongLobe(const Color& ks, float exponent, const Vec3& ns, const Vec3& wo)
-        : Lobe(LobeType::Glossy), ks_(ks), exponent_(exponent), ns_(ns), r_(reflect(wo, ns)) {}
+        : LobeOf(LobeType::Glossy), ks_(ks), exponent_(exponent), ns_(ns), r_(reflect(wo, ns)) {}
 
-    Color f(const Vec3& wo, const Vec3& wi) const override {
+    Color value(const Vec3& wo, const Vec3& wi) const {
         if (!reflects(wo, wi)) return {};
         const float cosAlpha = dot(r_, wi);
         if (!(cosAlpha > 0)) return {};
