@@ -11,7 +11,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool closestCrossing(const Cone& k, const Ray& ray, LocalRay& local, AxialCrossing& x) {
-    if (!k.local.toLocal(ray, local) || !local.passesWithin(k.boundingRadiusSquared())) return false;
+    if (!k.local.toLocal(ray, k.boundingRadiusSquared(), local)) return false;
     const Span side = k.sideSpan(local);
     if (side.isEmpty()) return false;
     return firstCrossing(local, side, slabSpan(local, k.halfHeight), k.caps, ray.tMin, ray.tMax, x);

@@ -8,7 +8,7 @@ namespace penumbra {
 
 namespace {
 bool closestCrossing(const Cylinder& c, const Ray& ray, LocalRay& local, AxialCrossing& x) {
-    if (!c.local.toLocal(ray, local) || !local.passesWithin(c.boundingRadiusSquared())) return false;
+    if (!c.local.toLocal(ray, c.boundingRadiusSquared(), local)) return false;
     const Span side = c.sideSpan(local);
     if (side.isEmpty()) return false;
     return firstCrossing(local, side, slabSpan(local, c.halfHeight), c.caps, ray.tMin, ray.tMax, x);

@@ -11,7 +11,7 @@ namespace {
 // The crossing of the plane z = 0 inside the radius with tMin < t < tMax; p is the local point.
 bool closestCrossing(const Disk& disk, const Ray& ray, Vec3d& p, float& t) {
     LocalRay lr;
-    if (!disk.local.toLocal(ray, lr) || lr.d.z == 0 || !lr.passesWithin(disk.radius * disk.radius)) return false;
+    if (!disk.local.toLocal(ray, disk.radius * disk.radius, lr) || lr.d.z == 0) return false;
     const double tLocal = -lr.o.z / lr.d.z;
     p = {lr.o.x + tLocal * lr.d.x, lr.o.y + tLocal * lr.d.y, 0};
     if (!(p.x * p.x + p.y * p.y <= disk.radius * disk.radius)) return false;

@@ -14,7 +14,7 @@ ShapeFrame ShapeFrame::make(const Vec3d& centre, const Vec3d& axis) {
 
 ShapeFrame ShapeFrame::worldAxes(const Vec3d& centre) { return {centre, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}; }
 
-bool ShapeFrame::toLocal(const Ray& ray, LocalRay& out) const {
+bool ShapeFrame::toLocal(const Ray& ray, double radiusSquared, LocalRay& out) const {
     if (!isFinite(ray.o) || !isFinite(ray.d)) return false;
     // Zero or denormal direction (a flushed-to-zero thread would see zero anyway).
     if (maxComponent(abs(ray.d)) < FLT_MIN) return false;
@@ -23,7 +23,9 @@ bool ShapeFrame::toLocal(const Ray& ray, LocalRay& out) const {
     const Vec3d dHat = d * (1 / length);
     const Vec3d f = Vec3d(ray.o) - centre;
     const double tShift = -dot(f, dHat);
-    out = {frame.toLocal(f + dHat * tShift), frame.toLocal(dHat), tShift, length};
+    const Vec3d closest = f + dHat * tShift;
+    if (!(dot(closest, closest) <= radiusSquared * (1 + 1e-9))) return false;
+    out = {frame.toLocal(closest), frame.toLocal(dHat), tShift, length};
     return true;
 }
 

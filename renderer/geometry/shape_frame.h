@@ -38,9 +38,6 @@ struct LocalRay {
 
     float worldT(double tLocal) const { return float((tShift + tLocal) / length); }
     Vec3d at(double tLocal) const { return o + d * tLocal; }
-    // False when the ray passes farther than sqrt(radiusSquared) from the centre: nothing of a
-    // shape inside that sphere can be hit (the cheap early out for rays the box let by).
-    bool passesWithin(double radiusSquared) const { return dot(o, o) <= radiusSquared * (1 + 1e-9); }
 };
 
 // A point of a shape's surface with its outward normal, tangents and parameters, in local
@@ -62,8 +59,11 @@ struct ShapeFrame {
     static ShapeFrame worldAxes(const Vec3d& centre);
 
     // False, with `out` untouched, for a ray no shape can hit: a non-finite origin or direction,
-    // or a direction whose components are all zero or denormal.
-    bool toLocal(const Ray& ray, LocalRay& out) const;
+    // or a direction whose components are all zero or denormal; and for one that passes farther
+    // than sqrt(radiusSquared) from the centre, since nothing of a shape inside that sphere can be
+    // hit (the cheap early out for rays the box let by, most shadow rays near a shape: decided
+    // before the rotation into the frame, which distances do not depend on).
+    bool toLocal(const Ray& ray, double radiusSquared, LocalRay& out) const;
 
     Vec3d pointToWorld(const Vec3d& pLocal) const { return centre + frame.fromLocal(pLocal); }
     Vec3 vectorToWorld(const Vec3d& vLocal) const { return Vec3(frame.fromLocal(vLocal)); }

@@ -10,7 +10,7 @@ namespace penumbra {
 namespace {
 // The first end of the ball's span with tMin < t < tMax.
 bool closestCrossing(const Sphere& sphere, const Ray& ray, LocalRay& local, double& tLocal, float& t) {
-    if (!sphere.local.toLocal(ray, local)) return false;
+    if (!sphere.local.toLocal(ray, INFINITY, local)) return false;
     const Span s = sphere.span(local);
     if (s.isEmpty()) return false;
     for (const double x : {s.lo, s.hi}) {
