@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds integrator_bench (tools/bench/integrator/integrator_bench.cpp; its header says what is
-# measured and how) and runs it on scenes/default.json and scenes/cones.json: the full render
+# measured and how) and runs it on scenes/default.json, scenes/cones.json and scenes/analytic_wall.json
+# (issue 13's analytic-heavy scene: user geometry before a large lit floor and wall): the full render
 # (loadScene -> Accel -> renderImage) against bare Embree tracing the same ray workload, at 1 and
 # 2 threads, and the 1 -> 2 thread speed-up. Defaults 320x240, 16 spp, 5 runs; extra arguments go
 # to the benchmark (--resolution WxH, --spp N, --runs N). Prints the markdown tables on stdout and
@@ -23,7 +24,7 @@ trap 'rm -f "$LOG" "$TABLES_FILE"' EXIT
 LOAD_BEFORE="$(cut -d' ' -f1-3 /proc/loadavg)"
 echo "waiting for $LOCK, then measuring (a minute or two)..." >&2
 # stdout (the tables) to a file, stderr (every run) to the terminal and the log.
-flock "$LOCK" "$BUILD_DIR/integrator_bench" "$@" scenes/default.json scenes/cones.json 2>&1 >"$TABLES_FILE" |
+flock "$LOCK" "$BUILD_DIR/integrator_bench" "$@" scenes/default.json scenes/cones.json scenes/analytic_wall.json 2>&1 >"$TABLES_FILE" |
   tee "$LOG" >&2
 TABLES="$(cat "$TABLES_FILE")"
 echo "$TABLES"

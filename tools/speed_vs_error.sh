@@ -4,7 +4,7 @@
 #     tools/convergence_strategies.json at 192×144, 2 threads, timings as medians of 3 runs, via
 #     tools/convergence.sh. Tables go to tools/reports/convergence_<scene>.md, plots and CSVs to
 #     out/convergence/<scene>/ (the plot is copied beside the table).
-#  2. Penumbra against Mitsuba 3 on the four diffuse soft-shadow scenes at 512×384, 2 threads
+#  2. Penumbra against Mitsuba 3 on the five diffuse soft-shadow scenes at 512×384, 2 threads
 #     (tools/convergence_mitsuba.json; needs Mitsuba in .venv-tools/, which tools/compare_mitsuba.sh
 #     installs) →
 #     tools/reports/convergence_mitsuba_<scene>.{md,png}.
@@ -12,7 +12,8 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 mkdir -p "$ROOT/tools/reports"
-for scene in default cones seed; do
+# analytic_wall and whitted: issue 13's analytic-heavy matte scene and its Whitted scene (glass, mirror).
+for scene in default cones seed analytic_wall whitted; do
   "$ROOT/tools/convergence.sh" "$ROOT/scenes/$scene.json" --config "$ROOT/tools/convergence_strategies.json" \
     --set film.width=192 --set film.height=144 --targets 1e-3,1e-4 --threads 2 --repeats 3 \
     --markdown-out "$ROOT/tools/reports/convergence_$scene.md" "$@"
@@ -32,5 +33,6 @@ mitsuba_compare() {
 mitsuba_compare cylinders compare_cylinders.json "$@"
 mitsuba_compare cones compare_cones.json "$@"
 mitsuba_compare cones_scene cones.json "$@"
+mitsuba_compare analytic_wall analytic_wall.json "$@"
 mitsuba_compare default_quad_light default.json \
   --set 'lights=[{"type": "quad", "corner": [-0.9, 3.6, -1.2], "edge_u": [1.8, 0, 0], "edge_v": [0, 0, 1.2], "radiance": [14, 13, 12]}]' "$@"
