@@ -134,9 +134,28 @@ double polygonPhongMoment(const Vec3d& p, const Vec3d& n, const Vec3d& r, int ex
     return std::max(0.0, moment);
 }
 
+// Lambert's formula itself rather than the order-0 moment about n (the same quantity): no second
+// clip, no orientation pass, no recurrence terms — a third fewer instructions per call, and the
+// ratio estimator calls it once per shading point and light.
 double polygonProjectedSolidAngle(const Vec3d& p, const Vec3d& n, const Vec3d* vertices, int count) {
-    // max(0, n·ω)⁰·max(0, n·ω): the moment of order 0 about n itself.
-    return polygonPhongMoment(p, n, n, 0, vertices, count);
+    count = std::min(count, kMaxPolygonVertices);
+    Vec3d above[kMaxPolygonVertices + 1];
+    const int m = clipToHalfSpace(p, n, vertices, count, above);
+    if (m < 3) return 0.0;
+    Vec3d u[kMaxPolygonVertices + 1];
+    for (int i = 0; i < m; ++i) u[i] = normalize(above[i] - p);
+    // Σ θᵢ (n·Γᵢ) has one sign for the clipped (convex) polygon, set by its winding.
+    double sum = 0;
+    for (int i = 0; i < m; ++i) {
+        const Vec3d& ui = u[i];
+        const Vec3d& uj = u[(i + 1) % m];
+        const Vec3d c = cross(ui, uj);
+        const double sinTheta = length(c);
+        if (sinTheta == 0) continue;  // an edge seen end-on contributes nothing
+        // atan2 keeps Θ accurate for tiny angles where acos loses all digits.
+        sum += std::atan2(sinTheta, std::clamp(dot(ui, uj), -1.0, 1.0)) * (dot(n, c) / sinTheta);
+    }
+    return 0.5 * std::abs(sum);
 }
 
 }  // namespace penumbra
