@@ -159,7 +159,7 @@ TEST(Scheduler, CostAovIsEachPixelsShareOfTheBusyTime) {
     // Pixel times nest inside tile times on the same clock, so the sum cannot exceed the busy
     // time (float rounding aside); what is missing is the loop around the pixels — 0–5 % on a
     // quiet machine, more when the thread is preempted between two pixels (a loaded CI host), so
-    // the lower bound leaves room for that: a cost AOV missing a pixel in five still fails it.
+    // the lower bound leaves room for that: a cost AOV missing a quarter of the pixels still fails it.
     EXPECT_LE(sum, busy * 1.001);
     EXPECT_GE(sum, busy * 0.80);
 }
