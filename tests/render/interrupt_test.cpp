@@ -76,7 +76,9 @@ class Interrupt : public testing::Test {
         more.insert(more.end(), {"-t", "2"});
         const pid_t pid = test::startPenumbra(args(out, more), path("stderr.txt"), ignoreSigint);
         EXPECT_GT(pid, 0);
-        EXPECT_TRUE(test::waitForText(path("stderr.txt"), "10% (", 60)) << readText(path("stderr.txt"));
+        // A progress line after the first (0 %): some tiles are done. Which percentage comes first
+        // depends on the machine's load, so any will do.
+        EXPECT_TRUE(test::waitForText(path("stderr.txt"), "% (", 60, 2)) << readText(path("stderr.txt"));
         const auto sent = std::chrono::steady_clock::now();
         kill(pid, signal);
         const int status = test::waitFor(pid, 60);

@@ -58,10 +58,13 @@ int waitFor(pid_t pid, double seconds) {
     }
 }
 
-bool waitForText(const std::string& file, const std::string& text, double seconds) {
+bool waitForText(const std::string& file, const std::string& text, double seconds, int times) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (std::chrono::steady_clock::now() < deadline) {
-        if (readText(file).find(text) != std::string::npos) return true;
+        const std::string content = readText(file);
+        int found = 0;
+        for (size_t at = content.find(text); at != std::string::npos && found < times; at = content.find(text, at + 1)) ++found;
+        if (found >= times) return true;
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     return false;

@@ -22,8 +22,8 @@ pid_t startPenumbra(const std::vector<std::string>& args, const std::string& std
 // ended it, or -1 (after killing it) if it did not end in time.
 int waitFor(pid_t pid, double seconds);
 
-// Waits up to `seconds` until `file` contains `text`; whether it did.
-bool waitForText(const std::string& file, const std::string& text, double seconds);
+// Waits up to `seconds` until `file` contains `text` at least `times` times; whether it did.
+bool waitForText(const std::string& file, const std::string& text, double seconds, int times = 1);
 
 std::string readText(const std::string& file);
 
