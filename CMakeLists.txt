@@ -62,6 +62,12 @@ if(PENUMBRA_SANITIZE)
   add_compile_definitions(PENUMBRA_DCHECKS)
   add_compile_options(-fsanitize=${PENUMBRA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${PENUMBRA_SANITIZE})
+  # RapidJSON's one undefined-behaviour report under clang (tools/ubsan_ignorelist.txt says
+  # which); json_document.cpp is the only file that includes RapidJSON.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND PENUMBRA_SANITIZE MATCHES "undefined")
+    set_source_files_properties(renderer/scene/json_document.cpp PROPERTIES
+      COMPILE_OPTIONS -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/tools/ubsan_ignorelist.txt)
+  endif()
 endif()
 # PENUMBRA_FUZZ (clang): every module instrumented for libFuzzer's coverage; the fuzz_<target>
 # binaries are at the end of this file.

@@ -8,7 +8,8 @@
 # finding (crash, sanitizer report, failed CHECK, a run over 10 s, or over 2 GiB) stops that
 # target, its input is left in build-fuzz/findings/<target>/ and the script exits 1. To keep a
 # finding as a regression test once it is fixed: copy it into tests/fuzz/corpus/<target>/ (the
-# ctest Fuzz.Replay.<target> replays that folder with any compiler).
+# ctest Fuzz.Replay.<target> replays that folder with any compiler). Each run starts with empty
+# findings folders. Exit status 0, 1 on a finding, 77 when clang cannot be installed.
 # Prints one line per target: executions, new corpus inputs, findings.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
@@ -19,8 +20,11 @@ BUILD="${PENUMBRA_FUZZ_BUILD_DIR:-$ROOT/build-fuzz}"
 if ! command -v clang++ >/dev/null || ! ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a >/dev/null 2>&1; then
   echo "penumbra fuzz: installing clang" >&2
   sudo=(); [ "$(id -u)" -ne 0 ] && sudo=(sudo)
-  "${sudo[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev >&2
+  if ! { "${sudo[@]}" apt-get update -qq &&
+         DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev >&2; }; then
+    echo "penumbra fuzz: clang and libFuzzer cannot be installed" >&2
+    exit 77  # tools/test.sh: skipped, not failed
+  fi
 fi
 if [ ! -f "$BUILD/build.ninja" ]; then
   CXX=clang++ cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -37,6 +41,7 @@ cmake --build "$BUILD" --target "${build_targets[@]}" -- -j"$(nproc)" >&2
 status=0
 for t in "${TARGETS[@]}"; do
   corpus="$BUILD/corpus/$t" findings="$BUILD/findings/$t"
+  rm -rf "$findings"  # this run's findings only: a kept input lives in tests/fuzz/corpus/
   mkdir -p "$corpus" "$findings"
   seeds=("$ROOT/tests/fuzz/corpus/$t")
   [ "$t" = scene_json ] && seeds+=("$ROOT/scenes")

@@ -3,8 +3,13 @@
 # the Release build (build/), then again in a Debug build with AddressSanitizer,
 # UndefinedBehaviorSanitizer and the hot paths' DCHECKs (build-sanitize/; every test but the
 # Mitsuba agreement, which tests numbers, not memory, and the farm's Dask and Slurm runs, which
-# test the engines around penumbra, not its memory). Extra arguments go to both ctest runs
-# (e.g. -R Parser). PENUMBRA_SANITIZED_TESTS=0 skips the second pass.
+# test the engines around penumbra, not its memory); then the threaded tests under
+# ThreadSanitizer (build-tsan/, RelWithDebInfo: only render_tests, scene_tests and penumbra are
+# built; TSAN_TESTS below says which run); then each libFuzzer target for PENUMBRA_FUZZ_SECONDS
+# (default 20; 0 skips) from its corpus (tools/fuzz.sh, build-fuzz/; skipped with a message where
+# Debian's clang cannot be installed). A finding in any pass fails the run. Extra arguments go to
+# the first two ctest runs (e.g. -R Parser). PENUMBRA_SANITIZED_TESTS=0 skips every pass after
+# the first.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 "$ROOT/tools/setup.sh"
@@ -18,3 +23,27 @@ PENUMBRA_BUILD_DIR="$ROOT/build-sanitize" PENUMBRA_BUILD_TYPE=Debug PENUMBRA_SAN
 cd "$ROOT/build-sanitize"
 ASAN_OPTIONS="abort_on_error=1:detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
   ctest --output-on-failure -j"$(nproc)" -E 'MitsubaAgreement|Farm\.(dask|slurm)' "$@"
+
+# The tests that run the tile-parallel renderer on several threads (Determinism, Scheduler and
+# Checkpoint in-process; Interrupt through the penumbra binary, also built with TSan, while its
+# signal handler and the tiles in flight meet) and the JSON loader's second thread (JsonReader).
+TSAN_TESTS='^(Determinism|Scheduler|Checkpoint|Interrupt|JsonReader)\.'
+echo "penumbra test: the threaded tests under ThreadSanitizer, RelWithDebInfo" >&2
+PENUMBRA_BUILD_DIR="$ROOT/build-tsan" PENUMBRA_BUILD_TYPE=RelWithDebInfo PENUMBRA_SANITIZE=thread \
+  "$ROOT/tools/setup.sh" render_tests scene_tests penumbra
+cd "$ROOT/build-tsan"
+TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$ROOT/tools/tsan.supp" \
+  ctest --output-on-failure -j"$(nproc)" -R "$TSAN_TESTS"
+
+fuzz_seconds="${PENUMBRA_FUZZ_SECONDS:-20}"
+[ "$fuzz_seconds" = 0 ] && exit 0
+echo "penumbra test: each fuzz target for $fuzz_seconds s (clang, ASan + UBSan)" >&2
+set +e
+"$ROOT/tools/fuzz.sh" "$fuzz_seconds"
+rc=$?
+set -e
+if [ "$rc" -eq 77 ]; then
+  echo "penumbra test: fuzzing skipped: Debian's clang and libFuzzer cannot be installed here" >&2
+  exit 0
+fi
+exit "$rc"

@@ -91,6 +91,9 @@ NpyArray::NpyArray(const std::string& path) : path_(path), file_(path, "array fi
             throw Error(where + ": cannot read the shape " + excerpt(shape, 40));
     }
     if (shape_.size() > 2) throw Error(where + ": " + std::to_string(shape_.size()) + " dimensions (1 or 2 are read)");
+    // The byte count too: a shape whose elements fit a size_t but whose bytes wrap to the file's
+    // size would promise data the file does not hold.
+    if (elements > std::numeric_limits<size_t>::max() / itemSize_) throw Error(where + ": the shape overflows");
     const size_t bytes = elements * itemSize_;
     if (size - dataOffset != bytes)
         throw Error(where + ": the header promises " + std::to_string(bytes) + " bytes of data (" + describe() +
