@@ -144,6 +144,8 @@ TEST(BulkSets, MalformedColumnsAreRefusedNamingFileAndProblem) {
         {"wrong width", npy("wide", "<f4", "(3, 2)", bytes(nine).substr(0, 24)), {"/objects/0/base", "shape (3, 2)"}},
         {"fewer rows than the others", npy("rows", "<f4", "(2, 3)", bytes(nine).substr(0, 24)), {"3 rows, but base has 2"}},
         {"three dimensions", npy("dims", "<f4", "(3, 3, 1)", bytes(nine)), {"3 dimensions"}},
+        // 2^32 * 2^31 elements fit a size_t, their 2^65 bytes wrap to 0 = the data held (fuzz_npy).
+        {"byte count that wraps", npy("wraps", "<f4", "(4294967296, 2147483648)", ""), {"the shape overflows"}},
         {"NaN in a row", npy("nan", "<f4", "(3, 3)", bytes(withNan)), {"row 1", "not a finite"}},
         {"beyond the scene range", npy("huge", "<f4", "(3, 3)", bytes(withHuge)), {"row 2"}},
         {"a directory", folder().string(), {"/objects/0/base"}},
