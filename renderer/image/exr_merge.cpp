@@ -291,12 +291,17 @@ void finish(std::vector<MergedChannel>& merged, const std::optional<PooledMoment
 }
 
 Imf::Header mergedHeader(const std::vector<Part>& parts, const PixelBounds& window, int spp) {
-    Imf::Header header = parts[0].header;
+    // The first part's attributes but the tile's and the file-structure ones. Copied one by one
+    // rather than erased: OpenEXR 3.1's Header::erase drops an attribute without freeing it.
+    Imf::Header header;
+    for (auto it = parts[0].header.begin(); it != parts[0].header.end(); ++it) {
+        const std::string name = it.name();
+        bool dropped = name == kTileAttribute || name == kTiledWindowAttribute;
+        for (const char* structural : {"tiles", "chunkCount", "type", "name", "version"}) dropped = dropped || name == structural;
+        if (!dropped) header.insert(name, it.attribute());
+    }
     header.dataWindow() = boxOf(window);
     header.insert(kSampleRangeAttribute, Imf::V2iAttribute(Imath::V2i(0, spp)));
-    header.erase(kTileAttribute);
-    header.erase(kTiledWindowAttribute);
-    for (const char* structural : {"tiles", "chunkCount", "type", "name", "version"}) header.erase(structural);
     double seconds = 0;
     for (const Part& p : parts)
         if (const auto* t = attribute<Imf::FloatAttribute>(p, "penumbra:renderTime")) seconds += t->value();
