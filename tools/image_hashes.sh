@@ -10,12 +10,8 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD_DIR="${PENUMBRA_BUILD_DIR:-$ROOT/build}"
-VENV="$ROOT/.venv-tools"
-if ! "$VENV/bin/python" -c "import OpenEXR, numpy" 2>/dev/null; then
-  mkdir -p "$VENV"
-  flock "$VENV" bash -c '[ -x "$1/bin/python" ] || python3 -m venv "$1"' _ "$VENV"
-  flock "$VENV" "$VENV/bin/pip" install -q --disable-pip-version-check numpy "OpenEXR>=3.3,<4" >&2
-fi
+source "$ROOT/tools/venv.sh"
+tools_venv "OpenEXR, numpy" numpy "OpenEXR>=3.3,<4"
 OUT="$(mktemp -d)"
 trap 'rm -rf "$OUT"' EXIT
 cd "$ROOT"

@@ -8,15 +8,11 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD_DIR="${PENUMBRA_BUILD_DIR:-$ROOT/build}"
-VENV="$ROOT/.venv-tools"
+source "$ROOT/tools/venv.sh"
 if [ ! -f "$BUILD_DIR/build.ninja" ]; then
   cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >&2
 fi
 cmake --build "$BUILD_DIR" --target penumbra integrator_bench >&2
-if ! "$VENV/bin/python" -c "import numpy" 2>/dev/null; then
-  mkdir -p "$VENV"
-  flock "$VENV" bash -c '[ -x "$1/bin/python" ] || python3 -m venv "$1"' _ "$VENV"
-  flock "$VENV" "$VENV/bin/pip" install -q --disable-pip-version-check numpy >&2
-fi
+tools_venv numpy numpy
 exec "$VENV/bin/python" "$ROOT/tools/large_scene_bench.py" --penumbra "$BUILD_DIR/penumbra" \
   --integrator-bench "$BUILD_DIR/integrator_bench" "$@"

@@ -8,13 +8,8 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 PENUMBRA="$ROOT/build/penumbra"
 [ "${1:-}" = "--penumbra" ] && PENUMBRA="$2"
-VENV="$ROOT/.venv-tools"
-if ! "$VENV/bin/python" -c "import numpy, OpenEXR" 2>/dev/null; then
-  mkdir -p "$VENV"
-  { flock "$VENV" bash -c '[ -x "$1/bin/python" ] || python3 -m venv "$1"' _ "$VENV" &&
-    flock "$VENV" "$VENV/bin/pip" install -q --disable-pip-version-check numpy "OpenEXR>=3.3,<4"; } >&2 ||
-    { echo "SKIPPED: numpy/OpenEXR not installable here" >&2; exit 77; }
-fi
+source "$ROOT/tools/venv.sh"
+tools_venv "numpy, OpenEXR" numpy "OpenEXR>=3.3,<4" >&2 || { echo "SKIPPED: numpy/OpenEXR not installable here" >&2; exit 77; }
 OUT="$(mktemp -d)"
 trap 'rm -rf "$OUT"' EXIT
 render() {
