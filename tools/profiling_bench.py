@@ -3,6 +3,7 @@
 in (the normal build) against compiled out, and with --trace against without.
 
     tools/profiling_bench.py [--rounds 7] [--baseline BINARY] [--trace-only] [--scenes S...] [--set KEY=VALUE ...]
+    tools/profiling_bench.py --instructions [--scenes S...]
 
 Builds build-nocounters/ (Release, -DPENUMBRA_WORK_COUNTERS=OFF) beside build/, then renders each
 scene on 2 threads in rounds; a round runs every variant once, in turn, so a change of the
@@ -14,6 +15,12 @@ the commit before the tile scheduler). Reports medians of the render phase and o
 wall time, and each variant's median ratio to `no counters` over the rounds, to
 tools/reports/profiling_overhead.md. --trace-only leaves out `no counters` (no second build; the
 ratios are then to `counters`). Holds /tmp/penumbra-measure.lock while timing.
+
+--instructions counts instructions instead of timing (valgrind's callgrind, 1 thread, 160×120):
+noise-free on a loaded machine. Each variant renders at 1 and at 9 spp; (Ir@9 − Ir@1)/8 is the
+render's instructions per sample per pixel, where the counters' cost shows, and Ir@9 the whole
+process's, where --trace's (written after the render) shows. Writes
+tools/reports/profiling_instructions.md.
 """
 import argparse
 import fcntl
@@ -54,6 +61,38 @@ def run(binary, scene, extra, overrides):
         return json.loads(Path(f"{tmp}/s.json").read_text())["seconds"]["render"], wall, cpu
 
 
+def instructions(binary, scene, extra, spp):
+    """Instructions the whole process executes (callgrind), 1 thread, 160×120 at `spp`."""
+    with tempfile.TemporaryDirectory() as tmp:
+        cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={tmp}/cg.out", binary, scene, "-q", "-t", "1",
+               "-o", f"{tmp}/o.exr", "--set", "output.preview=null", "--set", "film.width=160", "--set",
+               "film.height=120", "--set", f"render.spp={spp}"] + [a.replace("TMP", tmp) for a in extra]
+        subprocess.run(cmd, check=True, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        for line in Path(f"{tmp}/cg.out").read_text().splitlines():
+            if line.startswith("summary:"):
+                return int(line.split()[1])
+    raise RuntimeError("callgrind wrote no summary")
+
+
+def instructions_report(args, variants):
+    lines = ["# What profiling costs, in instructions", "",
+             f"Command: `tools/profiling_bench.py {' '.join(sys.argv[1:])}`, "
+             f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; valgrind callgrind, 1 thread, 160×120.", "",
+             "per spp: (Ir at 9 spp − Ir at 1 spp)/8, the render's instructions per sample per pixel; process: Ir of "
+             "the whole 9-spp process. Ratios to `no counters` (the -DPENUMBRA_WORK_COUNTERS=OFF build).", "",
+             "| scene | variant | per spp Ir | ratio | process Ir | ratio |", "|---|---|---:|---:|---:|---:|"]
+    for scene in args.scenes:
+        counts = {name: (instructions(b, scene, e, 1), instructions(b, scene, e, 9)) for name, b, e in variants}
+        base_one, base_nine = counts[variants[0][0]]
+        for name, (one, nine) in counts.items():
+            lines.append(f"| `{Path(scene).stem}` | {name} | {(nine - one) / 8:,.0f} | "
+                         f"{(nine - one) / (base_nine - base_one):.4f} | {nine:,} | {nine / base_nine:.4f} |")
+        print(f"profiling_bench: {scene} done", file=sys.stderr)
+    out = ROOT / "tools" / "reports" / "profiling_instructions.md"
+    out.write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--rounds", type=int, default=7)
@@ -61,10 +100,14 @@ def main():
     parser.add_argument("--scenes", nargs="+", default=SCENES)
     parser.add_argument("--set", action="append", default=[])
     parser.add_argument("--trace-only", action="store_true")
+    parser.add_argument("--instructions", action="store_true")
     args = parser.parse_args()
     variants = [] if args.trace_only else [("no counters", build_without_counters(), [])]
     variants += [("counters", str(ROOT / "build" / "penumbra"), []),
                  ("counters + --trace", str(ROOT / "build" / "penumbra"), ["--trace", "TMP/t.json"])]
+    if args.instructions:
+        instructions_report(args, variants)
+        return
     reference = variants[0][0]
     if args.baseline:
         variants.append(("baseline", args.baseline, []))

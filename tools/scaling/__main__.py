@@ -7,11 +7,13 @@
 `predict` renders each scene at each tile size on 1 and on 2 threads (--trace, --stats; the
 runs interleaved, 1 and 2 taking turns, so a change in the machine's load hits both), replays
 the 1-thread trace's per-tile costs through the scheduler model (model.py: greedy dynamic
-assignment in the order the tiles ran, plus the serial phases as measured), checks its
+assignment in the order the tiles ran, plus the phases outside the tiles — load, build, write —
+each by Amdahl's law with the serial fraction its own 1- and 2-thread medians give), checks its
 2-thread prediction against the 2-thread measurement (medians), and predicts the speed-up and
 efficiency of the render phase and of the whole process at 4 … 256 threads, with the tail and
-the serial fraction that limit them. It writes tools/reports/scaling.md (the tables and the
-command) and tools/reports/scaling.png (the plot; needs matplotlib).
+the phase that limit them. It writes tools/reports/scaling.md (the tables and the command) and
+tools/reports/scaling.png (the plot, drawn by plot.py in the shared .venv-tools, where
+tools/venv.sh installs matplotlib).
 
 `choices` measures the scheduling settings on 2 threads — tile size at the default order and
 partitioner, then every render.tile_order × render.partitioner at the default tile size — in
@@ -69,9 +71,26 @@ def tile_costs(trace):
     return costs, order
 
 
-def serial_seconds(stats):
-    s = stats["seconds"]
-    return s["load"] + s["build"] + s["write"]
+PHASES = ["load", "build", "write"]
+
+
+def phases_of(one, two):
+    """The phases outside the tiles, each with its median seconds at 1 thread and the serial
+    fraction that its 1- and 2-thread medians give."""
+    out = []
+    for name in PHASES:
+        t1 = statistics.median(r[0]["seconds"][name] for r in one)
+        t2 = statistics.median(r[0]["seconds"][name] for r in two)
+        out.append(model.Phase(name, t1, model.serial_fraction(t1, t2)))
+    return out
+
+
+def limiting_phase(phases, render_seconds, threads):
+    """What takes the largest share of the predicted process time at `threads`: a phase or the tiles."""
+    parts = {p.name: p.at(threads) for p in phases}
+    parts["render"] = render_seconds
+    name = max(parts, key=parts.get)
+    return name, parts[name] / sum(parts.values())
 
 
 def machine():
@@ -88,7 +107,7 @@ def command_line():
 
 
 def predict_command(args):
-    rows, validation, plot = [], [], {}
+    rows, validation, phase_rows, plot = [], [], [], {}
     for scene in args.scenes:
         for size in args.tile_sizes:
             settings = [f"render.tile_size={size}"]
@@ -103,70 +122,69 @@ def predict_command(args):
             wall1 = statistics.median(r[2] for r in one)
             wall2 = statistics.median(r[2] for r in two)
             costs, order = tile_costs(trace1)
-            serial = serial_seconds(stats1)
-            p2 = model.predict(costs, 2, serial, order, t1)
+            phases = phases_of(one, two)
+            p2 = model.predict(costs, 2, phases, order, t1)
             validation.append((scene, size, len(costs), t1, t2, p2.render, p2.render / t2 - 1, t1 / t2, wall1 / wall2))
+            phase_rows.append((scene, size, phases))
             for threads in THREADS:
-                p = model.predict(costs, threads, serial, order, t1)
-                lpt = model.predict(costs, threads, serial, model.largest_first(costs), t1)
-                rows.append((scene, size, threads, len(costs) / threads, p, lpt, serial / (serial + t1)))
-                plot.setdefault((scene, size), []).append((threads, p.efficiency_render, p.efficiency_total))
+                p = model.predict(costs, threads, phases, order, t1)
+                lpt = model.predict(costs, threads, phases, model.largest_first(costs), t1)
+                rows.append((scene, size, threads, len(costs) / threads, p, lpt, limiting_phase(phases, p.render, threads)))
+                plot.setdefault(f"{Path(scene).stem}, tile {size}", []).append(
+                    (threads, p.efficiency_render, p.efficiency_total))
             print(f"scaling: {scene} tile {size}: 1 thread {t1:.3f} s, 2 threads {t2:.3f} s (x{t1 / t2:.3f}), "
                   f"predicted {p2.render:.3f} s ({100 * (p2.render / t2 - 1):+.1f} %)", file=sys.stderr)
-    write_scaling_report(args, rows, validation, plot)
+    write_scaling_report(args, rows, validation, phase_rows, plot)
 
 
-def write_scaling_report(args, rows, validation, plot):
+def write_scaling_report(args, rows, validation, phase_rows, plot):
     out = ROOT / "tools" / "reports"
     lines = ["# Thread scaling: measured at 1 and 2 threads, predicted beyond", "",
              f"Command: `{command_line()}`, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}.",
              f"Machine: {machine()}.", "",
              "Per-tile costs come from the 1-thread `--trace` (the run with the median render time of "
              f"{args.repeats}); the model (tools/scaling/model.py) replays them in the order they ran with greedy "
-             "dynamic assignment and adds the serial phases (load, build, write) as measured at 1 thread.", "",
+             "dynamic assignment and adds the phases outside the tiles (load, build, write) by Amdahl's law, each "
+             "with the serial fraction s = 2·t₂/t₁ − 1 of its own 1- and 2-thread medians (clamped to [0, 1]).", "",
              "## Validation at 2 threads (render phase, medians)", "",
              "| scene | tile | tiles | 1 thread s | 2 threads s | predicted 2 s | error | 1→2 render | 1→2 process |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for scene, size, tiles, t1, t2, p2, err, sp, spw in validation:
         lines.append(f"| `{scene}` | {size} | {tiles} | {t1:.3f} | {t2:.3f} | {p2:.3f} | {100 * err:+.1f} % | "
                      f"{sp:.3f}× | {spw:.3f}× |")
+    lines += ["", "## The phases outside the tiles (medians; s: Amdahl's serial fraction)", "",
+              "| scene | tile | " + " | ".join(f"{n} 1 thread s | {n} 2 threads s | {n} s" for n in PHASES) + " |",
+              "|---|---:|" + "---:|" * (3 * len(PHASES))]
+    for scene, size, phases in phase_rows:
+        lines.append(f"| `{scene}` | {size} | " +
+                     " | ".join(f"{p.one:.3f} | {p.at(2):.3f} | {p.serial:.2f}" for p in phases) + " |")
     lines += ["", "## Predicted efficiency (speed-up / threads)", "",
               "render: the render phase in the measured tile order; LPT: the same tiles largest first (an oracle "
-              "for `tile_order: cost`); process: with the serial phases; tail: from the first idle thread to the "
-              "end, as a share of the predicted render time.", "",
-              "| scene | tile | threads | tiles/thread | render | LPT | process | tail | serial share at 1 thread |",
-              "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
-    for scene, size, threads, per, p, lpt, serial_share in rows:
+              "for `tile_order: cost`); process: with the phases outside the tiles; tail: from the first idle "
+              "thread to the end, as a share of the predicted render time; limit: the part with the largest "
+              "share of the predicted process time.", "",
+              "| scene | tile | threads | tiles/thread | render | LPT | process | tail | limit |",
+              "|---|---:|---:|---:|---:|---:|---:|---:|---|"]
+    for scene, size, threads, per, p, lpt, (limit, share) in rows:
         if threads < 4:
             continue
         lines.append(f"| `{scene}` | {size} | {threads} | {per:.1f} | {100 * p.efficiency_render:.1f} % | "
                      f"{100 * lpt.efficiency_render:.1f} % | {100 * p.efficiency_total:.1f} % | "
-                     f"{100 * p.tail / p.render:.1f} % | {100 * serial_share:.2f} % |")
+                     f"{100 * p.tail / p.render:.1f} % | {limit} {100 * share:.0f} % |")
     (out / "scaling.md").write_text("\n".join(lines) + "\n")
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("scaling: no matplotlib, no plot", file=sys.stderr)
-        return
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
-    for (scene, size), points in sorted(plot.items()):
-        t = [p[0] for p in points]
-        label = f"{Path(scene).stem}, tile {size}"
-        axes[0].plot(t, [100 * p[1] for p in points], marker="o", ms=3, label=label)
-        axes[1].plot(t, [100 * p[2] for p in points], marker="o", ms=3, label=label)
-    for ax, title in zip(axes, ["render phase", "whole process"]):
-        ax.set_xscale("log", base=2)
-        ax.set_xlabel("threads")
-        ax.set_title(f"predicted efficiency, {title}")
-        ax.axhline(90, color="grey", lw=0.5, ls="--")
-        ax.grid(alpha=0.3)
-    axes[0].set_ylabel("efficiency %")
-    axes[1].legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(out / "scaling.png", dpi=110)
+    draw_plot(plot, out / "scaling.png")
 
+
+def draw_plot(plot, path):
+    """The plot, drawn by plot.py with the shared .venv-tools' matplotlib (tools/venv.sh)."""
+    tools = ROOT / "tools"
+    setup = subprocess.run(["bash", "-c", f'source "{tools}/venv.sh" && tools_venv matplotlib matplotlib'])
+    python = ROOT / ".venv-tools" / "bin" / "python"
+    if setup.returncode != 0 or not python.exists():
+        print("scaling: matplotlib could not be set up in .venv-tools, no plot", file=sys.stderr)
+        return
+    subprocess.run([str(python), str(Path(__file__).resolve().parent / "plot.py"), str(path)],
+                   input=json.dumps(plot), text=True, check=True)
 
 def choices_command(args):
     default = {"render.tile_size": "16", "render.tile_order": '"scanline"', "render.partitioner": '"simple"'}

@@ -4,8 +4,10 @@ The render phase is replayed from per-tile costs (seconds each tile took on one 
 --trace): tiles start in the order given, each on the worker that falls free first (ties: the
 lowest-numbered worker) — greedy dynamic assignment, which is exactly the `queue` partitioner
 and approximates TBB's work stealing (`simple`), where an idle worker takes the next available
-piece of the range. The serial phases (load, BVH build, write) are added as measured. Nothing
-here reads the clock: the same costs give the same prediction, so a hand-made case is exact.
+piece of the range. The phases outside the tiles (load, BVH build, write) follow Amdahl's law,
+each with its own serial fraction estimated from its 1- and 2-thread times: loading bulk files
+and Embree's build are partly parallel, the EXR write is not. Nothing here reads the clock: the
+same costs give the same prediction, so a hand-made case is exact.
 """
 import heapq
 from dataclasses import dataclass, field
@@ -59,10 +61,30 @@ def largest_first(costs: Sequence[float]) -> List[int]:
 
 
 @dataclass
+class Phase:
+    """A phase outside the tiles: `one` seconds at 1 thread, of which the fraction `serial` does
+    not speed up with more threads (Amdahl's law)."""
+    name: str
+    one: float
+    serial: float = 1.0
+
+    def at(self, threads: int) -> float:
+        return self.one * (self.serial + (1 - self.serial) / threads)
+
+
+def serial_fraction(one: float, two: float) -> float:
+    """Amdahl's s from a phase's times at 1 and 2 threads: t2 = t1·(s + (1 − s)/2), so
+    s = 2·t2/t1 − 1, clamped to [0, 1] (noise can put a measurement outside)."""
+    if one <= 0:
+        return 1.0
+    return min(1.0, max(0.0, 2 * two / one - 1))
+
+
+@dataclass
 class Prediction:
     threads: int
     render: float          # seconds, the render phase
-    total: float           # seconds, the whole process (serial phases added)
+    total: float           # seconds, the whole process (the phases outside the tiles added)
     speedup_render: float  # against one thread
     speedup_total: float
     tail: float
@@ -77,11 +99,13 @@ class Prediction:
         return self.speedup_total / self.threads
 
 
-def predict(costs: Sequence[float], threads: int, serial: float = 0.0, order: Sequence[int] = None,
+def predict(costs: Sequence[float], threads: int, phases: Sequence[Phase] = (), order: Sequence[int] = None,
             one_thread_render: float = None) -> Prediction:
     """Render and whole-process time at `threads`, and speed-ups against one thread (whose render
     time is `one_thread_render` if measured, else the sum of the costs)."""
     r = replay(costs, threads, order)
     t1 = sum(costs) if one_thread_render is None else one_thread_render
-    return Prediction(threads, r.makespan, serial + r.makespan, t1 / r.makespan, (serial + t1) / (serial + r.makespan),
-                      r.tail, r.imbalance)
+    outside1 = sum(p.one for p in phases)
+    outside = sum(p.at(threads) for p in phases)
+    return Prediction(threads, r.makespan, outside + r.makespan, t1 / r.makespan,
+                      (outside1 + t1) / (outside + r.makespan), r.tail, r.imbalance)

@@ -36,12 +36,26 @@ class Replay(unittest.TestCase):
         self.assertEqual(r.tail, 2)  # two workers never get a tile
 
     def test_prediction_adds_the_serial_phases(self):
-        p = model.predict([3, 2, 2], 2, serial=1)
+        p = model.predict([3, 2, 2], 2, [model.Phase("load", 1)])
         self.assertEqual(p.render, 4)
         self.assertEqual(p.total, 5)
         self.assertAlmostEqual(p.speedup_render, 7 / 4)
         self.assertAlmostEqual(p.speedup_total, 8 / 5)
         self.assertAlmostEqual(p.efficiency_render, 7 / 8)
+
+    def test_phases_follow_amdahl(self):
+        # A build of 2 s at 1 thread and 1.5 s at 2: half of it is serial (1.5 = 2·(s + (1 − s)/2)).
+        s = model.serial_fraction(2, 1.5)
+        self.assertAlmostEqual(s, 0.5)
+        build = model.Phase("build", 2, s)
+        self.assertAlmostEqual(build.at(2), 1.5)
+        self.assertAlmostEqual(build.at(4), 1.25)
+        # Noise outside [0, 1] is clamped: slower at 2 threads is all serial, faster than linear none.
+        self.assertEqual(model.serial_fraction(1, 1.2), 1.0)
+        self.assertEqual(model.serial_fraction(1, 0.4), 0.0)
+        p = model.predict([1, 1, 1, 1], 4, [build])
+        self.assertAlmostEqual(p.total, 1 + 1.25)
+        self.assertAlmostEqual(p.speedup_total, 6 / 2.25)
 
 
 if __name__ == "__main__":
