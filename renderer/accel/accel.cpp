@@ -407,7 +407,7 @@ void occludedPacket(RTCScene scene, SpawnContext& context, const Ray* rays, int 
         packet.dir_x[i] = ray.d.x;
         packet.dir_y[i] = ray.d.y;
         packet.dir_z[i] = ray.d.z;
-        packet.tnear[i] = ray.tMin;
+        packet.tnear[i] = embreeTnear(ray.tMin);
         packet.tfar[i] = ray.tMax;
         packet.time[i] = 0;
         packet.mask[i] = Accel::kSurfaceMask;

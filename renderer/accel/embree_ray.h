@@ -4,10 +4,21 @@
 
 #include <embree3/rtcore.h>
 
+#include <cfloat>
+
 #include "geometry/bounds.h"
 #include "geometry/ray.h"
+#include "math/float_error.h"
 
 namespace penumbra {
+
+// Embree's depth test is closed, tnear ≤ t ≤ tfar; our rays are open at tMin. The difference
+// is not academic: a ray spawned on an axis-aligned plane starts exactly on it, Embree finds
+// its own primitive at t = 0, and the spawned-ray filter (accel.cpp) had to drop that hit for
+// 70 % of the shadow rays of scenes/cones.json — one filter call each. So Embree gets the
+// least float above tMin, and at least the least normal float: denormals are flushed to zero
+// while tracing (core/fpu.h), which would make the smallest of them 0 again.
+inline float embreeTnear(float tMin) { return tMin > 0 ? nextFloatUp(tMin) : FLT_MIN; }
 
 // `id` names the ray among those of the call (Accel's spawned-ray filter reads it).
 inline void fillRay(const Ray& ray, unsigned mask, RTCRay& r, unsigned id = 0) {
@@ -17,7 +28,7 @@ inline void fillRay(const Ray& ray, unsigned mask, RTCRay& r, unsigned id = 0) {
     r.dir_x = ray.d.x;
     r.dir_y = ray.d.y;
     r.dir_z = ray.d.z;
-    r.tnear = ray.tMin;
+    r.tnear = embreeTnear(ray.tMin);
     r.tfar = ray.tMax;
     r.time = 0;
     r.mask = mask;
