@@ -19,6 +19,17 @@ inline uint32_t reverseBits32(uint32_t x) {
     return (x >> 16) | (x << 16);
 }
 
+// reverseBits32 of each 32-bit half of x, in place: both of a point's coordinates at once. The
+// byte swap reverses the bytes of the whole word (and so swaps the halves), three steps reverse
+// the bits inside each byte, and the rotation puts the halves back — 14 operations for two.
+inline uint64_t reverseBitsOfEachHalf(uint64_t x) {
+    x = __builtin_bswap64(x);
+    x = ((x >> 1) & 0x5555555555555555ull) | ((x & 0x5555555555555555ull) << 1);
+    x = ((x >> 2) & 0x3333333333333333ull) | ((x & 0x3333333333333333ull) << 2);
+    x = ((x >> 4) & 0x0f0f0f0f0f0f0f0full) | ((x & 0x0f0f0f0f0f0f0f0full) << 4);
+    return (x >> 32) | (x << 32);
+}
+
 // Laine–Karras style hash that only lets higher bits depend on lower ones; applied to the
 // bit-reversed value it is a nested uniform (Owen) scramble.
 inline uint32_t laineKarras(uint32_t x, uint32_t seed) {
@@ -29,8 +40,6 @@ inline uint32_t laineKarras(uint32_t x, uint32_t seed) {
     x ^= x * 0x8d22f6e6u;
     return x;
 }
-
-inline uint32_t owenScramble(uint32_t x, uint32_t seed) { return reverseBits32(laineKarras(reverseBits32(x), seed)); }
 
 // The second Sobol' dimension in the bit-reversed domain: its direction numbers reversed are
 // the rows of Pascal's triangle mod 2 (r_k = r_{k-1} ^ (r_{k-1} << 1), i.e. (1 + z)^k), so
@@ -52,17 +61,18 @@ inline uint32_t sobolSecondReversed(uint32_t index) {
 // scramble of its own, so there are no other dimensions to decorrelate from.
 // Both dimensions are built bit-reversed, which is the domain the scramble works in: the first
 // is the radical inverse reverse(index), so its scramble is reverse(LK(index)); the second is
-// reverse(sobolSecondReversed(index)). Equal to owenScramble of each.
+// reverse(sobolSecondReversed(index)) — an Owen scramble of each, reverse(LK(reverse(x))).
 class ScrambledSobol2D {
   public:
     // The seed is mixed once here, not once per point.
     explicit constexpr ScrambledSobol2D(uint64_t seed) : scramble_(mix64(seed)) {}
 
     void point(uint32_t index, float& u, float& v) const {
-        const uint32_t x = reverseBits32(laineKarras(index, uint32_t(scramble_)));
-        const uint32_t y = reverseBits32(laineKarras(sobolSecondReversed(index), uint32_t(scramble_ >> 32)));
-        u = float(x >> 8) * 0x1p-24f;
-        v = float(y >> 8) * 0x1p-24f;
+        const uint64_t xy = reverseBitsOfEachHalf(
+            uint64_t(laineKarras(index, uint32_t(scramble_))) |
+            uint64_t(laineKarras(sobolSecondReversed(index), uint32_t(scramble_ >> 32))) << 32);
+        u = float(uint32_t(xy) >> 8) * 0x1p-24f;
+        v = float(uint32_t(xy >> 32) >> 8) * 0x1p-24f;
     }
 
   private:

@@ -50,6 +50,16 @@ TEST(Sobol2D, SecondDimensionEqualsItsDirectionNumbers) {
     }
 }
 
+TEST(Sobol2D, BothHalvesReversedAtOnceEqualEachReversed) {
+    EXPECT_EQ(reverseBits32(1u), 0x80000000u);
+    EXPECT_EQ(reverseBits32(0x0000f00du), 0xb00f0000u);
+    for (uint64_t k = 0; k < 100000; ++k) {
+        const uint64_t x = mix64(k);
+        ASSERT_EQ(reverseBitsOfEachHalf(x), uint64_t(reverseBits32(uint32_t(x))) | uint64_t(reverseBits32(uint32_t(x >> 32))) << 32)
+            << x;
+    }
+}
+
 TEST(Sobol2D, EachPointIsUniformOverSeeds) {
     // Point 5 of many independently scrambled sequences: chi² over 16×16 cells.
     // 255 degrees of freedom; the 1e-6 upper quantile is about 390.
