@@ -8,6 +8,11 @@
 # writes them with the command, machine, date and every run's times to tools/reports/integrator.md.
 # The timed run holds /tmp/penumbra-measure.lock (flock), so it never overlaps another measurement
 # on this machine; the build does not hold it. PENUMBRA_BUILD_DIR picks the build folder (build/).
+# `tools/integrator_bench.sh --instructions` counts instructions instead (valgrind's callgrind,
+# 160x120, 4 spp, one run): renderImage's against the bare pass's, noise-free on a loaded
+# machine — a proxy for the time ratio (Embree's traversal retires fewer instructions per cycle
+# than the shading code, so the time ratio comes out lower); writes
+# tools/reports/integrator_instructions.md.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD_DIR="${PENUMBRA_BUILD_DIR:-$ROOT/build}"
@@ -19,12 +24,38 @@ fi
 cmake --build "$BUILD_DIR" --target integrator_bench >&2
 
 cd "$ROOT"
+SCENES=(scenes/default.json scenes/cones.json scenes/analytic_wall.json)
+if [ "${1:-}" = "--instructions" ]; then
+  OUT="$ROOT/tools/reports/integrator_instructions.md"
+  CG="$(mktemp)"
+  trap 'rm -f "$CG"' EXIT
+  {
+    echo "# Integrator against bare Embree, in instructions"
+    echo
+    echo "Command: \`tools/integrator_bench.sh --instructions\`, $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$ROOT" rev-parse --short HEAD)."
+    echo "valgrind callgrind over \`integrator_bench --resolution 160x120 --spp 4 --runs 1\` (a warm-up and one run at"
+    echo "1 and 2 threads); inclusive instructions of renderImage and of the bare pass (bareRender)."
+    echo
+    echo "| scene | integrator Ir | bare Embree Ir | ratio |"
+    echo "|---|---:|---:|---:|"
+    for scene in "${SCENES[@]}"; do
+      valgrind --tool=callgrind --callgrind-out-file="$CG" "$BUILD_DIR/integrator_bench" --resolution 160x120 --spp 4 \
+        --runs 1 "$scene" >/dev/null 2>&1
+      # awk reads to the end (no early exit that would break the pipe under pipefail).
+      inclusive() { callgrind_annotate --inclusive=yes "$CG" 2>/dev/null | awk -v f="$1" '!n && index($0, f) { gsub(",", "", $1); print $1; n = 1 }'; }
+      integrator="$(inclusive 'penumbra::renderImage(')" bare="$(inclusive 'bareRender(')"
+      echo "| $scene | $integrator | $bare | $(awk -v a="$integrator" -v b="$bare" 'BEGIN { printf "%.3f×", a / b }') |"
+    done
+  } > "$OUT"
+  cat "$OUT"
+  exit 0
+fi
 LOG="$(mktemp)" TABLES_FILE="$(mktemp)"
 trap 'rm -f "$LOG" "$TABLES_FILE"' EXIT
 LOAD_BEFORE="$(cut -d' ' -f1-3 /proc/loadavg)"
 echo "waiting for $LOCK, then measuring (a minute or two)..." >&2
 # stdout (the tables) to a file, stderr (every run) to the terminal and the log.
-flock "$LOCK" "$BUILD_DIR/integrator_bench" "$@" scenes/default.json scenes/cones.json scenes/analytic_wall.json 2>&1 >"$TABLES_FILE" |
+flock "$LOCK" "$BUILD_DIR/integrator_bench" "$@" "${SCENES[@]}" 2>&1 >"$TABLES_FILE" |
   tee "$LOG" >&2
 TABLES="$(cat "$TABLES_FILE")"
 echo "$TABLES"
