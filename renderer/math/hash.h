@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string_view>
 
 namespace penumbra {
@@ -21,17 +22,27 @@ constexpr uint64_t hashWords(uint64_t a, uint64_t b) { return mix64(a ^ mix64(b 
 constexpr uint64_t hashWords(uint64_t a, uint64_t b, uint64_t c) { return hashWords(hashWords(a, b), c); }
 constexpr uint64_t hashWords(uint64_t a, uint64_t b, uint64_t c, uint64_t d) { return hashWords(hashWords(a, b, c), d); }
 
-// A 64-bit digest of `size` bytes (eight at a time through hashWords, then the tail and the
-// length): for fingerprints and checksums, not for random numbers.
+// A 64-bit digest of `size` bytes (32 at a time: four words through hashWords in four lanes,
+// which the processor overlaps — one lane made it latency-bound, a tenth of a 167 MB scene's
+// load; then the lanes, the words left, the tail and the length): for fingerprints and
+// checksums, not for random numbers.
 inline uint64_t hashBytes(const void* data, size_t size, uint64_t seed = 0) {
     const unsigned char* p = static_cast<const unsigned char*>(data);
+    auto word = [p](size_t i) {  // little-endian on every machine, so a digest is the same everywhere
+        uint64_t w;
+        std::memcpy(&w, p + i, 8);
+        if constexpr (__BYTE_ORDER__ == __ORDER_BIG_ENDIAN__) w = __builtin_bswap64(w);
+        return w;
+    };
     uint64_t h = seed;
     size_t i = 0;
-    for (; i + 8 <= size; i += 8) {
-        uint64_t word = 0;
-        for (int b = 0; b < 8; ++b) word |= uint64_t(p[i + size_t(b)]) << (8 * b);
-        h = hashWords(h, word);
+    if (size >= 32) {
+        uint64_t lanes[4] = {seed, seed + 1, seed + 2, seed + 3};
+        for (; i + 32 <= size; i += 32)
+            for (size_t k = 0; k < 4; ++k) lanes[k] = hashWords(lanes[k], word(i + 8 * k));
+        h = hashWords(hashWords(lanes[0], lanes[1]), hashWords(lanes[2], lanes[3]));
     }
+    for (; i + 8 <= size; i += 8) h = hashWords(h, word(i));
     uint64_t tail = 0;
     for (int b = 0; i < size; ++i, ++b) tail |= uint64_t(p[i]) << (8 * b);
     return hashWords(h, tail, uint64_t(size));

@@ -1,25 +1,30 @@
 // The scene file's JSON through RapidJSON's SAX reader (the one file that includes it); the trees
-// are our own (json_node.h). Numbers arrive as their literal text and are converted here with
+// are our own (json_node.h). Numbers arrive as their literal text and are converted on use with
 // std::from_chars (correctly rounded, as strtod: RapidJSON's own conversion is not), so a file
-// gives the same doubles on every machine.
+// gives the same doubles on every machine. The file is read in situ, from a copy of its text that
+// the reader may write to: it then hands over strings and number literals where they lie instead
+// of copying each onto its stack first (callgrind: a third of the parse thread's instructions).
 #include "scene/json_document.h"
 
 #define RAPIDJSON_SSE2
 #include <rapidjson/error/en.h>
 #include <rapidjson/memorystream.h>
 #include <rapidjson/reader.h>
+#include <rapidjson/stream.h>
 
 #include <atomic>
 #include <charconv>
 #include <cmath>
 #include <condition_variable>
 #include <cstdlib>
+#include <cstring>
 #include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <algorithm>
 #include <thread>
+#include <type_traits>
 #include <unordered_set>
 
 #include "core/error.h"
@@ -42,12 +47,20 @@ std::string position(const std::string& file, std::string_view text, size_t offs
     return excerpt(file, 100) + ":" + lineAndColumn(text, offset);
 }
 
+// Where a stream is, in bytes from its start.
+size_t tell(const rapidjson::MemoryStream& s) { return s.Tell(); }
+size_t tell(const rapidjson::InsituStringStream& s) { return size_t(s.src_ - s.head_); }
+
 // Builds a tree from the reader's events; offsets are `base` plus the stream's position, which
-// the reader leaves just past what it reports (hence the lengths below; a string's start is
-// found back from its closing quote). Reused from tree to tree: its lists keep their memory.
+// the reader leaves just past what it reports (hence the lengths below). Read in situ, a string
+// begins one byte before the text the reader hands over; else it is found back from its closing
+// quote. Reused from tree to tree: its lists keep their memory.
+template <typename Stream>
 class TreeBuilder {
   public:
-    TreeBuilder(const rapidjson::MemoryStream& stream, size_t base) : stream_(stream), base_(base) {}
+    static constexpr bool kInsitu = std::is_same_v<Stream, rapidjson::InsituStringStream>;
+
+    TreeBuilder(const Stream& stream, size_t base) : stream_(stream), base_(base) {}
 
     // The next value read becomes the root of `tree` (cleared).
     void start(JsonTree& tree) {
@@ -57,20 +70,35 @@ class TreeBuilder {
     }
     const std::string& problem() const { return problem_; }
     size_t problemOffset() const { return problemOffset_; }
-    size_t here() const { return base_ + stream_.Tell(); }
-    // Where the string (or key) just read starts: its opening quote, the first quote before
-    // the closing one that no backslash escapes.
-    size_t stringStart() const {
-        const char* begin = stream_.begin_;
-        const char* p = begin + stream_.Tell() - 1;  // the closing quote
-        while (p > begin) {
-            --p;
-            if (*p != '"') continue;
-            size_t backslashes = 0;
-            for (const char* q = p; q > begin && q[-1] == '\\'; --q) ++backslashes;
-            if (backslashes % 2 == 0) break;
+    size_t here() const { return base_ + tell(stream_); }
+    // Where the number just read, whose literal of `n` bytes the reader handed over at `s`,
+    // starts. In situ the reader moves the stream on only after the event (it reads a copy of
+    // it), so the literal itself says where it is.
+    size_t numberStart(const char* s, size_t n) const {
+        if constexpr (kInsitu) {
+            return base_ + size_t(s - stream_.head_);
+        } else {
+            return here() - n;
         }
-        return base_ + size_t(p - begin);
+    }
+    // Where the string (or key) just read, whose text the reader handed over at `s`, starts: its
+    // opening quote; without the text in place, the first quote before the closing one that no
+    // backslash escapes.
+    size_t stringStart(const char* s) const {
+        if constexpr (kInsitu) {
+            return base_ + size_t(s - stream_.head_) - 1;
+        } else {
+            const char* begin = stream_.begin_;
+            const char* p = begin + tell(stream_) - 1;  // the closing quote
+            while (p > begin) {
+                --p;
+                if (*p != '"') continue;
+                size_t backslashes = 0;
+                for (const char* q = p; q > begin && q[-1] == '\\'; --q) ++backslashes;
+                if (backslashes % 2 == 0) break;
+            }
+            return base_ + size_t(p - begin);
+        }
     }
 
     // A new value at the current place: the root, an array element, or the member of the pending key.
@@ -85,7 +113,7 @@ class TreeBuilder {
             n.parent = parent;
             n.index = uint32_t(siblings.size());
             if (tree_->nodes[parent].kind == JsonNode::Kind::Object) {
-                n.keyBegin = keyBegin_;
+                n.key = key_;
                 n.keyLength = keyLength_;
             }
             siblings.push_back(i);
@@ -142,11 +170,10 @@ class TreeBuilder {
             const uint32_t first = *std::find_if(siblings.begin(), siblings.end(),
                                                  [&](uint32_t sibling) { return tree_->key(tree_->nodes[sibling]) == k; });
             return failAt(excerpt(JsonValue(*tree_, first).path(), 80) + ": duplicate key \"" + excerpt(std::string(k)) + "\"",
-                          stringStart());
+                          stringStart(s));
         }
-        keyBegin_ = uint32_t(tree_->chars.size());
+        key_ = keep(s, n);
         keyLength_ = n;
-        tree_->chars.append(s, n);
         return true;
     }
     bool fail(const std::string& problem) { return failAt(problem, here()); }
@@ -167,17 +194,15 @@ class TreeBuilder {
     }
     bool RawNumber(const char* s, rapidjson::SizeType n, bool) {
         // Kept as written; converted on use. RapidJSON has refused exponents beyond a double's range.
-        JsonNode& node = value(JsonNode::Kind::Number, here() - n);
-        node.textBegin = uint32_t(tree_->chars.size());
+        JsonNode& node = value(JsonNode::Kind::Number, numberStart(s, n));
+        node.text = keep(s, n);
         node.textLength = n;
-        tree_->chars.append(s, n);
         return true;
     }
     bool String(const char* s, rapidjson::SizeType n, bool) {
-        JsonNode& node = value(JsonNode::Kind::String, stringStart());
-        node.textBegin = uint32_t(tree_->chars.size());
+        JsonNode& node = value(JsonNode::Kind::String, stringStart(s));
+        node.text = keep(s, n);
         node.textLength = n;
-        tree_->chars.append(s, n);
         return true;
     }
     bool StartObject() { return open(JsonNode::Kind::Object); }
@@ -193,6 +218,12 @@ class TreeBuilder {
     bool Double(double) { return true; }
 
   private:
+    // Where the text the reader handed over stays: in situ, where it is; else a copy.
+    const char* keep(const char* s, rapidjson::SizeType n) {
+        if constexpr (kInsitu) return s;
+        return tree_->chars.keep(s, n);
+    }
+
     // The message for the container just added one level too deep: where it is, and the
     // innermost key on the way (a path of 64 indices alone would not say which key it is under).
     std::string tooDeep() const {
@@ -205,20 +236,22 @@ class TreeBuilder {
                " levels" + (innermost.empty() ? "" : " (inside the value of \"" + excerpt(innermost, 40) + "\")");
     }
 
-    const rapidjson::MemoryStream& stream_;
+    const Stream& stream_;
     size_t base_;
     JsonTree* tree_ = nullptr;
     int depth_ = 0;
     std::vector<uint32_t> open_;               // the open containers, outermost first
     std::vector<std::vector<uint32_t>> lists_;  // their children so far
     std::vector<std::unordered_set<std::string>> keySets_;  // an object's keys, once it has many (key())
-    uint32_t keyBegin_ = 0, keyLength_ = 0;     // the pending key
+    const char* key_ = nullptr;                 // the pending key
+    uint32_t keyLength_ = 0;
     std::string problem_;
     size_t problemOffset_ = 0;
 };
 
+template <typename Builder>
 [[noreturn]] void throwSyntaxError(const std::string& file, std::string_view text, const rapidjson::ParseResult& r,
-                                   const TreeBuilder& builder) {
+                                   const Builder& builder) {
     if (r.Code() == rapidjson::kParseErrorTermination)
         throw SceneError(position(file, text, builder.problemOffset()), builder.problem());
     // RapidJSON checks a number's exponent itself, even when it hands numbers over as text.
@@ -233,7 +266,7 @@ class TreeBuilder {
 // again from where it starts. Returns the offset just past it.
 size_t parseValue(std::string_view text, size_t begin, const std::string& file, JsonTree& tree) {
     rapidjson::MemoryStream stream(text.data() + begin, text.size() - begin);
-    TreeBuilder builder(stream, begin);
+    TreeBuilder<rapidjson::MemoryStream> builder(stream, begin);
     builder.start(tree);
     rapidjson::Reader reader;
     const rapidjson::ParseResult r = reader.Parse<kFlags | rapidjson::kParseStopWhenDoneFlag>(stream, builder);
@@ -284,8 +317,8 @@ std::vector<std::unique_ptr<Override>> parseOverrides(const std::vector<std::str
             o->value.clear();
             JsonNode& n = o->value.nodes.emplace_back();
             n.kind = JsonNode::Kind::String;
+            n.text = o->valueText.data();
             n.textLength = uint32_t(o->valueText.size());
-            o->value.chars = o->valueText;
         }
         out.push_back(std::move(o));
     }
@@ -306,26 +339,23 @@ void relink(JsonTree& tree, uint32_t n, const std::vector<uint32_t>& extra) {
 }
 
 // Copies `from`'s nodes into `tree` as the value of node `at` (keeping at's key and place);
-// the copies remember the override as their source.
+// the copies remember the override as their source, and view its strings (overrides outlive
+// every tree of the read).
 void graft(JsonTree& tree, uint32_t at, const JsonTree& from, const std::string& origin) {
     tree.origins.push_back(origin);
     const uint32_t source = uint32_t(tree.origins.size());
     const uint32_t nodeBase = uint32_t(tree.nodes.size()), childBase = uint32_t(tree.children.size());
-    const uint32_t charBase = uint32_t(tree.chars.size());
-    tree.chars += from.chars;
     for (uint32_t c : from.children) tree.children.push_back(c + nodeBase);
     for (size_t i = 0; i < from.nodes.size(); ++i) {
         JsonNode n = from.nodes[i];
         n.source = source;
-        n.keyBegin += charBase;
-        n.textBegin += charBase;
         n.firstChild += childBase;
         n.parent = i == 0 ? tree.nodes[at].parent : n.parent + nodeBase;
         tree.nodes.push_back(n);
     }
     // The root of the copy replaces node `at` in place; its children point back to it.
     JsonNode root = tree.nodes[nodeBase];
-    root.keyBegin = tree.nodes[at].keyBegin;
+    root.key = tree.nodes[at].key;
     root.keyLength = tree.nodes[at].keyLength;
     root.index = tree.nodes[at].index;
     root.offset = tree.nodes[at].offset;
@@ -358,9 +388,8 @@ void applyOverride(JsonTree& tree, uint32_t start, const Override& o, size_t fro
             m.parent = n;
             m.index = tree.nodes[n].childCount;
             m.offset = tree.nodes[n].offset;
-            m.keyBegin = uint32_t(tree.chars.size());
+            m.key = key.data();  // the override's, which outlives the tree
             m.keyLength = uint32_t(key.size());
-            tree.chars += key;
             relink(tree, n, {member});
         }
         n = member;
@@ -400,7 +429,9 @@ class ElementPipeline {
         Batch& b = batches_[current_];
         b.indices[b.count] = index;
         JsonTree& tree = b.trees[b.count];
-        tree.rootPath = "/objects/" + std::to_string(index);
+        // In place: "/objects/1000000" is past the short-string size, and this runs per element.
+        char digits[24];
+        tree.rootPath.assign("/objects/").append(digits, std::to_chars(digits, digits + sizeof digits, index).ptr);
         return tree;
     }
     void commit() {
@@ -490,11 +521,14 @@ class ElementPipeline {
 // or to that of the current element of its "objects" array, which is built on its own and
 // handed over (streamed), or remembered by where it starts in the text (buffered).
 class SceneReader {
+    using Builder = TreeBuilder<rapidjson::InsituStringStream>;
+
   public:
-    SceneReader(std::string_view text, const std::string& file, const std::vector<std::unique_ptr<Override>>& overrides,
-                bool buffered, SceneJsonHandler& handler)
+    // `insitu`: a copy of `text` followed by a NUL, which the reader writes into.
+    SceneReader(std::string_view text, char* insitu, const std::string& file,
+                const std::vector<std::unique_ptr<Override>>& overrides, bool buffered, SceneJsonHandler& handler)
         : text_(text), file_(file), overrides_(overrides), buffered_(buffered), handler_(handler),
-          stream_(text.data(), text.size()), top_(stream_, 0), element_(stream_, 0),
+          stream_(insitu), top_(stream_, 0), element_(stream_, 0),
           pipeline_([this](JsonTree& tree, size_t index) { deliverElement(tree, index); }, file, text) {
         top_.start(topTree_);
         for (JsonTree* t : {&topTree_, &elementTree_}) {
@@ -505,7 +539,7 @@ class SceneReader {
 
     void read() {
         rapidjson::Reader reader;
-        const rapidjson::ParseResult r = reader.Parse<kFlags>(stream_, *this);
+        const rapidjson::ParseResult r = reader.Parse<kFlags | rapidjson::kParseInsituFlag>(stream_, *this);
         if (!r) throwSyntaxError(file_, text_, r, failed_ ? *failed_ : top_);
         pipeline_.finish();
         if (lateKey_ && !buffered_) throw ReadBuffered();
@@ -548,17 +582,17 @@ class SceneReader {
         if (depth_ == 1) {
             nextIsObjects_ = std::string_view(s, n) == "objects";
             if (split_) lateKey_ = true;  // a key after "objects"
-            if (nextIsObjects_ && split_) return fail(top_, "duplicate key \"objects\"");
+            if (nextIsObjects_ && split_) return check(top_, top_.failAt("duplicate key \"objects\"", top_.stringStart(s)));
         }
-        TreeBuilder* b = target();
+        Builder* b = target();
         return !b || check(*b, b->Key(s, n, copy));
     }
-    bool Null() { return scalar([](TreeBuilder& b) { return b.Null(); }); }
-    bool Bool(bool v) { return scalar([v](TreeBuilder& b) { return b.Bool(v); }); }
+    bool Null() { return scalar([](Builder& b) { return b.Null(); }); }
+    bool Bool(bool v) { return scalar([v](Builder& b) { return b.Bool(v); }); }
     bool RawNumber(const char* s, rapidjson::SizeType n, bool c) {
-        return scalar([=](TreeBuilder& b) { return b.RawNumber(s, n, c); });
+        return scalar([=](Builder& b) { return b.RawNumber(s, n, c); });
     }
-    bool String(const char* s, rapidjson::SizeType n, bool c) { return scalar([=](TreeBuilder& b) { return b.String(s, n, c); }); }
+    bool String(const char* s, rapidjson::SizeType n, bool c) { return scalar([=](Builder& b) { return b.String(s, n, c); }); }
     bool Int(int) { return true; }
     bool Uint(unsigned) { return true; }
     bool Int64(int64_t) { return true; }
@@ -576,23 +610,23 @@ class SceneReader {
     // Where the current event's value goes: the element's builder inside "objects", none for an
     // element the buffered read builds later or for members after "objects" while streaming
     // (that read is abandoned), else the top object's.
-    TreeBuilder* target() {
+    Builder* target() {
         if (inObjects_ && depth_ >= 2) return buildingElement_ ? &element_ : nullptr;
         if (lateKey_ && !buffered_) return nullptr;
         return &top_;
     }
-    bool check(TreeBuilder& b, bool ok) {
+    bool check(Builder& b, bool ok) {
         if (!ok) failed_ = &b;
         return ok;
     }
-    bool fail(TreeBuilder& b, const std::string& problem) { return check(b, b.fail(problem)); }
+    bool fail(Builder& b, const std::string& problem) { return check(b, b.fail(problem)); }
 
     bool open(JsonNode::Kind kind) {
         if (depth_ == 0 && kind != JsonNode::Kind::Object)
             return check(top_, top_.failAt("/: expected an object {...} at the top of a scene file, got an array", top_.here() - 1));
         if (inObjects_ && depth_ == 2) startElement(false);
         ++depth_;
-        TreeBuilder* b = target();
+        Builder* b = target();
         if (b) return check(*b, b->open(kind));
         // Values no builder keeps (an element the buffered read builds later, keys after
         // "objects" in a read that will be repeated) still recurse in the reader: bound them too.
@@ -601,7 +635,7 @@ class SceneReader {
         return true;
     }
     bool close() {
-        TreeBuilder* b = target();
+        Builder* b = target();
         --depth_;
         if (b) b->close();
         if (inObjects_ && depth_ == 2) endElement();
@@ -611,7 +645,7 @@ class SceneReader {
     bool scalar(Build build) {
         const bool element = inObjects_ && depth_ == 2;
         if (element) startElement(true);
-        TreeBuilder* b = target();
+        Builder* b = target();
         if (b && !check(*b, build(*b))) return false;
         if (element) endElement();
         return true;
@@ -692,9 +726,9 @@ class SceneReader {
     const std::vector<std::unique_ptr<Override>>& overrides_;
     bool buffered_;
     SceneJsonHandler& handler_;
-    rapidjson::MemoryStream stream_;
-    TreeBuilder top_, element_;
-    const TreeBuilder* failed_ = nullptr;
+    rapidjson::InsituStringStream stream_;
+    Builder top_, element_;
+    const Builder* failed_ = nullptr;
     JsonTree topTree_, elementTree_;
     int depth_ = 0;
     bool nextIsObjects_ = false, split_ = false, inObjects_ = false, buildingElement_ = false;
@@ -719,7 +753,11 @@ void readSceneJson(std::string_view text, const std::string& file, const std::ve
     if (const size_t bad = firstInvalidUtf8(text); bad != std::string_view::npos)
         throw SceneError(position(file, text, bad), "not UTF-8 text (an invalid byte sequence here)");
     const auto parsed = parseOverrides(overrides, file);
-    SceneReader reader(text, file, parsed, buffered, handler);
+    // The text stays as it is for messages (lines and columns) and for elements read again.
+    const std::unique_ptr<char[]> insitu(new char[text.size() + 1]);
+    std::memcpy(insitu.get(), text.data(), text.size());
+    insitu[text.size()] = '\0';
+    SceneReader reader(text, insitu.get(), file, parsed, buffered, handler);
     reader.read();
 }
 

@@ -1,16 +1,20 @@
 // The parsed JSON of a scene file, as json_document.cpp builds it from the parser's events: a
-// flat tree, every node in one array and every string in one buffer, so that building and
-// dropping the tree of one element of "objects" — a million times for a large file — reuses
-// the same memory and allocates nothing. Immutable once finished. Each node knows its parent
-// and its place in it (so a key path is computed only when an error needs it), its byte offset
-// in the file (so an error can name the line and column), and where it came from (the file, or
-// a --set override). A number keeps its literal, converted when a parser asks for it (json_number.h:
-// exactly as strtod), so the reader's thread only copies it. Internal to scene/: parsers see
-// JsonValue (json_reader.h).
+// flat tree, every node in one array, so that building and dropping the tree of one element of
+// "objects" — a million times for a large file — reuses the same memory and allocates nothing.
+// Immutable once finished. Each node knows its parent and its place in it (so a key path is
+// computed only when an error needs it), its byte offset in the file (so an error can name the
+// line and column), and where it came from (the file, or a --set override). Keys, strings and
+// number literals are views: into the reader's in-situ copy of the file, into an override, or
+// into the tree's own JsonChars where nothing else keeps them; all outlive the read. A number
+// keeps its literal, converted when a parser asks for it (json_number.h: exactly as strtod), so
+// the reader's thread does not convert it. Internal to scene/: parsers see JsonValue (json_reader.h).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,18 +28,50 @@ struct JsonNode {
     Kind kind = Kind::Null;
     bool flag = false;   // Boolean
     uint32_t source = 0; // 0: the file; k: the tree's origins[k - 1] (an override)
-    uint32_t keyBegin = 0, keyLength = 0;    // in the tree's chars: this node's key in its parent Object
-    uint32_t textBegin = 0, textLength = 0;  // in the tree's chars: a String's text, a Number's literal
+    const char* key = nullptr;   // this node's key in its parent Object
+    const char* text = nullptr;  // a String's text, a Number's literal
+    uint32_t keyLength = 0, textLength = 0;
     uint32_t parent = kNone;
     uint32_t index = 0;                      // position in the parent
     uint32_t firstChild = 0, childCount = 0; // in the tree's children (Array elements, Object members)
     size_t offset = 0;                       // byte offset in the file where the value starts
 };
 
+// Copies of the strings that have no other lasting place (a reader not in situ hands them over
+// only for the moment of its event), in blocks that never move, so that nodes can point into
+// them; clear() keeps the blocks for the next tree.
+class JsonChars {
+  public:
+    const char* keep(const char* s, size_t n) {
+        while (block_ < blocks_.size() && used_ + n > blocks_[block_].size) {
+            ++block_;
+            used_ = 0;
+        }
+        if (block_ == blocks_.size()) {
+            const size_t size = std::max(kBlockSize, n);
+            blocks_.push_back({std::make_unique<char[]>(size), size});
+        }
+        char* p = blocks_[block_].data.get() + used_;
+        if (n > 0) std::memcpy(p, s, n);
+        used_ += n;
+        return p;
+    }
+    void clear() { block_ = used_ = 0; }
+
+  private:
+    static constexpr size_t kBlockSize = 4096;
+    struct Block {
+        std::unique_ptr<char[]> data;
+        size_t size;
+    };
+    std::vector<Block> blocks_;
+    size_t block_ = 0, used_ = 0;  // the block being filled, and how far
+};
+
 struct JsonTree {
     std::vector<JsonNode> nodes;     // nodes[0] is the root
     std::vector<uint32_t> children;  // node indices; each container's are contiguous
-    std::string chars;               // keys and strings
+    JsonChars chars;                 // the strings no other place keeps
     std::string rootPath;            // the root's key path in the file ("", or "/objects/7")
     const std::string* file = nullptr;
     std::string_view fileText;       // the file's text, for line:column
@@ -48,8 +84,8 @@ struct JsonTree {
         origins.clear();
     }
     const JsonNode& node(uint32_t i) const { return nodes[i]; }
-    std::string_view key(const JsonNode& n) const { return {chars.data() + n.keyBegin, n.keyLength}; }
-    std::string_view string(const JsonNode& n) const { return {chars.data() + n.textBegin, n.textLength}; }
+    std::string_view key(const JsonNode& n) const { return {n.key, n.keyLength}; }
+    std::string_view string(const JsonNode& n) const { return {n.text, n.textLength}; }
     uint32_t child(const JsonNode& n, size_t i) const { return children[n.firstChild + i]; }
     // The member `name` of an Object node, or kNone.
     uint32_t member(const JsonNode& n, std::string_view name) const {

@@ -91,6 +91,11 @@ class BinaryPlyBody {
         p_ += n * sizeOf(property.type);
     }
 
+    // The next `size` bytes, or null where fewer are left, and pass(size) past them: for the
+    // bulk reads of ply_bulk.h, which check what they copy themselves.
+    const unsigned char* next(size_t size) const { return size <= size_t(end_ - p_) ? p_ : nullptr; }
+    void pass(size_t size) { p_ += size; }
+
     void finish() const {
         if (p_ != end_)
             throw Error(name_ + ": " + std::to_string(end_ - p_) + " bytes follow the last element at byte " +

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "core/error.h"
 #include "scene/mesh_text.h"
 #include "scene/ply_body.h"
+#include "scene/ply_bulk.h"
 #include "scene/ply_header.h"
 #include "scene/polygon_triangles.h"
 
@@ -114,6 +116,51 @@ void readFace(Body& body, const PlyProperty& q, uint64_t face, size_t vertexCoun
     if (parts.polygons) parts.faceSizes.push_back(uint32_t(n));
 }
 
+// Whether an element's rows are one of ply_bulk.h's layouts: x y z (nx ny nz) floats, in that
+// order and nothing else; or the corner list alone, uchar-counted, of int or uint.
+bool floatVertexRows(const PlyElement& element, const MeshLayout& layout) {
+    if (element.properties.size() != (layout.hasNormals ? 6u : 3u)) return false;
+    for (size_t k = 0; k < element.properties.size(); ++k)
+        if (layout.vertexRoles[k] != Role(k) || element.properties[k].type != PlyType::Float32) return false;
+    return true;
+}
+bool triangleRows(const PlyElement& element) {
+    if (element.properties.size() != 1) return false;
+    const PlyProperty& q = element.properties[0];
+    return q.countType == PlyType::UInt8 && (q.type == PlyType::Int32 || q.type == PlyType::UInt32);
+}
+
+// Reads the element's rows a block at a time where its layout and the byte order allow (and
+// every value checks out); false, with nothing read, where the general loop must read them.
+template <typename Body>
+bool readBulk(Body& body, const PlyElement& element, bool isVertex, const MeshLayout& layout, size_t vertexCount,
+              MeshParts& parts) {
+    if constexpr (!std::is_same_v<Body, BinaryPlyBody<false>>) {
+        return false;
+    } else if (isVertex) {
+        if (!floatVertexRows(element, layout)) return false;
+        const size_t bytes = size_t(element.count) * (layout.hasNormals ? 24 : 12);  // room() checked it fits
+        const unsigned char* rows = body.next(bytes);
+        if (!rows || !copyFloatVertices(rows, size_t(element.count), parts.positions.data(),
+                                        layout.hasNormals ? parts.normals.data() : nullptr))
+            return false;
+        body.pass(bytes);
+        return true;
+    } else {
+        if (!triangleRows(element)) return false;
+        const unsigned char* rows = body.next(size_t(element.count) * 13);  // before the corners take memory
+        if (!rows) return false;
+        parts.corners.resize(3 * size_t(element.count));
+        if (!copyTriangles(rows, size_t(element.count), element.properties[0].type == PlyType::Int32, vertexCount,
+                           parts.corners.data())) {
+            parts.corners.clear();
+            return false;
+        }
+        body.pass(size_t(element.count) * 13);
+        return true;
+    }
+}
+
 template <typename Body>
 void readElements(Body& body, const PlyHeader& header, const MeshLayout& layout, MeshParts& parts) {
     const size_t vertexCount = size_t(header.elements[layout.vertexElement].count);
@@ -124,9 +171,11 @@ void readElements(Body& body, const PlyHeader& header, const MeshLayout& layout,
         const bool isVertex = e == layout.vertexElement, isFace = e == layout.faceElement;
         const std::vector<Role>* roles = isVertex ? &layout.vertexRoles : isFace ? &layout.faceRoles : nullptr;
         if (isVertex) {
+            parts.positions.reserve(vertexCount + 1);  // with IndexedBuffers' padding, so that prepare() does not copy them
             parts.positions.resize(vertexCount);
             if (layout.hasNormals) parts.normals.resize(vertexCount);
         }
+        if ((isVertex || isFace) && readBulk(body, element, isVertex, layout, vertexCount, parts)) continue;
         if (isFace) parts.corners.reserve(std::min(3 * size_t(element.count), body.bytesLeft()));  // each takes a byte at least
         for (uint64_t i = 0; i < element.count; ++i) {
             body.row(element, i);

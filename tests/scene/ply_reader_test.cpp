@@ -249,6 +249,53 @@ TEST(PlyReader, BinaryValuesAreChecked) {
     EXPECT_NE(plyError(patched(writePly(s, o), faces, &maxCount, 4)).find("a list of 4294967295 int runs past the end"), std::string::npos);
 }
 
+// The usual binary layout (float x y z with or without nx ny nz, uchar-counted int or uint
+// triangles, the host's byte order) is copied a block at a time (scene/ply_bulk.h): it must give
+// the mesh the general reader gives of the same mesh in ASCII, and for each wrong value the
+// general reader's message, naming the row and its byte.
+TEST(PlyReader, BulkRowsReadAsTheGeneralReader) {
+    const char* host = __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ ? "binary_little_endian" : "binary_big_endian";
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    for (const bool normals : {false, true})
+        for (const char* index : {"int", "uint"}) {
+            SCOPED_TRACE(std::string(index) + (normals ? " normals" : ""));
+            PlyWriteOptions o;
+            o.format = host;
+            o.indexType = index;
+            PlyWriteOptions ascii = o;
+            ascii.format = "ascii";
+            PlyMesh s = sample(normals);
+            s.faces = {{0, 1, 2}, {0, 2, 3}, {1, 3, 4}, {2, 3, 4}};
+            expectSameMesh(parsePly(writePly(s, o), "m.ply"), parsePly(writePly(s, ascii), "m.ply"));
+            const size_t row = normals ? 24 : 12, faces = 5 * row;
+            const std::string ply = writePly(s, o);
+            // The last row of each element, so that the rows before it were copied.
+            EXPECT_EQ(plyError(patched(ply, 4 * row + 4, &nan, 4)), "m.ply: vertex 4 " + byte(ply, 4 * row) + ": y is NaN");
+            EXPECT_EQ(plyError(patched(ply, 4 * row, &inf, 4)), "m.ply: vertex 4 " + byte(ply, 4 * row) + ": x is infinite");
+            const int32_t five = 5, negative = -1;
+            EXPECT_EQ(plyError(patched(ply, faces + 3 * 13 + 1 + 8, &five, 4)),
+                      "m.ply: face 3 " + byte(ply, faces + 3 * 13) + ": vertex index 5 is out of range (the file has 5 vertices)");
+            EXPECT_EQ(plyError(patched(ply, faces + 3 * 13 + 1, &negative, 4)),
+                      std::string("m.ply: face 3 ") + byte(ply, faces + 3 * 13) + ": vertex index " +
+                          (std::string(index) == "int" ? "-1" : "4294967295") + " is out of range (the file has 5 vertices)");
+            const uint8_t two = 2;
+            EXPECT_EQ(plyError(patched(ply, faces + 3 * 13, &two, 1)),
+                      "m.ply: face 3 " + byte(ply, faces + 3 * 13) + ": a face needs at least 3 corners, found 2");
+            EXPECT_EQ(plyError(ply.substr(0, ply.size() - 5)),
+                      "m.ply: face 3 " + byte(ply, faces + 3 * 13) + ": vertex_indices: a list of 3 " + index +
+                          " runs past the end of the file (truncated, or a wrong count)");
+            if (normals) {
+                const float zero[3] = {0, 0, 0};
+                EXPECT_EQ(plyError(patched(ply, 4 * row + 12, zero, 12)),
+                          "m.ply: vertex 4 " + byte(ply, 4 * row) + ": the normal is zero (or too short to normalise)");
+                EXPECT_EQ(plyError(patched(ply, 4 * row + 20, &nan, 4)), "m.ply: vertex 4 " + byte(ply, 4 * row) + ": nz is NaN");
+            }
+            // A polygon in the last row: the rows are read one by one instead, to the same mesh.
+            s.faces.back() = {2, 3, 0, 4};
+            expectSameMesh(parsePly(writePly(s, o), "m.ply"), parsePly(writePly(s, ascii), "m.ply"));
+        }
+}
+
 TEST(PlyReader, ZeroNormalsAndNoFaces) {
     PlyMesh s = sample(true);
     s.normals[3] = {0, 0, 0};
