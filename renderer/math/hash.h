@@ -22,10 +22,11 @@ constexpr uint64_t hashWords(uint64_t a, uint64_t b) { return mix64(a ^ mix64(b 
 constexpr uint64_t hashWords(uint64_t a, uint64_t b, uint64_t c) { return hashWords(hashWords(a, b), c); }
 constexpr uint64_t hashWords(uint64_t a, uint64_t b, uint64_t c, uint64_t d) { return hashWords(hashWords(a, b, c), d); }
 
-// A 64-bit digest of `size` bytes (32 at a time: four words through hashWords in four lanes,
-// which the processor overlaps — one lane made it latency-bound, a tenth of a 167 MB scene's
-// load; then the lanes, the words left, the tail and the length): for fingerprints and
-// checksums, not for random numbers.
+// A 64-bit digest of `size` bytes: for fingerprints and checksums, not for random numbers. 32
+// bytes at a time in four lanes, which the processor overlaps (one chain of hashWords was
+// latency-bound: a tenth of a 167 MB scene's load), each word folded in by an odd multiply and
+// an xorshift — both bijections, so a lane's state changes whenever one of its words does; then
+// the lanes, the words left, the tail and the length through hashWords.
 inline uint64_t hashBytes(const void* data, size_t size, uint64_t seed = 0) {
     const unsigned char* p = static_cast<const unsigned char*>(data);
     auto word = [p](size_t i) {  // little-endian on every machine, so a digest is the same everywhere
@@ -39,7 +40,10 @@ inline uint64_t hashBytes(const void* data, size_t size, uint64_t seed = 0) {
     if (size >= 32) {
         uint64_t lanes[4] = {seed, seed + 1, seed + 2, seed + 3};
         for (; i + 32 <= size; i += 32)
-            for (size_t k = 0; k < 4; ++k) lanes[k] = hashWords(lanes[k], word(i + 8 * k));
+            for (size_t k = 0; k < 4; ++k) {
+                const uint64_t x = (lanes[k] ^ word(i + 8 * k)) * 0xbf58476d1ce4e5b9ull;
+                lanes[k] = x ^ (x >> 31);
+            }
         h = hashWords(hashWords(lanes[0], lanes[1]), hashWords(lanes[2], lanes[3]));
     }
     for (; i + 8 <= size; i += 8) h = hashWords(h, word(i));

@@ -416,6 +416,7 @@ class ElementPipeline {
             for (JsonTree& t : b.trees) {
                 t.file = &file;
                 t.fileText = text;
+                t.rootPath = "/objects";
             }
         }
         for (size_t i = 1; i < batches_.size(); ++i) free_.push_back(i);
@@ -429,9 +430,7 @@ class ElementPipeline {
         Batch& b = batches_[current_];
         b.indices[b.count] = index;
         JsonTree& tree = b.trees[b.count];
-        // In place: "/objects/1000000" is past the short-string size, and this runs per element.
-        char digits[24];
-        tree.rootPath.assign("/objects/").append(digits, std::to_chars(digits, digits + sizeof digits, index).ptr);
+        tree.rootIndex = index;
         return tree;
     }
     void commit() {
@@ -535,6 +534,7 @@ class SceneReader {
             t->file = &file;
             t->fileText = text;
         }
+        elementTree_.rootPath = "/objects";
     }
 
     void read() {
@@ -549,7 +549,7 @@ class SceneReader {
         for (Pending& p : pending_) {
             if (!p.own) {
                 elementTree_.clear();
-                elementTree_.rootPath = "/objects/" + std::to_string(p.index);
+                elementTree_.rootIndex = p.index;
                 parseValue(text_, p.span, file_, elementTree_);
                 deliverElement(elementTree_, p.index);
             } else {
@@ -670,7 +670,8 @@ class SceneReader {
                 p.own = std::make_unique<JsonTree>();
                 p.own->file = &file_;
                 p.own->fileText = text_;
-                p.own->rootPath = "/objects/" + std::to_string(index);
+                p.own->rootPath = "/objects";
+                p.own->rootIndex = index;
                 element_.start(*p.own);
             } else {
                 p.span = element_.here() - 1;

@@ -72,7 +72,9 @@ struct JsonTree {
     std::vector<JsonNode> nodes;     // nodes[0] is the root
     std::vector<uint32_t> children;  // node indices; each container's are contiguous
     JsonChars chars;                 // the strings no other place keeps
-    std::string rootPath;            // the root's key path in the file ("", or "/objects/7")
+    std::string rootPath;            // the root's key path in the file ("", "/film", or "/objects" with…
+    size_t rootIndex = kNoIndex;     // …the element's index, kept as a number: a path is made only for a message
+    static constexpr size_t kNoIndex = ~size_t(0);
     const std::string* file = nullptr;
     std::string_view fileText;       // the file's text, for line:column
     std::vector<std::string> origins;  // what produced nodes with source > 0 ("--set render.spp=0")

@@ -7,35 +7,33 @@
 
 namespace penumbra {
 
-// Most literals take Clinger's fast path: a mantissa of at most 15 significant digits is exact
-// in a double, as is 10^k for k <= 22, so one multiplication or division rounds correctly. The
-// rest go to std::from_chars, correctly rounded as well, and strtod where that is out of range
-// (to tell an overflow, refused, from an underflow to 0 or a denormal, kept).
+// Most literals take Clinger's fast path: a mantissa below 2^53 is exact in a double, as is 10^k
+// for k <= 22, so one multiplication or division rounds correctly. The rest go to
+// std::from_chars, correctly rounded as well, and strtod where that is out of range (to tell an
+// overflow, refused, from an underflow to 0 or a denormal, kept).
 bool parseJsonNumber(std::string_view literal, JsonNumber& out) {
     static constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                               1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-    const char* p = literal.data();
-    const char* end = p + literal.size();
+    const char* const begin = literal.data();
+    const char* const end = begin + literal.size();
+    const char* p = begin;
     const bool negative = p != end && *p == '-';
-    if (negative) ++p;
+    p += negative;
+    // Every digit, integer and fraction, into one mantissa: exact while there are at most 19
+    // (10^19 < 2^64); more, and it has wrapped, which the count says.
     uint64_t mantissa = 0;
-    int digits = 0;    // significant digits in the mantissa; 16 and more: not the fast path
+    const char* const digitsBegin = p;
+    unsigned d;
+    for (; p != end && (d = unsigned(*p - '0')) < 10; ++p) mantissa = mantissa * 10 + d;
+    size_t digits = size_t(p - digitsBegin);
     int exponent = 0;  // of ten, applied to the mantissa
     bool integral = true;
-    auto digit = [&](char c, bool fraction) {
-        if (digits < 18) {
-            mantissa = mantissa * 10 + uint64_t(c - '0');
-            digits += mantissa != 0;
-            exponent -= fraction;
-        } else {
-            digits = 19;
-            exponent += !fraction;
-        }
-    };
-    for (; p != end && *p >= '0' && *p <= '9'; ++p) digit(*p, false);
     if (p != end && *p == '.') {
         integral = false;
-        for (++p; p != end && *p >= '0' && *p <= '9'; ++p) digit(*p, true);
+        const char* const fraction = ++p;
+        for (; p != end && (d = unsigned(*p - '0')) < 10; ++p) mantissa = mantissa * 10 + d;
+        digits += size_t(p - fraction);
+        exponent = -int(p - fraction);
     }
     if (p != end) {  // [eE][+-]?digits
         integral = false;
@@ -46,8 +44,7 @@ bool parseJsonNumber(std::string_view literal, JsonNumber& out) {
         for (; p != end; ++p) e = e < 100000 ? e * 10 + (*p - '0') : e;
         exponent += negativeExponent ? -e : e;
     }
-    const char* begin = literal.data();
-    if (digits <= 15 && exponent >= -22 && exponent <= 22) {
+    if (digits <= 19 && mantissa <= (uint64_t(1) << 53) && exponent >= -22 && exponent <= 22) {
         const double m = double(mantissa);
         out.value = exponent < 0 ? m / kPowersOfTen[-exponent] : m * kPowersOfTen[exponent];
         if (negative) out.value = -out.value;

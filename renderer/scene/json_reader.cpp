@@ -88,6 +88,7 @@ std::string JsonValue::path() const {
     std::vector<uint32_t> chain;
     for (uint32_t n = node_; tree_->nodes[n].parent != JsonNode::kNone; n = tree_->nodes[n].parent) chain.push_back(n);
     std::string out = tree_->rootPath;
+    if (tree_->rootIndex != JsonTree::kNoIndex) out += "/" + std::to_string(tree_->rootIndex);
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
         const JsonNode& n = tree_->nodes[*it];
         const bool member = tree_->nodes[n.parent].kind == JsonNode::Kind::Object;

@@ -66,7 +66,7 @@ const Param* Params::tableRow(std::string_view key) const {
 
 const Param& Params::row(const std::string& key) const {
     // A key a parser reads but its tables do not list would be undocumented: a bug, not input.
-    const bool applies = std::find(excluded_.begin(), excluded_.end(), key) == excluded_.end();
+    const bool applies = excluded_.empty() || std::find(excluded_.begin(), excluded_.end(), key) == excluded_.end();
     for (const TypeSpec* const* t = tablesBegin(); t != tablesEnd(); ++t)
         if (const Param* p = (*t)->find(key)) {
             CHECK(applies);
