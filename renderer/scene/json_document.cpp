@@ -754,7 +754,10 @@ void readSceneJson(std::string_view text, const std::string& file, const std::ve
     if (const size_t bad = firstInvalidUtf8(text); bad != std::string_view::npos)
         throw SceneError(position(file, text, bad), "not UTF-8 text (an invalid byte sequence here)");
     const auto parsed = parseOverrides(overrides, file);
-    // The text stays as it is for messages (lines and columns) and for elements read again.
+    // The text stays as it is for messages (lines and columns) and for elements read again. The
+    // copy costs the page faults of fresh memory (about 0.15 s for 167 MB on this VM, sys time;
+    // huge pages took longer, a second thread copying half gained nothing measurable) and saves
+    // more than twice that in the parse.
     const std::unique_ptr<char[]> insitu(new char[text.size() + 1]);
     std::memcpy(insitu.get(), text.data(), text.size());
     insitu[text.size()] = '\0';
