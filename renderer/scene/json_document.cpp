@@ -758,9 +758,12 @@ void readSceneJson(std::string_view text, const std::string& file, const std::ve
     // copy costs the page faults of fresh memory (about 0.15 s for 167 MB on this VM, sys time;
     // huge pages took longer, a second thread copying half gained nothing measurable) and saves
     // more than twice that in the parse.
-    const std::unique_ptr<char[]> insitu(new char[text.size() + 1]);
+    // RapidJSON's SSE2 scans read the aligned 16 bytes around the terminating NUL: zeros past it
+    // keep those reads inside the buffer.
+    constexpr size_t kScanPadding = 32;
+    const std::unique_ptr<char[]> insitu(new char[text.size() + kScanPadding]);
     std::memcpy(insitu.get(), text.data(), text.size());
-    insitu[text.size()] = '\0';
+    std::memset(insitu.get() + text.size(), 0, kScanPadding);
     SceneReader reader(text, insitu.get(), file, parsed, buffered, handler);
     reader.read();
 }
