@@ -470,4 +470,10 @@ SurfaceHit Accel::surfaceHit(const Ray& ray, const HitRecord& rec) const {
     return hit;
 }
 
+uint32_t Accel::objectOf(const PrimitiveRef& primitive) const {
+    if (primitive.instID == RTC_INVALID_GEOMETRY_ID) return geometry(primitive.geomID).objectOf(primitive.primID);
+    const InstanceBinding& b = *impl_->bindings[impl_->bindingIndexOf(primitive.instID)];
+    return b.set->objectOf(primitive.instID - b.firstNumber, primitive.geomID, primitive.primID);
+}
+
 }  // namespace penumbra

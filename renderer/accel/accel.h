@@ -70,6 +70,10 @@ class Accel {
 
     // The full shading record of a hit intersect() returned, built by its geometry's kind.
     SurfaceHit surfaceHit(const Ray& ray, const HitRecord& hit) const;
+    // The scene object (RenderScene::objects) a hit primitive belongs to (SurfaceHit::primitive):
+    // its set's own, or inside an instance the instance's object of the prototype's; kNone for
+    // emitters. Only the AOVs that name objects ask.
+    uint32_t objectOf(const PrimitiveRef& primitive) const;
     // Throws Error if Embree reported an error on any thread since the build (e.g. while
     // tracing); `step` names what was being done.
     void checkErrors(const char* step) const;

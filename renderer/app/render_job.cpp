@@ -182,10 +182,6 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options, s
     run.observer = &progress;
     TileLog restored;
     if (options.resume) {
-        // Checkpoints hold the film's own channels, not the compositing layers' buffer.
-        if (film.layerFloats() > 0)
-            throw Error(scenePath + ": --resume cannot restore the compositing AOVs (diffuse_direct … crypto_material) "
-                                    "yet; render without --resume, or without them in output.aovs");
         restored = readCheckpoint(checkpoint, fingerprintOf(scenePath, options, scene), film, stats.grid);
         run.resume = &restored;
         stats.tilesResumed = restored.doneCount();
@@ -229,6 +225,7 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options, s
     meta.tilesDone = stats.tiles.doneRanges();
     if (stats.interruptSignal) meta.interruptedBy = signalName(stats.interruptSignal);
     if (hasAov(film.aovs(), Aov::CryptoMaterial)) meta.cryptomatte.push_back({"CryptoMaterial", scene.materialNames});
+    if (hasAov(film.aovs(), Aov::CryptoObject)) meta.cryptomatte.push_back({"CryptoObject", scene.objects.all()});
     // The EXR, the preview and the checkpoint are staged and committed together: any failure
     // before the commit leaves every existing output as it was (image/atomic_file.h).
     // An interrupted render's image is partial: it goes beside the output, never over it.

@@ -15,6 +15,7 @@
 
 #include "core/check.h"
 #include "geometry/geometry.h"
+#include "geometry/object_runs.h"
 #include "math/frame.h"
 
 namespace penumbra {
@@ -37,9 +38,10 @@ class AnalyticShapes final : public AnalyticGeometry {
     using Record = typename RecordOf<Shape>::type;
     static constexpr bool kHasCompactForm = !std::is_same_v<Record, Shape>;
 
-    void add(const Record& record, uint32_t material) {
+    void add(const Record& record, uint32_t material, uint32_t object) {
         records_.push_back(record);
         materials_.push_back(material);
+        objects_.push(object);
     }
     void reserve(size_t count) {
         records_.reserve(count);
@@ -59,7 +61,8 @@ class AnalyticShapes final : public AnalyticGeometry {
         records_ = {};  // the expansion is all a query needs now
     }
     size_t recordBytes() const override {
-        return records_.size() * sizeof(Record) + expanded_.size() * sizeof(Shape) + materials_.size() * sizeof(uint32_t);
+        return records_.size() * sizeof(Record) + expanded_.size() * sizeof(Shape) + materials_.size() * sizeof(uint32_t) +
+               objects_.bytes();
     }
 
     const char* kind() const override { return Shape::kKind; }
@@ -91,6 +94,7 @@ class AnalyticShapes final : public AnalyticGeometry {
         hit.v = surface.v;
         hit.material = materials_[rec.primID];
     }
+    uint32_t objectOf(uint32_t prim) const override { return objects_.at(prim); }
 
   private:
     // Calls f on primitive prim: the stored expansion, or one made for this call.
@@ -106,6 +110,7 @@ class AnalyticShapes final : public AnalyticGeometry {
     std::vector<Record> records_;
     std::vector<Shape> expanded_;  // when kept (ShapeStorage)
     std::vector<uint32_t> materials_;
+    ObjectRuns objects_;
 };
 
 }  // namespace penumbra

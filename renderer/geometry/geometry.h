@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "geometry/bounds.h"
+#include "geometry/object_names.h"
 #include "geometry/ray.h"
 #include "geometry/shape_hit.h"
 #include "geometry/surface_hit.h"
@@ -83,6 +84,10 @@ class Geometry {
     // (unit), dpdu, dpdv, pObject, objectFromWorld and material or light, and may replace u, v.
     // The caller then turns both normals toward the viewer (orientTowardViewer).
     virtual void surfaceHit(const Ray& ray, const HitRecord& rec, SurfaceHit& hit) const = 0;
+    // The object primitive `prim` belongs to: its index in the scene's ObjectNames (a prototype's,
+    // for a set inside one), or ObjectNames::kNone for emitters. Not part of the shading record:
+    // only the AOVs that name objects ask, from the hit's PrimitiveRef (Accel::objectOf).
+    virtual uint32_t objectOf(uint32_t prim) const = 0;
 };
 
 // A kind the tracer intersects natively from vertex and index buffers.

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "geometry/geometry.h"
+#include "geometry/object_names.h"
+#include "geometry/object_runs.h"
 #include "geometry/placement.h"
 
 namespace penumbra {
@@ -22,6 +24,7 @@ struct Prototype {
     std::string name;
     GeometryList geometries;  // no InstanceSet among them; the tracer's geometry ids index this
     Bounds3 bounds;           // of all its geometry, object space (set once it is complete)
+    ObjectNames objects;      // its own objects, which every instance names after itself
 
     size_t primitiveCount() const;
 };
@@ -30,7 +33,12 @@ class InstanceSet final : public Geometry {
   public:
     explicit InstanceSet(const Prototype& prototype) : prototype_(prototype) {}
 
-    void add(const Placement& placement) { placements_.push_back(placement); }
+    // `firstObject`: the scene object index of the instance's first prototype object (the others
+    // follow it in the prototype's order).
+    void add(const Placement& placement, uint32_t firstObject) {
+        placements_.push_back(placement);
+        objects_.push(firstObject);
+    }
     void reserve(size_t count) { placements_.reserve(count); }
     const Prototype& prototype() const { return prototype_; }
     const Placement& placement(uint32_t instance) const { return placements_[instance]; }
@@ -38,14 +46,20 @@ class InstanceSet final : public Geometry {
     const char* kind() const override { return "instances"; }
     size_t primitiveCount() const override { return placements_.size(); }
     Representation representation() const override { return Representation::Instances; }
-    size_t recordBytes() const override { return placements_.size() * sizeof(Placement); }
+    size_t recordBytes() const override { return placements_.size() * sizeof(Placement) + objects_.bytes(); }
     Bounds3 bounds() const override;
     Bounds3 bounds(uint32_t instance) const { return placements_[instance].boundsToWorld(prototype_.bounds); }
     void surfaceHit(const Ray& ray, const HitRecord& rec, SurfaceHit& hit) const override;
+    // The instance's first object; objectOf(instance, geomID, prim) for one primitive inside it.
+    uint32_t objectOf(uint32_t instance) const override { return objects_.at(instance); }
+    uint32_t objectOf(uint32_t instance, uint32_t geomID, uint32_t prim) const {
+        return objects_.at(instance) + prototype_.geometries[geomID]->objectOf(prim);
+    }
 
   private:
     const Prototype& prototype_;
     std::vector<Placement> placements_;
+    ObjectRuns objects_;  // each instance's first object
 };
 
 }  // namespace penumbra

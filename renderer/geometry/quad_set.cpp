@@ -4,9 +4,10 @@
 
 namespace penumbra {
 
-void QuadSet::add(const Parallelogram& shape, uint32_t id) {
+void QuadSet::add(const Parallelogram& shape, uint32_t id, uint32_t object) {
     shapes_.push_back(shape);
     ids_.push_back(id);
+    if (!emitters_) objects_.push(object);
     for (int k = 0; k < 4; ++k) {
         indices_.push_back(uint32_t(vertices_.size()));
         vertices_.push_back(shape.vertex(k));

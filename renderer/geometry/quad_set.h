@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "geometry/geometry.h"
+#include "geometry/object_runs.h"
 #include "geometry/parallelogram.h"
 
 namespace penumbra {
@@ -16,8 +17,9 @@ class QuadSet final : public NativeGeometry {
   public:
     explicit QuadSet(bool emitters) : emitters_(emitters) {}
 
-    // `id`: the material of a surface, or the light of an emitter.
-    void add(const Parallelogram& shape, uint32_t id);
+    // `id`: the material of a surface, or the light of an emitter; `object`: a surface's object
+    // (ignored for an emitter, which is none).
+    void add(const Parallelogram& shape, uint32_t id, uint32_t object = ObjectNames::kNone);
     const Parallelogram& shape(uint32_t prim) const { return shapes_[prim]; }
 
     const char* kind() const override { return emitters_ ? "light quads" : "quads"; }
@@ -25,7 +27,7 @@ class QuadSet final : public NativeGeometry {
     Representation representation() const override { return Representation::Quads; }
     size_t recordBytes() const override {
         return shapes_.size() * (sizeof(Parallelogram) + sizeof(uint32_t)) + vertices_.size() * sizeof(Vec3) +
-               indices_.size() * sizeof(uint32_t);
+               indices_.size() * sizeof(uint32_t) + objects_.bytes();
     }
     bool isEmitter() const override { return emitters_; }
     void prepare(ShapeStorage) override { vertices_.reserve(vertices_.size() + 1); }  // IndexedBuffers' padding
@@ -33,11 +35,13 @@ class QuadSet final : public NativeGeometry {
         return {vertices_.data(), vertices_.size(), vertices_.capacity(), indices_.data(), shapes_.size()};
     }
     void surfaceHit(const Ray& ray, const HitRecord& rec, SurfaceHit& hit) const override;
+    uint32_t objectOf(uint32_t prim) const override { return emitters_ ? ObjectNames::kNone : objects_.at(prim); }
 
   private:
     bool emitters_;
     std::vector<Parallelogram> shapes_;
     std::vector<uint32_t> ids_;
+    ObjectRuns objects_;  // surfaces only
     std::vector<Vec3> vertices_;     // four per quad, in Embree's order
     std::vector<uint32_t> indices_;  // 0, 1, 2, …: every quad has its own vertices
 };

@@ -20,6 +20,7 @@ class TriangleMesh final : public NativeGeometry {
     std::vector<Vec3> normals;      // per vertex, empty when the file has none
     std::vector<uint32_t> indices;  // three per triangle
     uint32_t material = 0;
+    uint32_t object = ObjectNames::kNone;  // a mesh is one object
 
     size_t triangleCount() const { return indices.size() / 3; }
 
@@ -34,6 +35,7 @@ class TriangleMesh final : public NativeGeometry {
         return {positions.data(), positions.size(), positions.capacity(), indices.data(), triangleCount()};
     }
     void surfaceHit(const Ray& ray, const HitRecord& rec, SurfaceHit& hit) const override;
+    uint32_t objectOf(uint32_t) const override { return object; }
 };
 
 }  // namespace penumbra

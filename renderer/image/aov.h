@@ -18,10 +18,12 @@ enum class ChannelType { Half, Float };
 // samples weighing m/n: the mean of the parts (what the whole render's average over samples is),
 // their minimum, their sum, the sum of the parts' direction sums normalised (a part of a split
 // writes the mean of its hits' normals, not normalised; its hits are A × m), or the standard
-// error of the pooled samples (from each part's mean luminance and standard error).
-// Refused: not mergeable from spp parts (nearest-hit values, ranked ids, ratios): penumbra merge
-// stops with an error naming the channel (tiles, which it copies, merge like any channel).
-enum class PartsMerge { Mean, Minimum, Sum, Direction, StandardError, Refused };
+// error of the pooled samples (from each part's mean luminance and standard error), or a
+// Cryptomatte's ranked coverage: each id's coverage summed over the parts (weighted m/n), re-ranked,
+// the top kCryptomatteRanks kept. Refused: not mergeable from spp parts (nearest-hit values,
+// ratios): penumbra merge stops with an error naming the channel (tiles, which it copies, merge
+// like any channel).
+enum class PartsMerge { Mean, Minimum, Sum, Direction, StandardError, RankedCoverage, Refused };
 
 // A per-light-group AOV's channel names hold "{}" where the group's name goes ("light_{}.R").
 struct AovInfo {
@@ -88,9 +90,20 @@ inline const std::vector<AovInfo>& aovTable() {
          {"CryptoMaterial00.R", "CryptoMaterial00.G", "CryptoMaterial00.B", "CryptoMaterial00.A", "CryptoMaterial01.R",
           "CryptoMaterial01.G", "CryptoMaterial01.B", "CryptoMaterial01.A", "CryptoMaterial02.R", "CryptoMaterial02.G",
           "CryptoMaterial02.B", "CryptoMaterial02.A"},
-         ChannelType::Float, PartsMerge::Refused,
+         ChannelType::Float, PartsMerge::RankedCoverage,
          "Cryptomatte of the material names (specification 1.2.0): the six materials of largest coverage of the "
          "pixel's camera samples, ranked, as (id, coverage) pairs; manifest in the header",
+         false, true},
+        {Aov::ObjectId, "object_id", {"object_id.Y"}, ChannelType::Float, PartsMerge::Refused,
+         "index of the nearest hit's object (file order, a set's rows and an instance's objects consecutive: "
+         "scenes/README.md, \"Object names\"), -1 where nothing or a light was hit",
+         false, true},
+        {Aov::CryptoObject, "crypto_object",
+         {"CryptoObject00.R", "CryptoObject00.G", "CryptoObject00.B", "CryptoObject00.A", "CryptoObject01.R",
+          "CryptoObject01.G", "CryptoObject01.B", "CryptoObject01.A", "CryptoObject02.R", "CryptoObject02.G",
+          "CryptoObject02.B", "CryptoObject02.A"},
+         ChannelType::Float, PartsMerge::RankedCoverage,
+         "Cryptomatte of the object names (`name`; instanced objects `<instance>/<object>`), as `crypto_material`",
          false, true},
     };
     return table;
@@ -104,6 +117,7 @@ inline const char* partsMergeName(PartsMerge m) {
         case PartsMerge::Sum: return "sum";
         case PartsMerge::Direction: return "hit-weighted mean, normalised";
         case PartsMerge::StandardError: return "pooled";
+        case PartsMerge::RankedCoverage: return "coverage per id summed, re-ranked";
         case PartsMerge::Refused: return "refused (tiles only)";
     }
     return "";

@@ -18,6 +18,8 @@
 
 #include "core/error.h"
 #include "image/aov.h"
+#include "image/cryptomatte.h"
+#include "image/cryptomatte_merge.h"
 #include "image/exr_layout.h"
 #include "image/exr_reader.h"
 #include "math/color.h"
@@ -199,6 +201,39 @@ PartsMerge ruleOf(const std::string& channel) {
     return aov ? aov->partsMerge : PartsMerge::Mean;  // R, G, B, A
 }
 
+// A Cryptomatte layer among the merged channels: where its ranks' ids and coverages are (indices
+// into them), and the ids' coverages summed over the parts.
+struct CryptoLayerMerge {
+    size_t id[kCryptomatteRanks], coverage[kCryptomatteRanks];
+    RankedCoverageMerge ranks;
+};
+
+// Every Cryptomatte layer of the channels (those of rule RankedCoverage), found by its first
+// rank's id channel ("CryptoObject00.R").
+std::vector<CryptoLayerMerge> cryptoLayers(const std::vector<MergedChannel>& merged, size_t pixels,
+                                           const std::string& file) {
+    std::vector<CryptoLayerMerge> layers;
+    auto indexOf = [&](const std::string& name) {
+        for (size_t c = 0; c < merged.size(); ++c)
+            if (merged[c].name == name) return c;
+        throw Error(file + ": channel " + name + " is missing: an incomplete Cryptomatte layer cannot be merged");
+    };
+    const std::string first = cryptomatteChannel("", 0, false);
+    for (const MergedChannel& c : merged) {
+        if (c.rule != PartsMerge::RankedCoverage || c.name.size() <= first.size() ||
+            c.name.compare(c.name.size() - first.size(), first.size(), first) != 0)
+            continue;
+        const std::string layer = c.name.substr(0, c.name.size() - first.size());
+        CryptoLayerMerge l{{}, {}, RankedCoverageMerge(pixels)};
+        for (int r = 0; r < kCryptomatteRanks; ++r) {
+            l.id[r] = indexOf(cryptomatteChannel(layer, r, false));
+            l.coverage[r] = indexOf(cryptomatteChannel(layer, r, true));
+        }
+        layers.push_back(std::move(l));
+    }
+    return layers;
+}
+
 // Pooled mean luminance and M2 (sum of squared deviations) per pixel, Chan et al.'s pairwise
 // update, for the standard error over several parts.
 struct PooledMoments {
@@ -220,7 +255,8 @@ const ExrChannelPixels* find(const std::vector<ExrChannelPixels>& channels, cons
 
 // Adds one file's pixels (m of the spp's n samples) into the merged channels, row by row.
 void accumulate(const Part& part, const std::vector<ExrChannelPixels>& pixels, int spp, bool copy,
-                const PixelBounds& window, std::vector<MergedChannel>& merged, std::optional<PooledMoments>& moments) {
+                const PixelBounds& window, std::vector<MergedChannel>& merged, std::optional<PooledMoments>& moments,
+                std::vector<CryptoLayerMerge>& crypto) {
     const int m = part.samples.second - part.samples.first;
     const float weight = float(m) / float(spp);
     const size_t width = size_t(part.window.width());
@@ -248,12 +284,21 @@ void accumulate(const Part& part, const std::vector<ExrChannelPixels>& pixels, i
                     // total is normalised at the end.
                     case PartsMerge::Direction: o[x] += std::round((a ? a[x] : 1.0f) * float(m)) * in[x]; break;
                     case PartsMerge::StandardError: break;  // pooled below
+                    case PartsMerge::RankedCoverage: break; // summed per id below
                     case PartsMerge::Refused: break;        // refused before any pixel is read
                 }
         }
     }
+    if (copy) return;
+    for (CryptoLayerMerge& l : crypto)
+        for (int y = part.window.y0; y < part.window.y1; ++y)
+            for (size_t x = 0; x < width; ++x)
+                for (int r = 0; r < kCryptomatteRanks; ++r) {
+                    const float coverage = pixels[l.coverage[r]].values[inRow(y) + x];
+                    if (coverage > 0) l.ranks.add(outRow(y) + x, pixels[l.id[r]].values[inRow(y) + x], weight * coverage);
+                }
     const ExrChannelPixels* error = find(pixels, "error.Y");
-    if (copy || !error || !moments) return;
+    if (!error || !moments) return;
     const ExrChannelPixels *r = find(pixels, "R"), *g = find(pixels, "G"), *b = find(pixels, "B");
     if (!r || !g || !b) return;
     for (int y = part.window.y0; y < part.window.y1; ++y)
@@ -266,7 +311,17 @@ void accumulate(const Part& part, const std::vector<ExrChannelPixels>& pixels, i
         }
 }
 
-void finish(std::vector<MergedChannel>& merged, const std::optional<PooledMoments>& moments) {
+void finish(std::vector<MergedChannel>& merged, const std::optional<PooledMoments>& moments,
+            const std::vector<CryptoLayerMerge>& crypto) {
+    for (const CryptoLayerMerge& l : crypto)
+        for (size_t i = 0; i < merged[0].values.size(); ++i) {
+            float pairs[2 * kCryptomatteRanks];
+            l.ranks.ranks(i, pairs);
+            for (int r = 0; r < kCryptomatteRanks; ++r) {
+                merged[l.id[r]].values[i] = pairs[2 * r];
+                merged[l.coverage[r]].values[i] = pairs[2 * r + 1];
+            }
+        }
     for (MergedChannel& c : merged) {
         if (c.rule == PartsMerge::StandardError && moments)
             for (size_t i = 0; i < c.values.size(); ++i) {
@@ -344,15 +399,17 @@ MergeReport mergeExrFiles(const std::vector<std::string>& inputs, const std::str
         const PartsMerge rule = ruleOf(it.name());
         if (rule == PartsMerge::Refused && !copy)
             throw Error(output + ": not written, channel " + it.name() + " (AOV " + aovOfChannel(it.name())->name +
-                        ") cannot be merged from spp parts (a nearest hit, a ranked id or a ratio is no mean of the "
-                        "parts'); render it without render.spp_split (tiles merge), or leave it out of output.aovs");
+                        ") cannot be merged from spp parts (a nearest hit or a ratio is no mean of the parts'); "
+                        "render it without render.spp_split (tiles merge), or leave it out of output.aovs");
         const float start = rule == PartsMerge::Minimum && !copy ? std::numeric_limits<float>::infinity() : 0.0f;
         merged.push_back({it.name(), it.channel().type, rule, std::vector<float>(pixelCount, start)});
     }
     std::optional<PooledMoments> moments;
     if (!copy && parts[0].header.channels().findChannel("error.Y")) moments.emplace(pixelCount);
-    for (const Part& p : parts) accumulate(p, readExrPixels(p.path), spp, copy, window, merged, moments);
-    if (!copy) finish(merged, moments);
+    std::vector<CryptoLayerMerge> crypto =
+        copy ? std::vector<CryptoLayerMerge>() : cryptoLayers(merged, pixelCount, parts[0].path);
+    for (const Part& p : parts) accumulate(p, readExrPixels(p.path), spp, copy, window, merged, moments, crypto);
+    if (!copy) finish(merged, moments, crypto);
 
     std::vector<ExrChannelSource> sources;
     for (const MergedChannel& c : merged) sources.push_back({c.name, c.type, c.values.data(), 1});

@@ -15,7 +15,7 @@
 // of image/aov.h says (beauty R, G, B, A: the mean), a part of m of the n samples weighing m/n;
 // the mean equals the whole render's to float rounding — within (2n + K + 3)·2⁻²⁴ of the value
 // for float channels; half channels are rounded to half in each part, so they agree within about
-// one unit in the last place of a half.
+// one unit in the last place of a half. Cryptomatte layers re-rank (image/cryptomatte_merge.h).
 // Header: the first file's attributes, with the merged data window, penumbra:sampleRange
 // (0, spp), penumbra:renderTime the sum over the files, penumbra:mergedFrom the file count, and
 // no penumbra:tile or penumbra:tiledWindow. Written atomically (image/atomic_file.h).

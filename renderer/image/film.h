@@ -38,6 +38,8 @@ enum class Aov : uint32_t {
     Position = 1u << 14,       // "P.X,P.Y,P.Z": world-space position of the nearest sample's hit
     MaterialId = 1u << 15,     // "material_id.Y": the nearest hit's material index
     CryptoMaterial = 1u << 16, // Cryptomatte of the material names (image/cryptomatte.h)
+    ObjectId = 1u << 17,       // "object_id.Y": the nearest hit's object index (RenderScene::objects)
+    CryptoObject = 1u << 18,   // Cryptomatte of the object names
 };
 using AovSet = uint32_t;
 constexpr bool hasAov(AovSet set, Aov aov) { return (set & uint32_t(aov)) != 0; }
@@ -103,6 +105,7 @@ class Film {
     FilmPixel pixel(int x, int y) const;
     // The compositing layers' layerFloats() values of one pixel (only when there are any).
     void setLayers(int x, int y, const float* values);
+    const float* layers(int x, int y) const { return &layers_[index(x, y) * layerFloats_]; }  // when there are any
     size_t layerFloats() const { return layerFloats_; }
     // Where a compositing AOV's first float sits in a pixel's layer values (group: its index
     // among lightGroups(), 0 for an AOV that is not per group); -1 when the film lacks it.

@@ -14,7 +14,7 @@ namespace penumbra {
 
 namespace {
 
-constexpr char kMagic[8] = {'P', 'N', 'M', 'B', 'C', 'K', 'P', '1'};
+constexpr char kMagic[8] = {'P', 'N', 'M', 'B', 'C', 'K', 'P', '2'};
 
 // Fixed-width values in the machine's byte order (x86-64, the only one Penumbra builds for, is
 // little-endian).
@@ -110,6 +110,7 @@ void writeCheckpoint(const std::string& path, const RenderFingerprint& fingerpri
     const PixelBounds& w = film.dataWindow();
     for (int v : {film.fullWidth(), film.fullHeight(), w.x0, w.x1, w.y0, w.y1, grid.size}) b.put(int32_t(v));
     b.put(uint32_t(film.aovs()));
+    b.put(uint64_t(film.layerFloats()));
     b.put(uint64_t(log.tiles.size()));
     for (const TileRecord& t : log.tiles) {
         b.put(uint8_t(t.done));
@@ -122,6 +123,9 @@ void writeCheckpoint(const std::string& path, const RenderFingerprint& fingerpri
             for (int x = tile.x0; x < tile.x1; ++x) {
                 FilmPixel px = film.pixel(x, y);
                 visitChannels(px, film.aovs(), [&](float v) { b.put(v); });
+                if (film.layerFloats() == 0) continue;
+                const float* layers = film.layers(x, y);
+                for (size_t k = 0; k < film.layerFloats(); ++k) b.put(layers[k]);
             }
     }
     b.put(hashBytes(b.text().data(), b.text().size()));
@@ -160,9 +164,15 @@ TileLog readCheckpoint(const std::string& path, const RenderFingerprint& fingerp
     if (v[6] != grid.size) refuse("tile size " + std::to_string(v[6]) + ", now " + std::to_string(grid.size));
     const AovSet aovs = r.get<uint32_t>();
     if (aovs != film.aovs()) refuse("AOVs " + aovList(aovs) + ", now " + aovList(film.aovs()));
+    // The scene's light groups size the per-group layers (and the scene file is fingerprinted).
+    const uint64_t layerFloats = r.get<uint64_t>();
+    if (layerFloats != film.layerFloats())
+        refuse(std::to_string(layerFloats) + " compositing-layer floats per pixel, now " +
+               std::to_string(film.layerFloats()));
     if (r.get<uint64_t>() != grid.count()) refuse("another tile count");
 
     TileLog log(grid.count());
+    std::vector<float> layers(film.layerFloats());
     for (TileRecord& t : log.tiles) {
         t.done = r.get<uint8_t>() != 0;
         t.rays.camera = r.get<uint64_t>();
@@ -178,6 +188,8 @@ TileLog readCheckpoint(const std::string& path, const RenderFingerprint& fingerp
                 FilmPixel px;
                 visitChannels(px, aovs, [&](float& c) { c = r.get<float>(); });
                 film.set(x, y, px);
+                for (float& v : layers) v = r.get<float>();
+                if (!layers.empty()) film.setLayers(x, y, layers.data());
             }
     }
     return log;

@@ -2,12 +2,13 @@
 // with the image an uninterrupted render makes, bit for bit. A checkpoint holds a fingerprint
 // of the render (named parts, each a 64-bit hash the caller makes: the scene file, the
 // scene-changing flags, the geometry, Penumbra's version), the film's size, data window, tile
-// size and AOVs, which tiles are done with their ray counts, and every channel of the done
-// tiles' pixels as the film holds them (32-bit floats, so nothing is rounded). It is read only
-// when all of that matches the render about to start; otherwise the Error says what differs.
-// File layout (little-endian; scenes/README.md, "Interrupted renders"): the magic
-// "PNMBCKP1", then the fields in the order writeCheckpoint writes them, then a hash of all the
-// bytes before it, so a damaged or truncated file is refused, never half-read.
+// size, AOVs and compositing-layer floats per pixel, which tiles are done with their ray counts,
+// and every channel of the done tiles' pixels as the film holds them, compositing layers included
+// (32-bit floats, so nothing is rounded). It is read only when all of that matches the render
+// about to start; otherwise the Error says what differs. File layout (little-endian;
+// scenes/README.md, "Interrupted renders"): the magic "PNMBCKP2" (1 was the layout before the
+// compositing layers), then the fields in the order writeCheckpoint writes them, then a hash of
+// all the bytes before it, so a damaged or truncated file is refused, never half-read.
 #pragma once
 
 #include <cstdint>

@@ -7,6 +7,34 @@
 
 namespace penumbra {
 
+CryptoLayout cryptoLayout(int offset, const std::vector<std::string>& names) {
+    CryptoLayout layout;
+    layout.offset = offset;
+    layout.ids.reserve(names.size());
+    for (const std::string& name : names) layout.ids.push_back(cryptomatteId(name));
+    return layout;
+}
+
+void CryptoCoverage::add(int index) {
+    if (index < 0) return;
+    for (auto& [i, samples] : counts_)
+        if (i == index) {
+            ++samples;
+            return;
+        }
+    counts_.emplace_back(index, 1);
+}
+
+void CryptoCoverage::write(const CryptoLayout& layout, int spp, float* pairs) {
+    std::sort(counts_.begin(), counts_.end(),
+              [](const auto& a, const auto& b) { return a.second != b.second ? a.second > b.second : a.first < b.first; });
+    for (size_t r = 0; r < size_t(kCryptomatteRanks); ++r) {
+        const bool present = r < counts_.size();
+        pairs[2 * r] = present ? layout.ids[size_t(counts_[r].first)] : 0.0f;
+        pairs[2 * r + 1] = present ? float(counts_[r].second) / float(spp) : 0.0f;
+    }
+}
+
 LayerLayout::LayerLayout(const Film& film, const RenderScene& scene)
     : groups(film.lightGroups().size()), floats(film.layerFloats()) {
     const Aov classes[5] = {Aov::DiffuseDirect, Aov::SpecularDirect, Aov::Reflection, Aov::Transmission, Aov::Emission};
@@ -15,9 +43,12 @@ LayerLayout::LayerLayout(const Film& film, const RenderScene& scene)
     shadow = film.layerOffset(Aov::Shadow);
     position = film.layerOffset(Aov::Position);
     materialId = film.layerOffset(Aov::MaterialId);
-    cryptoMaterial = film.layerOffset(Aov::CryptoMaterial);
-    if (cryptoMaterial >= 0)
-        for (const std::string& name : scene.materialNames) materialCryptoIds.push_back(cryptomatteId(name));
+    objectId = film.layerOffset(Aov::ObjectId);
+    // The names are made only for a layer written (a scene of 10⁶ instanced objects has 10⁶).
+    if (const int at = film.layerOffset(Aov::CryptoMaterial); at >= 0)
+        cryptoMaterial = cryptoLayout(at, scene.materialNames);
+    if (const int at = film.layerOffset(Aov::CryptoObject); at >= 0)
+        cryptoObject = cryptoLayout(at, scene.objects.all());
 }
 
 void LayerTally::endSample(bool keep) {
@@ -33,22 +64,20 @@ void LayerTally::clear() {
     nearestDepth_ = std::numeric_limits<float>::infinity();
     nearestP_ = Vec3();
     nearestMaterial_ = -1;
-    coverage_.clear();
+    nearestObject_ = -1;
+    materialCoverage_.clear();
+    objectCoverage_.clear();
 }
 
-void LayerTally::addFirstHit(float depth, const Vec3& p, int material) {
+void LayerTally::addFirstHit(float depth, const Vec3& p, int material, int object) {
     if (depth < nearestDepth_) {
         nearestDepth_ = depth;
         nearestP_ = p;
         nearestMaterial_ = material;
+        nearestObject_ = object;
     }
-    if (layout_.cryptoMaterial < 0 || material < 0) return;
-    for (auto& [m, samples] : coverage_)
-        if (m == material) {
-            ++samples;
-            return;
-        }
-    coverage_.emplace_back(material, 1);
+    if (layout_.cryptoMaterial.any()) materialCoverage_.add(material);
+    if (layout_.cryptoObject.any()) objectCoverage_.add(object);
 }
 
 void LayerTally::writeIds(int spp) {
@@ -57,16 +86,11 @@ void LayerTally::writeIds(int spp) {
         p[0] = nearestP_.x, p[1] = nearestP_.y, p[2] = nearestP_.z;
     }
     if (layout_.materialId >= 0) sums_[size_t(layout_.materialId)] = float(nearestMaterial_);
-    if (layout_.cryptoMaterial < 0) return;
-    // Ranked by coverage; ties by material index, so the order is a function of the samples alone.
-    std::sort(coverage_.begin(), coverage_.end(),
-              [](const auto& a, const auto& b) { return a.second != b.second ? a.second > b.second : a.first < b.first; });
-    float* pairs = &sums_[size_t(layout_.cryptoMaterial)];
-    for (size_t r = 0; r < size_t(kCryptomatteRanks); ++r) {
-        const bool present = r < coverage_.size();
-        pairs[2 * r] = present ? layout_.materialCryptoIds[size_t(coverage_[r].first)] : 0.0f;
-        pairs[2 * r + 1] = present ? float(coverage_[r].second) / float(spp) : 0.0f;
-    }
+    if (layout_.objectId >= 0) sums_[size_t(layout_.objectId)] = float(nearestObject_);
+    if (layout_.cryptoMaterial.any())
+        materialCoverage_.write(layout_.cryptoMaterial, spp, &sums_[size_t(layout_.cryptoMaterial.offset)]);
+    if (layout_.cryptoObject.any())
+        objectCoverage_.write(layout_.cryptoObject, spp, &sums_[size_t(layout_.cryptoObject.offset)]);
 }
 
 void LayerTally::addEmission(const LayerPath& path, int light, const Color& Le) {

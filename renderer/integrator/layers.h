@@ -7,9 +7,10 @@
 //    bounce's reflection or transmission, whatever the path meets later;
 //  - the light group of the light the radiance came from;
 //  - at the camera hit only, the group's shadowed and unshadowed direct light.
-// The camera hits of the pixel's samples give the ids: position and material of the nearest
-// one (the sample the depth AOV takes), and each material's share of the samples, ranked, for
-// its Cryptomatte (a box filter: every sample weighs the same).
+// The camera hits of the pixel's samples give the ids: position, material and object of the
+// nearest one (the sample the depth AOV takes), and each material's and each object's share of
+// the samples, ranked, for their Cryptomattes (a box filter: every sample weighs the same). The
+// two Cryptomattes are one code path (CryptoLayout, CryptoCoverage); only the names differ.
 // Every radiance term of the beauty lands in exactly one class and one group, so each set sums
 // to the beauty (up to float rounding: the sums run in another order).
 #pragma once
@@ -27,6 +28,28 @@ namespace penumbra {
 
 enum class PathClass { DiffuseDirect, SpecularDirect, Reflection, Transmission, Emission };
 
+// One Cryptomatte layer: where its ranked pairs sit (-1: not written) and the id of each name.
+struct CryptoLayout {
+    int offset = -1;
+    std::vector<float> ids;  // by material or object index, from the names
+
+    bool any() const { return offset >= 0; }
+};
+CryptoLayout cryptoLayout(int offset, const std::vector<std::string>& names);
+
+// A pixel's samples per name of one Cryptomatte layer: (index, samples), a few per pixel.
+class CryptoCoverage {
+  public:
+    void add(int index);  // the sample's material or object; < 0 for none
+    void clear() { counts_.clear(); }
+    // The kCryptomatteRanks (id, coverage) pairs, largest coverage first (ties by index, so the
+    // order is a function of the samples alone), zeros past the names present.
+    void write(const CryptoLayout& layout, int spp, float* pairs);
+
+  private:
+    std::vector<std::pair<int, int>> counts_;
+};
+
 // Where each layer's first float sits among the film's layer values; -1 for a layer not written.
 struct LayerLayout {
     static constexpr int kShadowFloats = 7;  // shadowed RGB, unshadowed RGB, the matte
@@ -34,13 +57,15 @@ struct LayerLayout {
     int pathClass[5] = {-1, -1, -1, -1, -1};
     int lightGroups = -1;  // group g's RGB at lightGroups + 3g
     int shadow = -1;       // group g's floats at shadow + kShadowFloats·g
-    int position = -1, materialId = -1, cryptoMaterial = -1;
+    int position = -1, materialId = -1, objectId = -1;
+    CryptoLayout cryptoMaterial, cryptoObject;
     size_t groups = 0;
     size_t floats = 0;
-    std::vector<float> materialCryptoIds;  // each material's Cryptomatte id, from its name
 
     LayerLayout(const Film& film, const RenderScene& scene);
     bool any() const { return floats > 0; }
+    // Whether a layer names objects: then the tally's first hits need theirs (Accel::objectOf).
+    bool objects() const { return objectId >= 0 || cryptoObject.any(); }
 };
 
 // One path's place in the layers: its weight so far and, past the camera hit, the class its
@@ -62,8 +87,9 @@ class LayerTally {
     DirectSplit split(const LayerPath& path) { return {perLight_.data(), path.depth == 0 && layout_.shadow >= 0}; }
 
     void addEmission(const LayerPath& path, int light, const Color& Le);
-    // A camera sample's hit: material -1 for a light.
-    void addFirstHit(float depth, const Vec3& p, int material);
+    // A camera sample's hit: material and object -1 for a light (object -1 too when the layout
+    // names no objects).
+    void addFirstHit(float depth, const Vec3& p, int material, int object);
     // After estimateDirectLighting filled split(path).
     void addDirect(const LayerPath& path);
 
@@ -97,8 +123,8 @@ class LayerTally {
     std::vector<LightSplit> perLight_;
     float nearestDepth_ = 0;
     Vec3 nearestP_;
-    int nearestMaterial_ = -1;
-    std::vector<std::pair<int, int>> coverage_;  // (material, samples), a few per pixel
+    int nearestMaterial_ = -1, nearestObject_ = -1;
+    CryptoCoverage materialCoverage_, objectCoverage_;
 };
 
 }  // namespace penumbra

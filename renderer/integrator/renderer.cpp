@@ -97,7 +97,7 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
     if (hit.light >= 0) {
         if (first) *first = {true, c.camera.depth(hit.p), hit.ns, Color()};
         if constexpr (kLayers)
-            if (first) state.layers->addFirstHit(first->depth, hit.p, -1);
+            if (first) state.layers->addFirstHit(first->depth, hit.p, -1, -1);
         const Color Le = c.scene.lights[size_t(hit.light)]->emitted(hit.wo);
         if constexpr (kLayers) state.layers->addEmission(*path, hit.light, Le);
         return Le;
@@ -108,7 +108,9 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
         *first = {true, c.camera.depth(hit.p), hit.ns,
                   hasAov(c.film.aovs(), Aov::Albedo) ? material.albedo(hit) : Color()};
     if constexpr (kLayers)
-        if (first) state.layers->addFirstHit(first->depth, hit.p, int(hit.material));
+        if (first)
+            state.layers->addFirstHit(first->depth, hit.p, int(hit.material),
+                                      c.layers.objects() ? int(c.accel.objectOf(hit.primitive)) : -1);
     Color L;
     Bsdf bsdf;
     material.bsdf(hit, bsdf);  // textures evaluated once per hit

@@ -10,7 +10,7 @@ const TypeSpec kConeSpec{
           {Param::number("base_radius").atLeast(0).required().means("radius at `base`"),
            Param::number("top_radius").atLeast(0).required().means("radius at `top`"),
            Param::boolean("caps").byDefault(true).means("close the frustum with disks (no disk at a point)"),
-           materialParam()}}),
+           materialParam(), objectNameParam()}}),
     "One radius may be 0 (a pointed cone), not both; equal radii are a cylinder, computed exactly."};
 
 void parseConeObject(Params& object, SceneBuilder& builder) {
@@ -20,7 +20,8 @@ void parseConeObject(Params& object, SceneBuilder& builder) {
         object.value("top_radius")->fail("base_radius and top_radius cannot both be 0");
     const bool caps = object.boolean("caps");
     checkShape(object, validateCone(axis.base, axis.top, baseRadius, topRadius));
-    builder.shapes<Cone>().add({axis.base, axis.top, baseRadius, topRadius, caps}, builder.material(object));
+    builder.shapes<Cone>().add({axis.base, axis.top, baseRadius, topRadius, caps}, builder.material(object),
+                                 builder.object(object));
 }
 
 }  // namespace penumbra

@@ -9,7 +9,7 @@ const TypeSpec kConeSetSpec{
     join({{BulkSet::column("base", "N×3", "one end of each axis"), BulkSet::column("top", "N×3", "the other ends"),
            BulkSet::column("base_radius", "N", "radius at `base`"), BulkSet::column("top_radius", "N", "radius at `top`"),
            Param::boolean("caps").byDefault(true).means("close every frustum with disks")},
-          BulkSet::materialParams()}),
+          BulkSet::materialParams(), {rowsNameParam()}}),
     "Each row obeys the rules of a `cone` object; an error names the file and the row."};
 
 void parseConeSetObject(Params& object, SceneBuilder& builder) {
@@ -21,12 +21,13 @@ void parseConeSetObject(Params& object, SceneBuilder& builder) {
     const bool caps = object.boolean("caps");
     AnalyticShapes<Cone>& cones = builder.shapes<Cone>();
     cones.reserve(cones.primitiveCount() + set.size());
+    const uint32_t firstObject = builder.objectRows(object, set.size());
     for (size_t i = 0; i < set.size(); ++i) {
         const Cone::Compact c{set.vector(base, i), set.vector(top, i), set.number(baseRadius, i),
                               set.number(topRadius, i), caps};
         const std::string problem = validateCone(c.base, c.top, c.baseRadius, c.topRadius);
         if (!problem.empty()) set.fail(i, problem);
-        cones.add(c, set.material(i));
+        cones.add(c, set.material(i), firstObject + uint32_t(i));
     }
 }
 

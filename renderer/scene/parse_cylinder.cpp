@@ -9,14 +9,14 @@ const TypeSpec kCylinderSpec{
     join({axisParams(),
           {Param::number("radius").positive().required().means("radius"),
            Param::boolean("caps").byDefault(true).means("close the solid with disks at both ends; false: an open tube"),
-           materialParam()}})};
+           materialParam(), objectNameParam()}})};
 
 void parseCylinderObject(Params& object, SceneBuilder& builder) {
     const Axis axis = parseAxis(object);
     const float radius = object.number("radius");
     const bool caps = object.boolean("caps");
     checkShape(object, validateCylinder(axis.base, axis.top, radius));
-    builder.shapes<Cylinder>().add({axis.base, axis.top, radius, caps}, builder.material(object));
+    builder.shapes<Cylinder>().add({axis.base, axis.top, radius, caps}, builder.material(object), builder.object(object));
 }
 
 }  // namespace penumbra

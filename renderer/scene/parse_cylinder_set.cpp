@@ -9,7 +9,7 @@ const TypeSpec kCylinderSetSpec{
     join({{BulkSet::column("base", "N×3", "one end of each axis"), BulkSet::column("top", "N×3", "the other ends"),
            BulkSet::column("radius", "N", "radii"),
            Param::boolean("caps").byDefault(true).means("close every cylinder with disks")},
-          BulkSet::materialParams()}),
+          BulkSet::materialParams(), {rowsNameParam()}}),
     "Each row obeys the rules of a `cylinder` object; an error names the file and the row."};
 
 void parseCylinderSetObject(Params& object, SceneBuilder& builder) {
@@ -20,11 +20,12 @@ void parseCylinderSetObject(Params& object, SceneBuilder& builder) {
     const bool caps = object.boolean("caps");
     AnalyticShapes<Cylinder>& cylinders = builder.shapes<Cylinder>();
     cylinders.reserve(cylinders.primitiveCount() + set.size());
+    const uint32_t firstObject = builder.objectRows(object, set.size());
     for (size_t i = 0; i < set.size(); ++i) {
         const Cylinder::Compact c{set.vector(base, i), set.vector(top, i), set.number(radius, i), caps};
         const std::string problem = validateCylinder(c.base, c.top, c.radius);
         if (!problem.empty()) set.fail(i, problem);
-        cylinders.add(c, set.material(i));
+        cylinders.add(c, set.material(i), firstObject + uint32_t(i));
     }
 }
 

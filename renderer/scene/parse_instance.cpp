@@ -9,7 +9,11 @@ const TypeSpec kInstanceSpec{
      Param::object("transform", "transform").defaultIs("identity").means("placement: prototype space → world"),
      Param::custom("matrix", "array of 12 numbers")
          .defaultIs("none")
-         .means("the placement as the rows of (M | t), M 3×3 and t the translation — instead of `transform`")},
+         .means("the placement as the rows of (M | t), M 3×3 and t the translation — instead of `transform`"),
+     Param::string("name")
+         .defaultIs("`\"<prototype>_<n>\"`, n its number among the prototype's instances")
+         .means("instance name for `crypto_object`: the prototype's objects are `<name>/<object>`; no `/`, `[` or `]`, "
+                "unique among the scene's objects")},
     "Materials and textures are the prototype's, textures in its object space. M must be invertible with "
     "‖M‖·‖M⁻¹‖ ≤ 10⁶. An identity placement renders bit for bit as the prototype's objects placed directly."};
 
@@ -23,14 +27,14 @@ InstanceSet& instancesOf(Params& object, SceneBuilder& builder) {
     return builder.sharedGeometry<InstanceSet>("instances of " + prototype.name, prototype);
 }
 
-std::string addPlacement(InstanceSet& set, const std::array<float, 12>& rows) {
+std::string addPlacement(InstanceSet& set, const std::array<float, 12>& rows, uint32_t firstObject) {
     std::string problem;
     const std::optional<Placement> placement = Placement::fromRows(rows, problem);
     if (!placement) return problem;
     const Bounds3 box = placement->boundsToWorld(set.prototype().bounds);
     if (!box.isEmpty() && !(isFinite(box.lo) && isFinite(box.hi)))
         return "the placed prototype reaches beyond float range (its bounds overflow)";
-    set.add(*placement);
+    set.add(*placement, firstObject);
     return {};
 }
 
@@ -52,7 +56,7 @@ void parseInstanceObject(Params& object, SceneBuilder& builder) {
             rows[i] = checkedFloat(x, x.number(), "a number");
         }
     }
-    const std::string problem = addPlacement(set, rows);
+    const std::string problem = addPlacement(set, rows, builder.instanceObjects(object, set));
     if (!problem.empty()) (transform ? *transform : matrix ? *matrix : *object.value("prototype")).fail(problem);
 }
 

@@ -15,7 +15,8 @@ const TypeSpec kMeshSpec{
     {Param::string("file").required().means(
          "mesh path, relative to the scene file's folder: PLY (ASCII or binary) when the file starts with a line "
          "\"ply\", else OBJ; polygons are triangulated; vertex normals (OBJ: when every face has them) give smooth shading"),
-     Param::object("transform", "transform").defaultIs("identity").means("placement of the mesh"), materialParam()}};
+     Param::object("transform", "transform").defaultIs("identity").means("placement of the mesh"), materialParam(),
+     objectNameParam()}};
 
 void parseMeshObject(Params& object, SceneBuilder& builder) {
     const JsonValue fileKey = *object.value("file");
@@ -46,6 +47,7 @@ void parseMeshObject(Params& object, SceneBuilder& builder) {
     if (worldFromObject.swapsHandedness())  // keep the winding's outside outside
         for (size_t i = 0; i < mesh->indices.size(); i += 3) std::swap(mesh->indices[i + 1], mesh->indices[i + 2]);
     mesh->material = material;
+    mesh->object = builder.object(object);
     mesh->objectFromWorld = worldFromObject.inverse();
     builder.addGeometry(std::move(mesh));
 }

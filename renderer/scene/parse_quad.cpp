@@ -14,7 +14,7 @@ std::vector<Param> parallelogramParams() {
 }
 
 const TypeSpec kQuadSpec{"object", "quad", "parallelogram surface (native Embree quad)",
-                         join({parallelogramParams(), {materialParam()}}),
+                         join({parallelogramParams(), {materialParam(), objectNameParam()}}),
                          "Its outside (for glass) is the side of `edge_u × edge_v`."};
 
 Parallelogram parseParallelogram(Params& object) {
@@ -33,7 +33,7 @@ Parallelogram parseParallelogram(Params& object) {
 
 void parseQuadObject(Params& object, SceneBuilder& builder) {
     const Parallelogram shape = parseParallelogram(object);
-    builder.sharedGeometry<QuadSet>("quads", false).add(shape, builder.material(object));
+    builder.sharedGeometry<QuadSet>("quads", false).add(shape, builder.material(object), builder.object(object));
 }
 
 }  // namespace penumbra

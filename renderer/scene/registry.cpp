@@ -78,6 +78,55 @@ Param lightGroupParam() {
         "light group for the `light_groups` and `shadow` AOVs: letters, digits and `_`; lights sharing it are one group");
 }
 
+Param objectNameParam() {
+    return Param::string("name").defaultIs("`\"<type>_<index>\"` (e.g. `cone_2`: its place in `objects`)").means(
+        "object name for `crypto_object`: no `/`, `[` or `]`, unique among the list's objects");
+}
+
+Param rowsNameParam() {
+    return Param::string("name").defaultIs("`\"<type>_<index>\"` (its place in `objects`)").means(
+        "the set's name for `crypto_object`: row r is the object `<name>[r]`; no `/`, `[` or `]`, unique among the "
+        "list's objects");
+}
+
+std::string SceneBuilder::objectName(Params& object, const std::string& fallback) {
+    ++objectEntries_;
+    std::string name = fallback;
+    const std::optional<JsonValue> key = object.value("name");
+    const JsonValue& at = key ? *key : object.self();
+    if (key) {
+        name = key->string();
+        // The separators of the names made from it (rows, instances: object_names.h).
+        if (name.empty() || name.find_first_of("/[]") != std::string::npos)
+            key->fail("object name \"" + excerpt(name) +
+                      "\" must be non-empty, without '/', '[' or ']' (they join the names of set rows and instanced objects)");
+    }
+    // The key path, not the line: finding a line scans the file from its start, once per object.
+    const auto [it, added] = objectNameWhere_.emplace(name, object.self().path());
+    if (!added)
+        at.fail(std::string(key ? "" : "the default ") + "object name \"" + excerpt(name) + "\" is taken: " +
+                it->second + " has it (give one of them another \"name\")");
+    return name;
+}
+
+uint32_t SceneBuilder::object(Params& object) {
+    return objects_.addObject(objectName(object, object.string("type") + "_" + std::to_string(objectEntries_)));
+}
+
+uint32_t SceneBuilder::objectRows(Params& object, size_t rows) {
+    return objects_.addRows(objectName(object, object.string("type") + "_" + std::to_string(objectEntries_)), rows);
+}
+
+uint32_t SceneBuilder::instanceObjects(Params& object, const InstanceSet& set) {
+    const std::string fallback = set.prototype().name + "_" + std::to_string(set.primitiveCount());
+    return objects_.addInstances(objectName(object, fallback), 1, false, set.prototype().objects);
+}
+
+uint32_t SceneBuilder::instanceRowsObjects(Params& object, const InstanceSet& set, size_t rows) {
+    return objects_.addInstances(objectName(object, object.string("type") + "_" + std::to_string(objectEntries_)), rows,
+                                 true, set.prototype().objects);
+}
+
 Param materialParam() {
     return Param::string("material").defaultIs("grey matte").means("material name, from `materials`");
 }

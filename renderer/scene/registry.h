@@ -33,11 +33,12 @@ namespace penumbra {
 class SceneBuilder {
   public:
     SceneBuilder(RenderScene& scene, const RenderSettings& settings, std::filesystem::path baseDir)
-        : scene_(scene), settings_(settings), baseDir_(std::move(baseDir)), root_(*this), geometries_(scene.geometries) {}
+        : scene_(scene), settings_(settings), baseDir_(std::move(baseDir)), root_(*this), geometries_(scene.geometries),
+          objects_(scene.objects) {}
     // The builder of one prototype's objects: the scene's materials, the prototype's geometry.
     SceneBuilder(SceneBuilder& root, Prototype& prototype)
         : scene_(root.scene_), settings_(root.settings_), baseDir_(root.baseDir_), root_(root),
-          geometries_(prototype.geometries), prototype_(&prototype) {}
+          geometries_(prototype.geometries), objects_(prototype.objects), prototype_(&prototype) {}
     SceneBuilder(const SceneBuilder&) = delete;
     SceneBuilder& operator=(const SceneBuilder&) = delete;
 
@@ -56,6 +57,19 @@ class SceneBuilder {
     // Adds a light of the given type with its light group: the optional "group" key
     // (lightGroupParam()), by default "<type>_<index among the scene's lights>".
     void addLight(Params& object, const char* type, std::unique_ptr<Light> light);
+
+    // Object names (geometry/object_names.h): each parser of an object calls one of these once,
+    // with the index it returns as its primitives' object. The name is the optional "name" key
+    // (objectNameParam(), rowsNameParam(), …), by default "<type>_<index in its objects array>",
+    // for an instance "<prototype>_<n>" (its number among the prototype's instances); a name
+    // another object of the same list (the scene's, or the prototype's) already has fails.
+    uint32_t object(Params& object);
+    // The first of a bulk set's `rows` objects, "<name>[<row>]".
+    uint32_t objectRows(Params& object, size_t rows);
+    // The first object of one instance more of `set`'s prototype (its objects follow in the
+    // prototype's order), or of `rows` instances named "<name>[<row>]".
+    uint32_t instanceObjects(Params& object, const InstanceSet& set);
+    uint32_t instanceRowsObjects(Params& object, const InstanceSet& set, size_t rows);
 
     // The prototype being built, or null at the top level.
     const Prototype* prototype() const { return prototype_; }
@@ -87,7 +101,13 @@ class SceneBuilder {
     std::filesystem::path baseDir_;
     std::vector<std::filesystem::path> inputs_;  // of the root builder only
     SceneBuilder& root_;  // owner of the material and prototype lookups (itself at the top level)
+    // The object's checked name ("name", else `fallback`), recorded as taken.
+    std::string objectName(Params& object, const std::string& fallback);
+
     GeometryList& geometries_;
+    ObjectNames& objects_;
+    size_t objectEntries_ = 0;  // objects named so far: the <index> of default names
+    std::unordered_map<std::string, std::string> objectNameWhere_;  // name → the key path of its object
     Prototype* prototype_ = nullptr;
     int defaultMaterial_ = -1;
     std::unordered_map<std::string, uint32_t> materialIndex_;
@@ -128,6 +148,9 @@ extern const TypeSpec kTransformSpec, kRotateSpec, kTextureSpec, kBumpSpec;
 extern const TypeSpec kTypeKeySpec;
 Param materialParam();
 Param lightGroupParam();
+// "name" of an object, of a bulk set (its rows are "<name>[<row>]"), of an instance and of an instance set.
+Param objectNameParam();
+Param rowsNameParam();
 Param bumpParam();
 
 // Parsers of the built-in types, one file each.
@@ -153,8 +176,9 @@ void parseInstanceSetObject(Params& object, SceneBuilder& builder);
 // The set of `builder`'s instances of the prototype that `object`'s "prototype" key names;
 // fails inside a prototype (instances are one level deep).
 InstanceSet& instancesOf(Params& object, SceneBuilder& builder);
-// Adds the placement `rows` (M | t) to `set`; returns why it cannot (empty when added).
-std::string addPlacement(InstanceSet& set, const std::array<float, 12>& rows);
+// Adds the placement `rows` (M | t) to `set`, its objects from `firstObject` on; returns why it
+// cannot (empty when added).
+std::string addPlacement(InstanceSet& set, const std::array<float, 12>& rows, uint32_t firstObject);
 extern const TypeSpec kConeSetSpec, kCylinderSetSpec, kSphereSetSpec, kDiskSetSpec;
 void parseConeSetObject(Params& object, SceneBuilder& builder);
 void parseCylinderSetObject(Params& object, SceneBuilder& builder);

@@ -73,6 +73,9 @@ struct RenderScene {
     // Before `geometries`, which may hold instances of them (so they are destroyed after).
     std::vector<std::unique_ptr<Prototype>> prototypes;
     GeometryList geometries;  // registered with the tracer in this order
+    // Every object's name (an object's `name`, a bulk set's rows, each instance's prototype
+    // objects), indexed by what Geometry::objectOf returns: the object_id and crypto_object AOVs.
+    ObjectNames objects;
 };
 
 }  // namespace penumbra

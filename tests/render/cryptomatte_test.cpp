@@ -1,12 +1,12 @@
-// Cryptomatte, read back by a decoder written here from the specification (1.2.0), sharing no
-// code with the writer: MurmurHash3_x86_32 against its published test vectors, the float
-// conversion, the header's key, hash, conversion and manifest, and the coverage of two
-// materials meeting at an oblique straight edge against the edge's exact area in each pixel.
+// Cryptomatte, read back by a decoder written from the specification (1.2.0) in the tests'
+// support (support/cryptomatte_decoder.h), sharing no code with the writer: MurmurHash3_x86_32
+// against its published test vectors, the float conversion, the header's key, hash, conversion
+// and manifest, and the coverage of two materials meeting at an oblique straight edge against
+// the edge's exact area in each pixel.
 // Also P and material_id, the multi-part layout, and oiiotool listing the channels.
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imageio.h>
-#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -14,61 +14,15 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <map>
 
 #include <unistd.h>
 
 #include "math/murmur_hash3.h"
+#include "support/cryptomatte_decoder.h"
 #include "support/render_text.h"
 
 namespace penumbra {
 namespace {
-
-// --- the decoder, from the specification ---------------------------------------------------
-
-uint32_t specMurmur3(const std::string& key, uint32_t seed) {
-    const auto* data = reinterpret_cast<const uint8_t*>(key.data());
-    const int n = int(key.size());
-    uint32_t h = seed;
-    auto mixK = [](uint32_t k) {
-        k *= 0xcc9e2d51u;
-        k = (k << 15) | (k >> 17);
-        return k * 0x1b873593u;
-    };
-    int i = 0;
-    for (; i + 4 <= n; i += 4) {
-        uint32_t k;
-        std::memcpy(&k, data + i, 4);  // x86: little-endian, as the reference reads it
-        h ^= mixK(k);
-        h = (h << 13) | (h >> 19);
-        h = h * 5 + 0xe6546b64u;
-    }
-    uint32_t k = 0;
-    for (int j = n - 1; j >= i; --j) k = (k << 8) | data[j];
-    if (n > i) h ^= mixK(k);
-    h ^= uint32_t(n);
-    h ^= h >> 16;
-    h *= 0x85ebca6bu;
-    h ^= h >> 13;
-    h *= 0xc2b2ae35u;
-    return h ^ (h >> 16);
-}
-
-// "uint32_to_float32": flip bit 23 where the exponent would be 0 or 255.
-float specId(const std::string& name) {
-    uint32_t h = specMurmur3(name, 0);
-    const uint32_t e = (h >> 23) & 0xffu;
-    if (e == 0 || e == 255) h ^= 1u << 23;
-    float f;
-    std::memcpy(&f, &h, 4);
-    return f;
-}
-
-std::string hex8(uint32_t v) {
-    char s[9];
-    std::snprintf(s, sizeof s, "%08x", v);
-    return s;
-}
 
 TEST(Cryptomatte, MurmurHash3MatchesThePublishedTestVectors) {
     // From the reference implementation's test suite and widely quoted verification values.
@@ -149,33 +103,6 @@ double leftArea(double x0, double x1, double z0, double z1) {
     return std::abs(area) / 2;
 }
 
-struct Decoded {
-    OIIO::ImageSpec spec;
-    std::vector<float> pixels;
-    std::map<std::string, std::string> manifest;
-    std::string name, hash, conversion;
-    float at(int x, int y, const std::string& channel) const {
-        const auto& names = spec.channelnames;
-        const int c = int(std::find(names.begin(), names.end(), channel) - names.begin());
-        return c < spec.nchannels ? pixels[size_t((y * spec.width + x) * spec.nchannels + c)] : NAN;
-    }
-    // The spec's matte: Σ coverage over the ranks whose id is the name's.
-    float matte(int x, int y, const std::string& name) const {
-        const float id = specId(name);
-        float coverage = 0;
-        for (int layer = 0; layer < 3; ++layer) {
-            const std::string prefix = "CryptoMaterial0" + std::to_string(layer) + ".";
-            if (at(x, y, prefix + "R") == id) {
-                coverage += at(x, y, prefix + "G");
-            }
-            if (at(x, y, prefix + "B") == id) {
-                coverage += at(x, y, prefix + "A");
-            }
-        }
-        return coverage;
-    }
-};
-
 class CryptomatteRender : public ::testing::Test {
   protected:
     void SetUp() override {
@@ -192,26 +119,7 @@ class CryptomatteRender : public ::testing::Test {
         return exr;
     }
 
-    Decoded decode(const std::string& path, int subimage = 0) {
-        Decoded d;
-        std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
-        EXPECT_TRUE(in) << OIIO::geterror();
-        if (!in) return d;
-        EXPECT_TRUE(in->seek_subimage(subimage, 0));
-        d.spec = in->spec();
-        d.pixels.resize(size_t(d.spec.width * d.spec.height * d.spec.nchannels));
-        EXPECT_TRUE(in->read_image(subimage, 0, 0, d.spec.nchannels, OIIO::TypeDesc::FLOAT, d.pixels.data()));
-        const std::string prefix = "cryptomatte/" + hex8(specMurmur3("CryptoMaterial", 0)).substr(0, 7) + "/";
-        d.name = d.spec.get_string_attribute(prefix + "name");
-        d.hash = d.spec.get_string_attribute(prefix + "hash");
-        d.conversion = d.spec.get_string_attribute(prefix + "conversion");
-        const std::string manifest = d.spec.get_string_attribute(prefix + "manifest");
-        if (!manifest.empty()) {
-            const nlohmann::json entries = nlohmann::json::parse(manifest);
-            for (const auto& [k, v] : entries.items()) d.manifest[k] = v.get<std::string>();
-        }
-        return d;
-    }
+    Decoded decode(const std::string& path, int subimage = 0) { return decodeCryptomatte(path, "CryptoMaterial", subimage); }
 
     std::filesystem::path dir_;
 };
@@ -305,26 +213,6 @@ TEST_F(CryptomatteRender, OiiotoolReadsTheChannels) {
     for (int y = 0; y < kSize; ++y)
         for (int x = 0; x < kSize; ++x)
             EXPECT_EQ(rank0.pixels[size_t(y * kSize + x)], all.at(x, y, "CryptoMaterial00.R")) << x << "," << y;
-}
-
-}  // namespace
-}  // namespace penumbra
-
-namespace penumbra {
-namespace {
-
-// Checkpoints do not hold the compositing layers yet: --resume refuses a render with them (a
-// resumed image would lack the layers of the tiles done before the interruption).
-TEST_F(CryptomatteRender, ResumeRefusesCompositingLayers) {
-    const std::string scene = (dir_ / "edge.json").string(), exr = (dir_ / "edge.exr").string();
-    const std::string err = (dir_ / "err.txt").string();
-    std::ofstream(scene) << edgeScene(1, "one");
-    const std::string command = std::string(PENUMBRA_BINARY) + " " + scene + " -o " + exr + " -q --resume 2> " + err;
-    EXPECT_NE(std::system(command.c_str()), 0);
-    std::ifstream in(err);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    EXPECT_NE(text.find("--resume cannot restore the compositing AOVs"), std::string::npos) << text;
-    EXPECT_FALSE(std::filesystem::exists(exr));
 }
 
 }  // namespace

@@ -89,13 +89,15 @@ struct AxisBox {
 
 const TypeSpec kBoxSpec{"object", "box", "axis-aligned box (a test's own shape)",
                         {Param::vector("min").required().means("the corner of smallest coordinates"),
-                         Param::vector("max").required().means("the opposite corner"), materialParam()}};
+                         Param::vector("max").required().means("the opposite corner"), materialParam(),
+                         objectNameParam()}};
 
 void parseBox(Params& object, SceneBuilder& builder) {
     const Vec3 lo = object.vector("min"), hi = object.vector("max");
     if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z)) object.fail("min must be below max on every axis");
     const Vec3d centre = (Vec3d(lo) + Vec3d(hi)) * 0.5;
-    builder.shapes<AxisBox>().add({ShapeFrame::worldAxes(centre), Vec3d(hi) - centre}, builder.material(object));
+    builder.shapes<AxisBox>().add({ShapeFrame::worldAxes(centre), Vec3d(hi) - centre}, builder.material(object),
+                                   builder.object(object));
 }
 
 // Registered for the test's lifetime only.

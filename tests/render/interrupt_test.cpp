@@ -2,7 +2,8 @@
 // stops within a second or two with status 128 + signal, leaving an EXR of the tiles done whose
 // header says it is partial and which tiles it holds, and a checkpoint beside it — also when it
 // was started with SIGINT ignored, as shells start background jobs. `--resume` then finishes
-// the render, and the result equals an uninterrupted render in every channel, bit for bit; a
+// the render, and the result equals an uninterrupted render in every channel, bit for bit (with
+// the compositing layers too: the checkpoint holds them); a
 // checkpoint of another scene or other settings is refused, saying which.
 #include <gtest/gtest.h>
 
@@ -32,8 +33,11 @@ const char* const kSpp = "256";
 #else
 const char* const kSpp = "24";
 #endif
-const std::vector<std::string> kSettings = {"--resolution", "128x96", "--spp", kSpp, "--aovs",
-                                            "depth,normal,albedo,samples,spp,error", "--set", "output.preview=null"};
+const std::vector<std::string> kSettings = {"--resolution", "128x96", "--spp", kSpp, "--set", "output.preview=null"};
+const std::string kAovs = "depth,normal,albedo,samples,spp,error";
+// Every compositing layer too (the checkpoint holds their buffer): all but cost, a timing.
+const std::string kLayerAovs = kAovs + ",diffuse_direct,specular_direct,reflection,transmission,emission,light_groups,"
+                                       "shadow,P,material_id,crypto_material,object_id,crypto_object";
 
 struct Image {
     OIIO::ImageSpec spec;
@@ -61,8 +65,9 @@ class Interrupt : public testing::Test {
     void TearDown() override { fs::remove_all(dir_); }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
-    std::vector<std::string> args(const std::string& out, std::vector<std::string> more = {}) const {
-        std::vector<std::string> a = {kScene, "-o", path(out)};
+    std::vector<std::string> args(const std::string& out, std::vector<std::string> more = {},
+                                  const std::string& aovs = kAovs) const {
+        std::vector<std::string> a = {kScene, "-o", path(out), "--aovs", aovs};
         a.insert(a.end(), kSettings.begin(), kSettings.end());
         a.insert(a.end(), more.begin(), more.end());
         return a;
@@ -72,9 +77,9 @@ class Interrupt : public testing::Test {
     // Starts a render into `out`, sends `signal` once a tenth of it is done, and returns the
     // exit status; `seconds` is how long the process took to end after the signal.
     int interrupt(const std::string& out, int signal, bool ignoreSigint, double& seconds,
-                  std::vector<std::string> more = {}) const {
+                  std::vector<std::string> more = {}, const std::string& aovs = kAovs) const {
         more.insert(more.end(), {"-t", "2"});
-        const pid_t pid = test::startPenumbra(args(out, more), path("stderr.txt"), ignoreSigint);
+        const pid_t pid = test::startPenumbra(args(out, more, aovs), path("stderr.txt"), ignoreSigint);
         EXPECT_GT(pid, 0);
         // A progress line after the first (0 %): some tiles are done. Which percentage comes first
         // depends on the machine's load, so any will do.
@@ -117,6 +122,26 @@ class Interrupt : public testing::Test {
             EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
     }
 
+    // Interrupts a render with `aovs`, resumes it, renders it uninterrupted, and compares every
+    // channel of the two, bit for bit.
+    void expectResumedIsUninterrupted(const std::string& aovs, int channels) const {
+        double seconds = 0;
+        ASSERT_EQ(interrupt("resumed.exr", SIGINT, false, seconds, {}, aovs), 130);
+        ASSERT_EQ(run(args("resumed.exr", {"--resume", "-t", "2"}, aovs)), 0) << readText(path("stderr.txt"));
+        EXPECT_NE(readText(path("stderr.txt")).find("resumed from"), std::string::npos);
+        EXPECT_FALSE(fs::exists(path("resumed.exr.checkpoint")));  // consumed
+        EXPECT_FALSE(fs::exists(path("resumed.partial.exr")));     // replaced by the complete image
+        ASSERT_EQ(run(args("full.exr", {"-t", "2"}, aovs)), 0);
+        const Image resumed = readImage(path("resumed.exr")), full = readImage(path("full.exr"));
+        ASSERT_EQ(resumed.spec.nchannels, channels);
+        EXPECT_EQ(resumed.spec.channelnames, full.spec.channelnames);
+        ASSERT_EQ(resumed.pixels.size(), full.pixels.size());
+        EXPECT_EQ(std::memcmp(resumed.pixels.data(), full.pixels.data(), full.pixels.size() * sizeof(float)), 0);
+        auto in = OIIO::ImageInput::open(path("resumed.exr"));
+        EXPECT_EQ(in->spec().get_int_attribute("penumbra:partial", -1), 0);
+        EXPECT_EQ(in->spec().get_int_attribute("penumbra:tilesDoneCount"), 48);
+    }
+
     fs::path dir_;
 };
 
@@ -150,21 +175,13 @@ TEST_F(Interrupt, SigtermWritesAPartialExrAndACheckpoint) {
 }
 
 TEST_F(Interrupt, ResumeEndsWithTheUninterruptedImageBitForBit) {
-    double seconds = 0;
-    ASSERT_EQ(interrupt("resumed.exr", SIGINT, false, seconds), 130);
-    ASSERT_EQ(run(args("resumed.exr", {"--resume", "-t", "2"})), 0) << readText(path("stderr.txt"));
-    EXPECT_NE(readText(path("stderr.txt")).find("resumed from"), std::string::npos);
-    EXPECT_FALSE(fs::exists(path("resumed.exr.checkpoint")));  // consumed
-    EXPECT_FALSE(fs::exists(path("resumed.partial.exr")));     // replaced by the complete image
-    ASSERT_EQ(run(args("full.exr", {"-t", "2"})), 0);
-    const Image resumed = readImage(path("resumed.exr")), full = readImage(path("full.exr"));
-    ASSERT_EQ(resumed.spec.nchannels, 14);  // R G B A Z N.XYZ albedo.RGB samples spp error
-    EXPECT_EQ(resumed.spec.channelnames, full.spec.channelnames);
-    ASSERT_EQ(resumed.pixels.size(), full.pixels.size());
-    EXPECT_EQ(std::memcmp(resumed.pixels.data(), full.pixels.data(), full.pixels.size() * sizeof(float)), 0);
-    auto in = OIIO::ImageInput::open(path("resumed.exr"));
-    EXPECT_EQ(in->spec().get_int_attribute("penumbra:partial", -1), 0);
-    EXPECT_EQ(in->spec().get_int_attribute("penumbra:tilesDoneCount"), 48);
+    expectResumedIsUninterrupted(kAovs, 14);  // R G B A Z N.XYZ albedo.RGB samples spp error
+}
+
+TEST_F(Interrupt, ResumeWithCompositingLayersEndsWithTheUninterruptedImageBitForBit) {
+    // The 14 above; 5 light paths and specular.json's one light group, RGB each; the group's 7
+    // shadow channels; P; material_id and object_id; two Cryptomattes of 12.
+    expectResumedIsUninterrupted(kLayerAovs, 14 + 6 * 3 + 7 + 3 + 2 + 2 * 12);
 }
 
 TEST_F(Interrupt, ACheckpointOfAnotherSceneOrOtherSettingsIsRefused) {

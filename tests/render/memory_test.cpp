@@ -60,8 +60,9 @@ TEST(Memory, PerPrimitiveBoundOnA1e5Scene) {
     std::printf("[ metric ] bytes per primitive: compact records %.1f + Embree %.1f; expanded records %.1f + Embree %.1f\n",
                 compact.records, compact.embree, expanded.records, expanded.embree);
     // The records: a quarter each of 36 (cone), 32 (cylinder), 16 (sphere) and 28 (disk) bytes,
-    // plus 4 for the material — exactly.
-    EXPECT_DOUBLE_EQ(compact.records, (36 + 32 + 16 + 28) / 4.0 + 4);
+    // plus 4 for the material, plus each kind's one run of objects (12 bytes; the kinds
+    // alternate regularly: geometry/object_runs.h) — exactly.
+    EXPECT_DOUBLE_EQ(compact.records, (36 + 32 + 16 + 28) / 4.0 + 4 + 4 * 12 / 1e5);
     EXPECT_LE(compact.records + compact.embree, 150);
     // The expanded solver form is bigger and the BVH the same.
     EXPECT_GT(expanded.records, 2 * compact.records);

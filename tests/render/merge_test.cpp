@@ -7,6 +7,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "support/cli_fixture.h"
+#include "support/cryptomatte_decoder.h"
 
 namespace penumbra {
 namespace {
@@ -256,9 +258,10 @@ namespace penumbra {
 namespace {
 
 // The compositing AOVs: tiles of every one merge bit for bit (copies); spp parts of the radiance
-// layers average to the whole render (half channels: within a few units of 2⁻¹¹); the AOVs whose
-// rule is "refused" (nearest-hit P and ids, ranked Cryptomatte, the shadow matte's ratio) stop an
-// spp merge with the channel named, and nothing is written.
+// layers average to the whole render (half channels: within a few units of 2⁻¹¹), those of the
+// Cryptomattes re-rank to the whole render's coverage; the AOVs whose rule is "refused"
+// (nearest-hit P and ids, the shadow matte's ratio) stop an spp merge with the channel named, and
+// nothing is written.
 class MergeLayers : public Merge {
   protected:
     void renderLayers(const std::string& name, const std::string& aovs, const std::string& args) const {
@@ -270,7 +273,7 @@ class MergeLayers : public Merge {
 
 TEST_F(MergeLayers, TilesOfEveryLayerMergeBitForBit) {
     const std::string all = "diffuse_direct,specular_direct,reflection,transmission,emission,light_groups,shadow,P,"
-                            "material_id,crypto_material";
+                            "material_id,crypto_material,object_id,crypto_object";
     renderLayers("whole.exr", all, "--spp 4");
     renderLayers("t0.exr", all, "--spp 4 --tile 0/2");
     renderLayers("t1.exr", all, "--spp 4 --tile 1/2");
@@ -279,7 +282,7 @@ TEST_F(MergeLayers, TilesOfEveryLayerMergeBitForBit) {
     expectBitIdentical(readImage(path("whole.exr")), readImage(path("merged.exr")));
 }
 
-TEST_F(MergeLayers, SppPartsOfRadianceLayersAverageAndRankedIdsAreRefused) {
+TEST_F(MergeLayers, SppPartsOfRadianceLayersAverageAndNearestHitsAreRefused) {
     const std::string radiance = "diffuse_direct,specular_direct,reflection,transmission,emission,light_groups";
     renderLayers("whole.exr", radiance, "--spp 16");
     renderLayers("p0.exr", radiance, "--spp 16 --spp-split 0/2");
@@ -291,7 +294,7 @@ TEST_F(MergeLayers, SppPartsOfRadianceLayersAverageAndRankedIdsAreRefused) {
         EXPECT_LE(std::abs(whole.pixels[i] - merged.pixels[i]), std::ldexp(1.0, -9) * std::abs(whole.pixels[i]) + 1e-7)
             << whole.spec.channelnames[i % size_t(whole.spec.nchannels)];
 
-    for (const char* refused : {"crypto_material", "P", "material_id", "shadow"}) {
+    for (const char* refused : {"P", "material_id", "object_id", "shadow"}) {
         renderLayers("c0.exr", refused, "--spp 4 --spp-split 0/2");
         renderLayers("c1.exr", refused, "--spp 4 --spp-split 1/2");
         write("out.exr", "precious");
@@ -300,6 +303,40 @@ TEST_F(MergeLayers, SppPartsOfRadianceLayersAverageAndRankedIdsAreRefused) {
         EXPECT_NE(r.err.find(std::string("(AOV ") + refused + ") cannot be merged from spp parts"), std::string::npos)
             << r.err;
         EXPECT_EQ(read("out.exr"), "precious");
+    }
+}
+
+// Parts of an spp split take the whole render's own samples (keyed by pixel and sample index), so
+// an id's merged coverage, Σ over the parts of (its samples in the part / m)·(m / n), is the whole
+// render's (its samples / n) up to float rounding — a bound far inside any statistical one — for
+// every pixel whose ids all fit the ranks (fewer than six in the whole render: then no part
+// dropped one), and the ids are exactly the same set.
+TEST_F(MergeLayers, SppPartsOfCryptomattesReRankToTheWholeRendersCoverage) {
+    const std::string crypto = "crypto_material,crypto_object";
+    renderLayers("whole.exr", crypto, "--spp 16");
+    renderLayers("p0.exr", crypto, "--spp 16 --spp-split 0/2");
+    renderLayers("p1.exr", crypto, "--spp 16 --spp-split 1/2");
+    ASSERT_EQ(merge({"p0.exr", "p1.exr"}, "merged.exr").status, 0);
+    for (const char* layer : {"CryptoMaterial", "CryptoObject"}) {
+        const Decoded whole = decodeCryptomatte(path("whole.exr"), layer), merged = decodeCryptomatte(path("merged.exr"), layer);
+        EXPECT_EQ(merged.manifest, whole.manifest);
+        int compared = 0, mixed = 0;
+        for (int y = 0; y < whole.spec.height; ++y)
+            for (int x = 0; x < whole.spec.width; ++x) {
+                const std::vector<std::pair<float, float>> w = whole.ranks(x, y), m = merged.ranks(x, y);
+                for (size_t r = 1; r < m.size(); ++r) EXPECT_GE(m[r - 1].second, m[r].second) << layer;
+                if (w.size() >= 6) continue;
+                ++compared;
+                mixed += w.size() > 1;
+                ASSERT_EQ(m.size(), w.size()) << layer << " at " << x << "," << y;
+                for (const auto& [id, coverage] : w) {
+                    const auto same = std::find_if(m.begin(), m.end(), [&](const auto& p) { return p.first == id; });
+                    ASSERT_NE(same, m.end()) << layer << " at " << x << "," << y;
+                    EXPECT_NEAR(same->second, coverage, 4e-7) << layer << " at " << x << "," << y;
+                }
+            }
+        EXPECT_GT(compared, whole.spec.width * whole.spec.height * 9 / 10) << layer;
+        EXPECT_GT(mixed, 0) << layer;
     }
 }
 

@@ -86,11 +86,12 @@ RenderScene analyticScene(Kind kind, const std::vector<ShapeSpec>& specs, ShapeS
     auto cones = std::make_unique<AnalyticShapes<Cone>>();
     auto cylinders = std::make_unique<AnalyticShapes<Cylinder>>();
     auto spheres = std::make_unique<AnalyticShapes<Sphere>>();
-    for (const ShapeSpec& s : specs) {
+    for (uint32_t i = 0; i < specs.size(); ++i) {
+        const ShapeSpec& s = specs[i];
         switch (kind) {
-            case Kind::Cone: cones->add({s.base, s.top, s.baseRadius, s.topRadius, true}, 0); break;
-            case Kind::Cylinder: cylinders->add({s.base, s.top, s.baseRadius, true}, 0); break;
-            case Kind::Sphere: spheres->add({s.base, s.baseRadius}, 0); break;
+            case Kind::Cone: cones->add({s.base, s.top, s.baseRadius, s.topRadius, true}, 0, uint32_t(i)); break;
+            case Kind::Cylinder: cylinders->add({s.base, s.top, s.baseRadius, true}, 0, uint32_t(i)); break;
+            case Kind::Sphere: spheres->add({s.base, s.baseRadius}, 0, uint32_t(i)); break;
         }
     }
     cones->prepare(storage);

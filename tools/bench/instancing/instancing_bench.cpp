@@ -111,7 +111,7 @@ Result ours(size_t count, size_t rays) {
     auto set = std::make_unique<InstanceSet>(prototype);
     set->reserve(count);
     std::string problem;
-    for (size_t k = 0; k < count; ++k) set->add(*Placement::fromRows(placementRows(k, side), problem));
+    for (size_t k = 0; k < count; ++k) set->add(*Placement::fromRows(placementRows(k, side), problem), 0);  // the grid is no named object
     list.push_back(std::move(set));
     const Accel accel(list);
     Result r = trace(accel.embreeScene(), side, rays);
