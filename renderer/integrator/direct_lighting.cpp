@@ -28,9 +28,10 @@ struct LobeWeight {
 // per-channel range of the light reaching the point (Le·V) that the seed's stopping criterion
 // looks at.
 struct LightStream {
-    explicit LightStream(uint64_t seed) : points(seed) {}
+    LightStream(uint64_t seed, uint32_t firstIndex) : points(seed), firstIndex(firstIndex) {}
 
     ScrambledSobol2D points;
+    uint32_t firstIndex;  // the sequence's number of this stream's sample 0 (LightSampleKeys)
     int count = 0;
     Color visible[Bsdf::kMaxLobes];
     Color* unoccluded = nullptr;  // per lobe, every sample's contribution, blocked or not: only when split
@@ -63,10 +64,12 @@ float channelSum(const Color& c) { return c.r + c.g + c.b; }
 // Adds the samples of every range: light points for a whole batch at once, then their shadow
 // rays together, so one Embree packet call serves both streams of a light. The contrast is kept
 // only for the adaptive rule and the lobe weights only for the ratio estimator: per shadow ray,
-// a setting that is off costs nothing; so does the split (kSplit), compiled out where unused.
-template <bool kSplit>
+// a setting that is off costs nothing; so do the unoccluded sums, kept only by a stream that has
+// them (a split's unshadowed light, visibility reuse). Without `trace` no ray is traced and every
+// sample counts as blocked: only the unoccluded sums are kept (reuse's unshadowed estimate).
 void extend(std::initializer_list<SampleRange> ranges, const Light& light, const Accel& accel, const SurfaceHit& hit,
-            const Bsdf& bsdf, const ShadowSampling& sampling, ShadowScratch& scratch, int& shadowRays) {
+            const Bsdf& bsdf, const ShadowSampling& sampling, ShadowScratch& scratch, int& shadowRays,
+            bool trace = true) {
     const bool keepContrast = sampling.minSamples < sampling.maxSamples;
     const bool keepWeights = sampling.ratioEstimator;
     const int lobes = bsdf.lobeCount();
@@ -98,8 +101,12 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
             ray.leaving = hit.primitive;
             scratch.slot[i] = traced++;
         }
-        if (traced > 0) accel.occluded(scratch.rays, traced, scratch.blocked);
-        shadowRays += traced;
+        if (!trace)
+            std::fill_n(scratch.blocked, traced, uint8_t(1));
+        else if (traced > 0) {
+            accel.occluded(scratch.rays, traced, scratch.blocked);
+            shadowRays += traced;
+        }
         for (int i = 0; i < pending; ++i) {
             LightStream& stream = *scratch.stream[i];
             const bool visible = scratch.slot[i] >= 0 && !scratch.blocked[scratch.slot[i]];
@@ -111,9 +118,8 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
             }
             if (visible)
                 for (int l = 0; l < lobes; ++l) stream.visible[l] += scratch.contribution[l][i];
-            if constexpr (kSplit)
-                if (stream.unoccluded && scratch.slot[i] >= 0)
-                    for (int l = 0; l < lobes; ++l) stream.unoccluded[l] += scratch.contribution[l][i];
+            if (stream.unoccluded && scratch.slot[i] >= 0)
+                for (int l = 0; l < lobes; ++l) stream.unoccluded[l] += scratch.contribution[l][i];
             if (keepWeights)
                 for (int l = 0; l < lobes; ++l) stream.weight[l].add(channelSum(scratch.contribution[l][i]), visible);
         }
@@ -122,7 +128,8 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
     for (const SampleRange& range : ranges)
         for (int index = range.stream->count; index < range.end; ++index) {
             DCHECK_LT(pending, ShadowScratch::kBatch);
-            range.stream->points.point(uint32_t(index), scratch.u[pending], scratch.v[pending]);
+            range.stream->points.point(range.stream->firstIndex + uint32_t(index), scratch.u[pending],
+                                       scratch.v[pending]);
             scratch.stream[pending] = range.stream;
             if (++pending == ShadowScratch::kBatch) flush();
         }
@@ -140,6 +147,15 @@ double visibleFraction(const LightStream& a, const LightStream& b, int first, in
     return all > 0 ? visible / all : -1.0;
 }
 
+// How visibility reuse (LightHistory) treats this estimate: `traced` or not, against a baseline
+// of the unshadowed estimate (`visibleBaseline`) or of 0, with rays traced with probability
+// 1/invProbability.
+struct Reuse {
+    bool traced;
+    bool visibleBaseline;
+    float invProbability;
+};
+
 // The estimate from the two streams. Plain Monte Carlo: per lobe, the average of the streams'
 // means of visible contributions. Ratio (Heitz, Hill, McGuire 2018): per lobe with a closed form
 // over the light's polygon (Lambert's formula for a diffuse lobe, Arvo's moment for a Phong one;
@@ -150,20 +166,25 @@ double visibleFraction(const LightStream& a, const LightStream& b, int first, in
 // samples; its visibility is then that of all lobes together, the best estimate of the
 // shadowing there is (and as consistent: the case's probability vanishes with more samples).
 // A lobe without a closed form (a fractional exponent, say) keeps the plain estimate.
+// With reuse, per lobe: B + (E − B)·invProbability where traced, else B, for E the estimate above
+// and B the baseline (the plain unshadowed mean of the same streams, or 0). The coin that decided
+// `traced` is independent of the samples, so its expectation is E's: the shadowed part E − B is
+// Russian-rouletted, and B is a control variate whose own expectation is exact either way.
 // A split gets each lobe's estimate by type and, when wanted, the unshadowed light: per lobe the
 // closed form where the estimate used it (the lit point's estimate times exactly 1), else the
 // plain mean without visibility — so both equal the estimate bit for bit where all is visible.
 template <bool kSplit>
 Color combine(const LightStream& a, const LightStream& b, const Light& light, const SurfaceHit& hit, const Bsdf& bsdf,
-              bool ratio, LightSplit* split) {
+              bool ratio, const Reuse* reuse, bool unshadowed, LightSplit* split) {
     const int lobes = bsdf.lobeCount();
-    const bool unshadowed = kSplit && a.unoccluded;
     Color estimate[Bsdf::kMaxLobes], unoccluded[Bsdf::kMaxLobes];
     for (int l = 0; l < lobes; ++l)
         estimate[l] = (a.visible[l] * a.inverseCount() + b.visible[l] * b.inverseCount()) * 0.5f;
-    if (unshadowed)
+    if (a.unoccluded)
         for (int l = 0; l < lobes; ++l)
             unoccluded[l] = (a.unoccluded[l] * a.inverseCount() + b.unoccluded[l] * b.inverseCount()) * 0.5f;
+    Color baseline[Bsdf::kMaxLobes];
+    if (reuse && reuse->visibleBaseline) std::copy_n(unoccluded, lobes, baseline);
     EmitterPolygon polygon;
     if (ratio && light.emittingPolygon(hit.p, polygon)) {
         const double allLobes = visibleFraction(a, b, 0, lobes);
@@ -178,6 +199,10 @@ Color combine(const LightStream& a, const LightStream& b, const Light& light, co
             }
         }
     }
+    if (reuse)
+        for (int l = 0; l < lobes; ++l)
+            estimate[l] =
+                reuse->traced ? baseline[l] + (estimate[l] - baseline[l]) * reuse->invProbability : baseline[l];
     Color sum;
     for (int l = 0; l < lobes; ++l) sum += estimate[l];
     if constexpr (kSplit) {
@@ -190,6 +215,28 @@ Color combine(const LightStream& a, const LightStream& b, const Light& light, co
     return sum;
 }
 
+// What a traced estimate's two streams found, for the pixel's LightHistory: a stream's visible
+// sums equal its unoccluded ones bit for bit exactly when no contributing sample was blocked
+// (the same terms added in the same order), and are black when every one was.
+void remember(const LightStream& a, const LightStream& b, int lobes, LightHistory& history) {
+    bool any = false, allVisible = true, allHidden = true;
+    for (const LightStream* s : {&a, &b})
+        for (int l = 0; l < lobes; ++l) {
+            const bool contributes = !s->unoccluded[l].isBlack();
+            any = any || contributes;
+            allVisible = allVisible && s->visible[l] == s->unoccluded[l];
+            allHidden = allHidden && s->visible[l].isBlack();
+        }
+    if (!any || history.agreeing < 0) return;  // the light is behind the point: nothing learned
+    if (!allVisible && !allHidden) {
+        history.agreeing = -1;
+        return;
+    }
+    if (history.agreeing > 0 && history.visible != allVisible) history.agreeing = 0;
+    history.visible = allVisible;
+    ++history.agreeing;
+}
+
 // The seed's adaptive shadow sampling, made unbiased by a cross-decision:
 // the samples come in two independent streams A and B. Each first takes min/2 pilot samples.
 // Whether A is extended to max/2 samples is decided by B's pilot contrast, and vice versa.
@@ -198,25 +245,47 @@ Color combine(const LightStream& a, const LightStream& b, const Light& light, co
 // an unbiased estimate for every possible count, hence unbiased overall, and so is the
 // average of the two stream means. (Deciding A's count from A's own samples — the seed's
 // rule taken literally — would correlate count and values and bias the result.)
+// With a history (visibility reuse) that has seen enough agreeing samples at this primitive, a
+// coin of the sample's own picks whether to trace at all (combine says why that is unbiased);
+// one that does not trace takes the pilot samples without rays for the unshadowed baseline, or
+// nothing at all against a hidden baseline (unless a split wants the unshadowed light).
 template <bool kSplit>
 Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Bsdf& bsdf,
-                        const ShadowSampling& sampling, uint64_t lightKey, ShadowScratch& scratch, int& shadowRays,
-                        LightSplit* split, bool unshadowed) {
+                        const ShadowSampling& sampling, uint64_t lightKey, uint32_t firstIndex, ShadowScratch& scratch,
+                        int& shadowRays, LightSplit* split, bool unshadowed, LightHistory* history) {
     DCHECK(sampling.minSamples >= 2 && sampling.minSamples % 2 == 0 && sampling.maxSamples >= sampling.minSamples);
     const int pilot = sampling.minSamples / 2;
     const int full = sampling.maxSamples / 2;
-    LightStream a(hashWords(lightKey, 0xA)), b(hashWords(lightKey, 0xB));
+    Reuse reuse{true, false, 1.0f};
+    bool reused = false;
+    if (history) {
+        if (history->primitive.geomID != hit.primitive.geomID || history->primitive.primID != hit.primitive.primID ||
+            history->primitive.instID != hit.primitive.instID)
+            *history = {hit.primitive, 0, false};
+        reused = history->agreeing >= sampling.reuseAfter;
+        if (reused) {
+            // A number of its own: the streams are scrambled by lightKey extended by 0xA and 0xB.
+            reuse = {toUnitFloat(hashWords(lightKey, 0xC014, firstIndex)) < sampling.reuseProbability,
+                     history->visible, 1.0f / sampling.reuseProbability};
+            if (!reuse.traced && !reuse.visibleBaseline && !unshadowed) {
+                if constexpr (kSplit) *split = LightSplit();
+                return {};
+            }
+        }
+    }
+    LightStream a(hashWords(lightKey, 0xA), firstIndex), b(hashWords(lightKey, 0xB), firstIndex);
     Color unoccludedA[Bsdf::kMaxLobes], unoccludedB[Bsdf::kMaxLobes];
-    if constexpr (kSplit)
-        if (unshadowed) a.unoccluded = unoccludedA, b.unoccluded = unoccludedB;
-    extend<kSplit>({{&a, pilot}, {&b, pilot}}, light, accel, hit, bsdf, sampling, scratch, shadowRays);
-    if (full > pilot) {
+    if ((kSplit && unshadowed) || history) a.unoccluded = unoccludedA, b.unoccluded = unoccludedB;
+    extend({{&a, pilot}, {&b, pilot}}, light, accel, hit, bsdf, sampling, scratch, shadowRays, reuse.traced);
+    if (reuse.traced && full > pilot) {
         const bool extendA = b.contrast() > sampling.tolerance;
         const bool extendB = a.contrast() > sampling.tolerance;
-        extend<kSplit>({{&a, extendA ? full : pilot}, {&b, extendB ? full : pilot}}, light, accel, hit, bsdf, sampling,
-                       scratch, shadowRays);
+        extend({{&a, extendA ? full : pilot}, {&b, extendB ? full : pilot}}, light, accel, hit, bsdf, sampling, scratch,
+               shadowRays);
     }
-    return combine<kSplit>(a, b, light, hit, bsdf, sampling.ratioEstimator, split);
+    if (history && reuse.traced) remember(a, b, bsdf.lobeCount(), *history);
+    return combine<kSplit>(a, b, light, hit, bsdf, sampling.ratioEstimator, reused ? &reuse : nullptr,
+                           kSplit && unshadowed, split);
 }
 
 template <bool kSplit>
@@ -247,8 +316,9 @@ Color estimateDeltaLight(const Light& light, const Accel& accel, const SurfaceHi
 
 template <bool kSplit>
 DirectLightingResult estimateDirectLighting(const RenderScene& scene, const Accel& accel, const SurfaceHit& hit,
-                                            const Bsdf& bsdf, const ShadowSampling& sampling, uint64_t sampleKey,
-                                            ShadowScratch& scratch, const DirectSplit* split) {
+                                            const Bsdf& bsdf, const ShadowSampling& sampling,
+                                            const LightSampleKeys& keys, ShadowScratch& scratch,
+                                            const DirectSplit* split, LightHistory* history) {
     DirectLightingResult result;
     for (size_t l = 0; l < scene.lights.size(); ++l) {
         const Light& light = *scene.lights[l];
@@ -256,18 +326,19 @@ DirectLightingResult estimateDirectLighting(const RenderScene& scene, const Acce
         result.radiance +=
             light.isDelta()
                 ? estimateDeltaLight<kSplit>(light, accel, hit, bsdf, result.shadowRays, lightSplit)
-                : estimateAreaLight<kSplit>(light, accel, hit, bsdf, sampling, hashWords(sampleKey, l), scratch,
-                                            result.shadowRays, lightSplit, kSplit && split->unshadowed);
+                : estimateAreaLight<kSplit>(light, accel, hit, bsdf, sampling, hashWords(keys.stream, l),
+                                            keys.firstIndex, scratch, result.shadowRays, lightSplit,
+                                            kSplit && split->unshadowed, history ? &history[l] : nullptr);
     }
     countShadingPoint(result.shadowRays);
     return result;
 }
 
 template DirectLightingResult estimateDirectLighting<false>(const RenderScene&, const Accel&, const SurfaceHit&,
-                                                            const Bsdf&, const ShadowSampling&, uint64_t, ShadowScratch&,
-                                                            const DirectSplit*);
+                                                            const Bsdf&, const ShadowSampling&, const LightSampleKeys&,
+                                                            ShadowScratch&, const DirectSplit*, LightHistory*);
 template DirectLightingResult estimateDirectLighting<true>(const RenderScene&, const Accel&, const SurfaceHit&,
-                                                           const Bsdf&, const ShadowSampling&, uint64_t, ShadowScratch&,
-                                                           const DirectSplit*);
+                                                           const Bsdf&, const ShadowSampling&, const LightSampleKeys&,
+                                                           ShadowScratch&, const DirectSplit*, LightHistory*);
 
 }  // namespace penumbra

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "accel/accel.h"
 #include "core/stats.h"
@@ -17,6 +18,18 @@
 namespace penumbra {
 
 struct LightStream;
+
+// What the camera samples of one pixel found so far about one quad light from their first hit
+// (render.shadow_samples.reuse): `agreeing` traced estimates in a row at `primitive` saw the
+// light all visible (`visible`) or all hidden; −1 once one saw it partly hidden there, which
+// keeps every later sample tracing. A sample whose first hit is another primitive starts over.
+// The decision to trace is made before the sample's own rays, from earlier samples and a coin
+// of its own, so it is independent of what this sample's rays find.
+struct LightHistory {
+    PrimitiveRef primitive;
+    int agreeing = 0;
+    bool visible = false;
+};
 
 // Working memory for batched shadow rays, owned by one tile task and reused for every
 // shading point, so the hot path never allocates or clears arrays.
@@ -31,6 +44,7 @@ struct ShadowScratch {
     int slot[kBatch];                       // ray index of a sample, -1 when it needs no ray
     Ray rays[kBatch];
     uint8_t blocked[kBatch];
+    std::vector<LightHistory> history;  // per light, for the pixel being rendered (reuse on)
 };
 
 // One light's part of the estimate, split for the compositing AOVs (integrator/layers.h).
@@ -51,11 +65,23 @@ struct DirectLightingResult {
     int shadowRays = 0;     // rays traced for this estimate
 };
 
+// Which light samples a shading point takes: each quad light's two streams are scrambled by a
+// key from `stream` (and the light's index), and their points are numbered from `firstIndex`.
+// A camera sample of its own: its own key, from 0. A pixel's samples sharing one stratification:
+// the pixel's key, and sample s from s·(rays per stream), so that consecutive samples take
+// consecutive blocks of one (0, 2)-sequence. Every point is uniform on the light either way.
+struct LightSampleKeys {
+    uint64_t stream = 0;
+    uint32_t firstIndex = 0;
+};
+
+// `history`: one LightHistory per light of the scene for per-pixel reuse (sampling.reuseProbability < 1),
+// or null (every light traces every time).
 // kSplit: with the split (instantiated for both; the beauty-only one has no trace of it).
 template <bool kSplit = false>
 DirectLightingResult estimateDirectLighting(const RenderScene& scene, const Accel& accel, const SurfaceHit& hit,
                                             const Bsdf& bsdf, const ShadowSampling& sampling,
-                                            uint64_t sampleKey, ShadowScratch& scratch,
-                                            const DirectSplit* split = nullptr);
+                                            const LightSampleKeys& keys, ShadowScratch& scratch,
+                                            const DirectSplit* split = nullptr, LightHistory* history = nullptr);
 
 }  // namespace penumbra

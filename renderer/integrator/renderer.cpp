@@ -30,6 +30,23 @@ struct TileContext {
     int sampleBegin, sampleEnd;  // the samples of each pixel this render takes (render.spp_split)
     Film& film;
     LayerLayout layers;
+    ShadowSampling afterBounce;  // at hits reached through a specular bounce
+};
+
+ShadowSampling shadowAfterBounce(const ShadowSampling& shadow) {
+    ShadowSampling s = shadow;
+    if (shadow.specularSamples > 0) s.minSamples = s.maxSamples = shadow.specularSamples;
+    return s;
+}
+
+// The keys of a path: `sample` for the numbers of this camera sample alone, `pixel` for those its
+// pixel's samples share (their light samples, when stratified per pixel). A child path extends
+// both by the lobe it follows.
+struct PathKeys {
+    uint64_t sample, pixel;
+    PathKeys child(int lobe) const {
+        return {hashWords(sample, uint64_t(lobe) + 1), hashWords(pixel, uint64_t(lobe) + 1)};
+    }
 };
 
 // Per camera sample: what the AOVs record about the first hit.
@@ -43,8 +60,10 @@ struct FirstHit {
 struct SampleState {
     ShadowScratch& scratch;
     RayCounts& rays;
+    uint32_t sampleIndex = 0;  // the camera sample's index in its pixel
     int shadowRays = 0;
     LayerTally* layers = nullptr;  // the compositing layers, when the film has any
+    LightHistory* history = nullptr;  // per light, what the pixel's first hits found (visibility reuse), or null
 };
 
 // Which delta lobes of a hit a path follows, and the factor each one's weight gets: both (×1) while
@@ -84,11 +103,11 @@ DeltaChoice chooseDeltaLobes(const Bsdf& bsdf, float throughput, float cutoff, i
 // followed recursively). `throughput` is the largest channel of the product of lobe weights so
 // far: a path below settings.throughputCutoff contributes too little to trace. `splitsLeft`: the
 // hits with two lobes where the path may still follow both (chooseDeltaLobes). Keys: the
-// sample's key, extended by the lobe index at each bounce, so every path gets its own numbers.
+// sample's keys, extended by the lobe index at each bounce, so every path gets its own numbers.
 // kLayers: the same paths, also tallied into state.layers along `path` (integrator/layers.h);
 // a render without compositing layers runs the instantiation without them (path null).
 template <bool kLayers>
-Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput, int splitsLeft, uint64_t key,
+Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput, int splitsLeft, const PathKeys& keys,
                SampleState& state, FirstHit* first, const LayerPath* path) {
     DCHECK_LE(depth, c.settings.maxDepth);
     HitRecord record;
@@ -120,14 +139,20 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
     if (bsdf.lobeCount() > 0) {
         DirectSplit split;
         if constexpr (kLayers) split = state.layers->split(here);
+        const ShadowSampling& shadow = depth > 0 ? c.afterBounce : c.settings.shadow;
+        const uint32_t perStream = uint32_t(shadow.maxSamples / 2);
+        const LightSampleKeys lightKeys = shadow.pixelStratified ? LightSampleKeys{keys.pixel, state.sampleIndex * perStream}
+                                                                 : LightSampleKeys{keys.sample, 0};
         const DirectLightingResult direct = estimateDirectLighting<kLayers>(
-            c.scene, c.accel, hit, bsdf, c.settings.shadow, key, state.scratch, kLayers ? &split : nullptr);
+            c.scene, c.accel, hit, bsdf, shadow, lightKeys, state.scratch, kLayers ? &split : nullptr,
+            depth == 0 ? state.history : nullptr);
         if constexpr (kLayers) state.layers->addDirect(here);
         L += direct.radiance;
         state.shadowRays += direct.shadowRays;
     }
     if (depth < c.settings.maxDepth) {
-        const DeltaChoice follow = chooseDeltaLobes(bsdf, throughput, c.settings.throughputCutoff, splitsLeft, key);
+        const DeltaChoice follow =
+            chooseDeltaLobes(bsdf, throughput, c.settings.throughputCutoff, splitsLeft, keys.sample);
         const int childSplits = follow.count > 1 ? splitsLeft - 1 : splitsLeft;
         for (int k = 0; k < follow.count; ++k) {
             const int i = follow.lobe[k];
@@ -140,7 +165,7 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
                 onward = {here.weight * weight, depth + 1,
                           depth > 0 ? here.firstBounce : lobe.transmission ? PathClass::Transmission : PathClass::Reflection};
             L += weight * radiance<kLayers>(c, bounce, depth + 1, throughput * lobe.weight.maxComponent(), childSplits,
-                                            hashWords(key, uint64_t(i) + 1), state, nullptr, kLayers ? &onward : nullptr);
+                                            keys.child(i), state, nullptr, kLayers ? &onward : nullptr);
         }
     }
     // Hit from inside: the segment just travelled lay in this material (nested media are not
@@ -187,19 +212,26 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
     px.depth = std::numeric_limits<float>::infinity();
     int hits = 0, s = begin;
     double sumY = 0, sumY2 = 0;  // luminance moments, for the error estimate and adaptivity
-    SampleState state{scratch, rays, 0, layers};
+    SampleState state{scratch, rays, 0, 0, layers};
+    if (c.settings.shadow.reuseProbability < 1) {
+        scratch.history.assign(c.scene.lights.size(), LightHistory());
+        state.history = scratch.history.data();
+    }
+    // The pixel's light samples, when its camera samples share them (render.shadow_samples.stratification).
+    const uint64_t pixelLightKey = hashWords(pixelKey, 0x4c49474854ull);
     if constexpr (kLayers) layers->clear();
     for (int target = std::min(begin + round, end);; target = std::min(target + round, end)) {
         for (; s < target; ++s) {
             SampleStream stream(hashWords(pixelKey, uint64_t(s)));
+            state.sampleIndex = uint32_t(s);
             float ox, oy;
             cameraSampleOffset(c, pixelKey, s, stream, ox, oy);
             const Ray ray = c.camera.generateRay(float(x) + ox, float(y) + oy);
             ++rays.camera;
             FirstHit first;
             const LayerPath camera;
-            Color L = radiance<kLayers>(c, ray, 0, 1.0f, c.settings.specularSplits, stream.nextBits(), state, &first,
-                                        kLayers ? &camera : nullptr);
+            Color L = radiance<kLayers>(c, ray, 0, 1.0f, c.settings.specularSplits, {stream.nextBits(), pixelLightKey},
+                                        state, &first, kLayers ? &camera : nullptr);
             const bool finite = accumulate(px.rgb, L);
             if constexpr (kLayers) layers->endSample(finite);  // a dropped sample is dropped from the layers too
             if (!finite) {
@@ -250,7 +282,8 @@ std::vector<double> estimateTileCosts(const TileContext& full, const TileGrid& g
     RenderSettings quick = full.settings;
     quick.spp = 1;
     quick.adaptive.enabled = false;
-    const TileContext c{full.scene, full.accel, full.camera, quick, StratumGrid::forSpp(1), 0, 1, full.film, full.layers};
+    const TileContext c{full.scene, full.accel, full.camera, quick,      StratumGrid::forSpp(1), 0, 1,
+                        full.film,  full.layers, full.afterBounce};
     std::vector<double> cost(grid.count());
     parallelForWorkers(
         grid.count(),
@@ -279,8 +312,8 @@ RenderStats renderImage(const RenderScene& scene, const Accel& accel, const Pers
     const StratumGrid strata = StratumGrid::forSpp(settings.spp);
     // Part k of K: samples ⌊k·n/K⌋ … ⌊(k+1)·n/K⌋ − 1 of the grid's n.
     const long long n = strata.count(), k = settings.splitPart, parts = std::max(1, settings.splitParts);
-    const TileContext context{scene,  accel, camera, settings, strata, int(n * k / parts), int(n * (k + 1) / parts),
-                              film,   LayerLayout(film, scene)};
+    const TileContext context{scene, accel, camera, settings, strata, int(n * k / parts), int(n * (k + 1) / parts),
+                              film,  LayerLayout(film, scene), shadowAfterBounce(settings.shadow)};
     if (context.layers.any()) CHECK_EQ(scene.lightGroup.size(), scene.lights.size());
 
     ScheduleOptions schedule;

@@ -76,7 +76,24 @@ const TypeSpec kShadowSamplesSpec{
          "shadow rays where the pilot disagrees, i.e. in the penumbra (rounded up to even); at least `min`"),
      Param::number("tolerance").atLeast(0).byDefault(0.05).means(
          "the seed's criterion: more rays where `(max − min)/(max + min)` of the light reaching the point exceeds "
-         "this on any of R, G, B")}};
+         "this on any of R, G, B"),
+     Param::choice("stratification", {"sample", "pixel"})
+         .byDefault("sample")
+         .means("`sample`: each camera sample's shadow rays stratify the light on their own; `pixel`: a pixel's "
+                "camera samples share one stratification (sample s takes points s·max/2 … of the pixel's "
+                "Owen-scrambled Sobol′ streams), so its N samples × M rays cover the light as N·M stratified "
+                "points; unbiased either way"),
+     Param::integer("specular").within(1, 1 << 16).defaultIs("`min` … `max`").means(
+         "a fixed count of shadow rays per quad light at hits reached through a mirror reflection or a "
+         "refraction (rounded up to even); such a path's weight is lower, so fewer rays cost less error"),
+     Param::number("reuse").within(1e-3, 1).byDefault(1).means(
+         "per-pixel visibility reuse: once `reuse_after` camera samples of a pixel whose first hit is the same "
+         "primitive all found a quad light fully visible (or all fully hidden), each later one traces that "
+         "light's rays with this probability and otherwise takes its unshadowed estimate (or 0); a traced one "
+         "adds its shadowed part weighted by 1/probability, so the estimate stays unbiased (a control variate "
+         "with Russian roulette); a pixel that once sees the light partly hidden there traces every sample; 1: off"),
+     Param::integer("reuse_after").within(1, 1 << 20).byDefault(2).means(
+         "the camera samples that must agree before `reuse` applies")}};
 
 namespace {
 
@@ -95,6 +112,10 @@ void parseShadowSamples(const JsonValue& value, ShadowSampling& out) {
     out.minSamples = even(s.integer("min"));
     out.maxSamples = even(s.integer("max"));
     out.tolerance = s.number("tolerance");
+    out.pixelStratified = s.choice("stratification") == "pixel";
+    out.reuseProbability = s.number("reuse");
+    out.reuseAfter = int(s.integer("reuse_after"));
+    if (const auto v = s.value("specular")) out.specularSamples = even(Params::integer(*v, s.row("specular")));
     if (out.maxSamples < out.minSamples) {
         const std::optional<JsonValue> max = s.value("max");
         const std::string what =

@@ -28,6 +28,17 @@ struct ShadowSampling {
     int maxSamples = 8;   // even, >= minSamples
     float tolerance = 0.05f;
     bool ratioEstimator = false;  // Heitz et al. 2018: exact unshadowed light per lobe × sampled visibility
+    // A pixel's camera samples share one stratification of each light: sample s takes points
+    // [s·maxSamples/2, …) of its pixel's two streams rather than streams of its own (integrator/renderer.cpp).
+    bool pixelStratified = false;
+    // Fixed rays per quad light at a hit reached through a specular bounce (even, >= 2); 0: as at
+    // the camera's hit (minSamples … maxSamples).
+    int specularSamples = 0;
+    // Per-pixel visibility reuse (integrator/direct_lighting.h, LightHistory): once reuseAfter traced
+    // estimates of a pixel's first hits on one primitive all found a light fully visible or all
+    // fully hidden, later ones trace its rays with probability reuseProbability (1: always).
+    float reuseProbability = 1;
+    int reuseAfter = 2;
 };
 
 enum class CameraSampling { Stratified, Sobol };

@@ -3,7 +3,8 @@
 // visible part of the light (light rectangle minus the occluder's projection onto the light
 // plane — both axis-aligned here, so the difference is exact): Lambert's polygon formula for a
 // matte floor, plus Arvo's Phong moment for a plastic one. Checked for the adaptive sampler
-// and for fixed counts, at 5 standard errors (false alarm ~6e-7 per point).
+// and for fixed counts, at 5 standard errors (false alarm ~6e-7 per point); and so are the
+// per-pixel strategies (PixelShadows.*), over simulated pixels of 16 camera samples.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,7 +65,7 @@ DirectLightingResult directLight(const LoadedScene& s, const Accel& accel, const
                                  const ShadowSampling& sampling, uint64_t key, ShadowScratch& scratch) {
     Bsdf bsdf;
     s.scene.materials[hit.material]->bsdf(hit, bsdf);
-    return estimateDirectLighting(s.scene, accel, hit, bsdf, sampling, key, scratch);
+    return estimateDirectLighting(s.scene, accel, hit, bsdf, sampling, LightSampleKeys{key, 0}, scratch);
 }
 
 // Mean and standard error of n independent estimates at floor point (x, 0, 0.05).
@@ -213,6 +214,146 @@ TEST(AdaptiveShadows, SpendsRaysOnlyInThePenumbra) {
     EXPECT_EQ(raysAt(0.9f), 4.0);   // fully lit: the pilot agrees, never extended
     EXPECT_EQ(raysAt(0.0f), 4.0);   // umbra: likewise
     EXPECT_GT(raysAt(0.2f), 30.0);  // penumbra: mostly extended to the maximum
+}
+
+// A simulated pixel: camera sample s shades the floor at (xs[s], 0, 0.05) and takes its light
+// samples as the renderer would (integrator/renderer.cpp): its own stream, or block s of the
+// pixel's when `sampling.pixelStratified`; with visibility reuse, through the pixel's history.
+struct PixelProbe {
+    const LoadedScene& scene;
+    const Accel& accel;
+    std::vector<SurfaceHit> hits;
+    std::vector<double> exact;  // per sample, the exact light at its point
+
+    PixelProbe(const LoadedScene& s, const Accel& a, const std::vector<double>& xs) : scene(s), accel(a) {
+        for (double x : xs) {
+            Ray probe;
+            probe.o = {float(x), 0.5f, 0.05f};
+            probe.d = {0, -1, 0};
+            HitRecord record;
+            EXPECT_TRUE(accel.intersect(probe, record));
+            hits.push_back(accel.surfaceHit(probe, record));
+            exact.push_back(exactRadiance(Vec3d(hits.back().p), matteLobe));
+        }
+    }
+    // The pixel's value (green) and its shadow rays.
+    std::pair<double, int> render(const ShadowSampling& sampling, uint64_t pixelKey, ShadowScratch& scratch) const {
+        std::vector<LightHistory> history(scene.scene.lights.size());
+        double sum = 0;
+        int rays = 0;
+        for (size_t s = 0; s < hits.size(); ++s) {
+            const uint32_t perStream = uint32_t(sampling.maxSamples / 2);
+            const LightSampleKeys keys = sampling.pixelStratified ? LightSampleKeys{pixelKey, uint32_t(s) * perStream}
+                                                                  : LightSampleKeys{hashWords(pixelKey, s), 0};
+            Bsdf bsdf;
+            scene.scene.materials[hits[s].material]->bsdf(hits[s], bsdf);
+            const DirectLightingResult r =
+                estimateDirectLighting(scene.scene, accel, hits[s], bsdf, sampling, keys, scratch, nullptr,
+                                       sampling.reuseProbability < 1 ? history.data() : nullptr);
+            sum += r.radiance.g;
+            rays += r.shadowRays;
+        }
+        return {sum / double(hits.size()), rays};
+    }
+    // Over n pixels: the mean value, its standard error, the exact mean and the mean rays per pixel.
+    Moments moments(const ShadowSampling& sampling, int n, double* raysPerPixel = nullptr) const {
+        ShadowScratch scratch;
+        double sum = 0, sum2 = 0, rays = 0;
+        for (int k = 0; k < n; ++k) {
+            const auto [v, r] = render(sampling, hashWords(uint64_t(k), 91), scratch);
+            sum += v;
+            sum2 += v * v;
+            rays += r;
+        }
+        if (raysPerPixel) *raysPerPixel = rays / n;
+        double exactMean = 0;
+        for (double e : exact) exactMean += e / double(exact.size());
+        const double mean = sum / n;
+        return {mean, std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n), exactMean};
+    }
+};
+
+// 16 camera samples across [from, to) in order (the renderer's strata are in scanline order, so
+// a pixel's first samples lie on one side of it).
+std::vector<double> footprint(double from, double to) {
+    std::vector<double> xs;
+    for (int s = 0; s < 16; ++s) xs.push_back(from + (to - from) * (s + 0.5) / 16);
+    return xs;
+}
+
+ShadowSampling pixelSampling(int minSamples, int maxSamples, float reuse) {
+    ShadowSampling sampling;
+    sampling.minSamples = minSamples;
+    sampling.maxSamples = maxSamples;
+    sampling.pixelStratified = true;
+    sampling.reuseProbability = reuse;
+    return sampling;
+}
+
+ShadowSampling perSample(int samples, float reuse, int reuseAfter) {
+    ShadowSampling sampling = pixelSampling(samples, samples, reuse);
+    sampling.pixelStratified = false;
+    sampling.reuseAfter = reuseAfter;
+    return sampling;
+}
+
+// Footprints across each edge of a penumbra in both directions (the lit edge is at x = 0.3, the
+// umbra's at 0.1), and inside it: where reuse's history is wrong for the later samples.
+const std::pair<double, double> kFootprints[] = {{0.36, 0.26}, {0.26, 0.36}, {0.04, 0.14}, {0.14, 0.04}, {0.15, 0.25}};
+
+// Both per-pixel strategies (shared stratification, visibility reuse) are unbiased: the mean of
+// 3000 pixels is within 5 standard errors (false alarm ~6e-7 each) of the exact mean over the
+// pixel's points, for fixed and adaptive counts, reuse with and without shared stratification.
+TEST(PixelShadows, PixelStrategiesAreUnbiased) {
+    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
+    const Accel accel(s.scene.geometries);
+    for (const auto& [from, to] : kFootprints) {
+        const PixelProbe pixel(s, accel, footprint(from, to));
+        for (const ShadowSampling& sampling :
+             {pixelSampling(8, 8, 1), pixelSampling(4, 32, 1), pixelSampling(8, 8, 0.25f), perSample(2, 0.1f, 1)}) {
+            const Moments m = pixel.moments(sampling, 3000);
+            EXPECT_LE(std::abs(m.mean - m.exact), 5 * m.standardError + 1e-5 * m.exact)
+                << "footprint " << from << " → " << to << ", rays " << sampling.minSamples << "…"
+                << sampling.maxSamples << ", reuse " << sampling.reuseProbability << ": mean " << m.mean << " exact "
+                << m.exact << " standard error " << m.standardError;
+        }
+    }
+}
+
+// Sharing one stratification of the light over a pixel's 16 samples × 8 rays lowers the
+// variance of a penumbra pixel against 16 stratifications of their own: each stream's 64 points
+// are one (0, 6, 2)-net instead of 16 independent 4-point nets. Here the occluder's edge crosses
+// the light parallel to its side, a step in one coordinate, which a net of n points resolves to
+// 1/n of the light (variance ∝ n⁻²): 16 nets of 4 against one of 64 is 1/16, measured 0.060.
+// With 4000 pixels each the variances' ratio has a relative standard error of about 3 %, so the
+// bound of 0.25 is far from both the measurement and no gain (1).
+TEST(PixelShadows, SharedStratificationLowersPenumbraVariance) {
+    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
+    const Accel accel(s.scene.geometries);
+    const PixelProbe pixel(s, accel, std::vector<double>(16, 0.17));
+    const Moments a = pixel.moments(perSample(8, 1, 2), 4000), b = pixel.moments(pixelSampling(8, 8, 1), 4000);
+    const double ratio = (b.standardError * b.standardError) / (a.standardError * a.standardError);
+    testing::Test::RecordProperty("variance_ratio", std::to_string(ratio));
+    EXPECT_LT(ratio, 0.25);
+}
+
+// Reuse traces rays only where the pixel's history does not settle it: a lit pixel with reuse
+// 1/4 after 2 agreeing samples traces 2·8 + 14·8/4 = 44 rays in expectation, against 128; the
+// mean of 2000 pixels is within 5 standard errors of a binomial count's (σ = 8·√(14·¼·¾)/√2000).
+TEST(PixelShadows, ReuseSkipsRaysWhereThePixelAgrees) {
+    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
+    const Accel accel(s.scene.geometries);
+    for (const auto& [from, to] : {std::pair{0.5, 0.6}, std::pair{-0.05, 0.05}}) {
+        const PixelProbe pixel(s, accel, footprint(from, to));
+        double rays = 0;
+        pixel.moments(pixelSampling(8, 8, 0.25f), 2000, &rays);
+        EXPECT_NEAR(rays, 44.0, 5 * 8 * std::sqrt(14 * 0.25 * 0.75 / 2000)) << from << " → " << to;
+    }
+    // Across an edge the history sees the penumbra and stops skipping: nearly every ray is traced.
+    const PixelProbe edge(s, accel, footprint(0.15, 0.25));
+    double rays = 0;
+    edge.moments(pixelSampling(8, 8, 0.25f), 2000, &rays);
+    EXPECT_GT(rays, 120.0);
 }
 
 }  // namespace
