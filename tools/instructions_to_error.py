@@ -3,13 +3,14 @@
 tools/convergence.py's seconds on a shared machine.
 
 For each strategy of a convergence config, callgrind counts the instructions of one render at
-1, 2 and 10 spp on one thread. A pixel's first two samples cost `first` = Ir(2) − Ir(1) each and
-every later one `later` = (Ir(10) − Ir(2))/8 (they differ where render.shadow_samples.reuse skips
+1, 2 and 9 spp on one thread (1×1, 1×2 and 3×3 strata: render.spp is rounded up to a grid, so 10
+would take 12). A pixel's first two samples cost `first` = Ir(2) − Ir(1) each and every later
+one `later` = (Ir(9) − Ir(2))/7 (they differ where render.shadow_samples.reuse skips
 rays after two agreeing samples; for the other strategies they are equal), so N samples cost
 first·min(N, 2) + later·max(N − 2, 0) with start-up, loading and the EXR write cancelled. The
 relMSE of each rung comes from a convergence.py run's CSV (deterministic: one render per rung,
-fixed seed); the spp at a target is log-log interpolated between rungs as convergence.py
-interpolates seconds.
+fixed seed); the samples at a target (the grid's count of each rung: 32 spp are 5×7 = 35) are
+log-log interpolated between rungs as convergence.py interpolates seconds.
 
   tools/instructions_to_error.py scenes/analytic_wall.json --config tools/convergence_shadows.json \\
       --csv out/convergence/analytic_wall/convergence.csv --set film.width=192 --set film.height=144
@@ -47,6 +48,12 @@ def instructions(penumbra, scene, overrides, spp):
         return int(m.group(1))
 
 
+def samples(spp):
+    """Camera samples the stratum grid takes for render.spp (integrator/pixel_sampler.h)."""
+    nx = max(1, math.isqrt(spp))
+    return nx * -(-spp // nx)
+
+
 def spp_at(spps, errors, target):
     """convergence.time_to_error with spp in place of seconds."""
     return convergence.time_to_error(spps, errors, target)
@@ -67,8 +74,8 @@ def main(argv):
     lines = [f"Instructions to relMSE on `{args.scene}` (`{' '.join(sys.argv)}`): callgrind, 1 thread; Ir per "
              f"sample of a pixel's first two and of later ones (tools/instructions_to_error.py says how); relMSE "
              f"per rung from `{args.csv}`.", "",
-             "| strategy | MIr per spp, first / later | " +
-             " | ".join(f"spp to {t:g} | GIr to {t:g}" for t in args.targets) + " |",
+             "| strategy | MIr per sample, first / later | " +
+             " | ".join(f"samples to {t:g} | GIr to {t:g}" for t in args.targets) + " |",
              "|---|---:|" + "---:|---:|" * len(args.targets)]
     first = {}
     for name, spec in strategies.items():
@@ -76,11 +83,11 @@ def main(argv):
             continue
         common = [s for s in spec["rungs"][0] if not s.startswith("render.spp=")]
         mine = [r for r in rows if r["strategy"] == name]
-        spps = [json.loads(re.search(r"render\.spp=(\d+)", r["settings"]).group(1)) for r in mine]
+        spps = [samples(int(re.search(r"render\.spp=(\d+)", r["settings"]).group(1))) for r in mine]
         errors = [float(r["relmse"]) for r in mine]
         overrides = args.set + common
-        ir = {n: instructions(args.penumbra, args.scene, overrides, n) for n in (1, 2, 10)}
-        first_cost, later_cost = ir[2] - ir[1], (ir[10] - ir[2]) / 8
+        ir = {n: instructions(args.penumbra, args.scene, overrides, n) for n in (1, 2, 9)}
+        first_cost, later_cost = ir[2] - ir[1], (ir[9] - ir[2]) / 7
         cells = [f"{first_cost / 1e6:.1f} / {later_cost / 1e6:.1f}"]
         for t in args.targets:
             n = spp_at(spps, errors, t)
