@@ -78,7 +78,7 @@ const TypeSpec kShadowSamplesSpec{
          "the seed's criterion: more rays where `(max − min)/(max + min)` of the light reaching the point exceeds "
          "this on any of R, G, B"),
      Param::choice("stratification", {"sample", "pixel"})
-         .byDefault("sample")
+         .byDefault("pixel")
          .means("`sample`: each camera sample's shadow rays stratify the light on their own; `pixel`: a pixel's "
                 "camera samples share one stratification (sample s takes points s·max/2 … of the pixel's "
                 "Owen-scrambled Sobol′ streams), so its N samples × M rays cover the light as N·M stratified "

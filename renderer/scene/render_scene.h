@@ -22,15 +22,18 @@ namespace penumbra {
 
 // Defaults are the measured winners of tools/speed_vs_error.sh (tools/reports/convergence_*.md):
 // a fixed 8 rays reached every error target sooner than 4, 16, the seed's adaptive 4…64 and
-// the ratio estimator.
+// the ratio estimator; stratified per pixel, reuse off and 8 after a specular bounce, too
+// (tools/reports/shadows.md).
 struct ShadowSampling {
     int minSamples = 8;   // per quad light per shading point; even, >= 2
     int maxSamples = 8;   // even, >= minSamples
     float tolerance = 0.05f;
     bool ratioEstimator = false;  // Heitz et al. 2018: exact unshadowed light per lobe × sampled visibility
     // A pixel's camera samples share one stratification of each light: sample s takes points
-    // [s·maxSamples/2, …) of its pixel's two streams rather than streams of its own (integrator/renderer.cpp).
-    bool pixelStratified = false;
+    // [s·maxSamples/2, …) of its pixel's two streams rather than streams of its own
+    // (integrator/renderer.cpp). 31–50 % lower relMSE at 16–64 spp for the same rays on
+    // default.json and analytic_wall.json (tools/reports/shadows.md).
+    bool pixelStratified = true;
     // Fixed rays per quad light at a hit reached through a specular bounce (even, >= 2); 0: as at
     // the camera's hit (minSamples … maxSamples).
     int specularSamples = 0;

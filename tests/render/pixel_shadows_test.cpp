@@ -1,6 +1,7 @@
 // The per-pixel shadow strategies through the whole renderer (render.shadow_samples:
 // stratification "pixel", reuse, specular): each renders, pixel by pixel, an unbiased estimate
-// of the same image as the defaults. Test: per pixel the difference d = new − default of two
+// of the same image as every camera sample on its own stratification of the light (the default
+// before per-pixel stratification). Test: per pixel the difference d = new − old of two
 // renders with the same seed has mean 0 (both are unbiased for the pixel's integral), and the
 // pixels' differences are independent (every number is keyed by its pixel), so
 // t = mean(d)/(sd(d)/√n) over n pixels is within ±5 (normal by the central limit theorem; false
@@ -32,13 +33,17 @@ const char* kScene = R"({
     {"type": "sphere", "center": [1.4, 0.5, 0.6], "radius": 0.5, "material": "mirror"},
     {"type": "sphere", "center": [-1.4, 0.5, 0.4], "radius": 0.5, "material": "glass"}]})";
 
-double pairedT(const std::vector<std::string>& overrides) {
-    const Rendered a = renderText(kScene), b = renderText(kScene, overrides);
+// Every camera sample with its own stratification of the light (the default is per pixel).
+const char* kSample = R"(render.shadow_samples.stratification="sample")";
+
+// t of the pixels' differences between renders with overrides `b` and with `a`.
+double pairedT(const std::vector<std::string>& b, const std::vector<std::string>& a = {kSample}) {
+    const Rendered ra = renderText(kScene, a), rb = renderText(kScene, b);
     double sum = 0, sum2 = 0;
-    const int w = a.film->fullWidth(), h = a.film->fullHeight(), n = w * h;
+    const int w = ra.film->fullWidth(), h = ra.film->fullHeight(), n = w * h;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            const double d = double(b.film->rgb(x, y).luminance()) - a.film->rgb(x, y).luminance();
+            const double d = double(rb.film->rgb(x, y).luminance()) - ra.film->rgb(x, y).luminance();
             sum += d;
             sum2 += d * d;
         }
@@ -47,20 +52,18 @@ double pairedT(const std::vector<std::string>& overrides) {
     return mean / (sd / std::sqrt(double(n)));
 }
 
-TEST(PixelShadows, SharedStratificationRendersTheSameImage) {
-    EXPECT_LT(std::abs(pairedT({R"(render.shadow_samples.stratification="pixel")"})), 5.0);
-}
+TEST(PixelShadows, SharedStratificationRendersTheSameImage) { EXPECT_LT(std::abs(pairedT({})), 5.0); }
 
 TEST(PixelShadows, ReuseRendersTheSameImage) {
-    const std::string pixel = R"(render.shadow_samples.stratification="pixel")";
-    EXPECT_LT(std::abs(pairedT({pixel, "render.shadow_samples.reuse=0.25"})), 5.0);
-    EXPECT_LT(std::abs(pairedT({"render.shadow_samples.reuse=0.1", "render.shadow_samples.reuse_after=1"})), 5.0);
+    EXPECT_LT(std::abs(pairedT({"render.shadow_samples.reuse=0.25"})), 5.0);
+    EXPECT_LT(std::abs(pairedT({kSample, "render.shadow_samples.reuse=0.1", "render.shadow_samples.reuse_after=1"})),
+              5.0);
 }
 
 TEST(PixelShadows, FewerSpecularShadowRaysRenderTheSameImage) {
-    EXPECT_LT(std::abs(pairedT({"render.shadow_samples.specular=2"})), 5.0);
-    EXPECT_LT(std::abs(pairedT({R"(render.shadow_samples.stratification="pixel")", "render.shadow_samples.specular=2",
-                                "render.shadow_samples.min=4", "render.shadow_samples.max=16"})),
+    EXPECT_LT(std::abs(pairedT({kSample, "render.shadow_samples.specular=2"})), 5.0);
+    EXPECT_LT(std::abs(pairedT({"render.shadow_samples.specular=2", "render.shadow_samples.min=4",
+                                "render.shadow_samples.max=16"})),
               5.0);
 }
 
