@@ -8,7 +8,10 @@
 #     (tools/convergence_mitsuba.json; needs Mitsuba in .venv-tools/, which tools/compare_mitsuba.sh
 #     installs) →
 #     tools/reports/convergence_mitsuba_<scene>.{md,png}.
-# Extra arguments go to every convergence.py call (e.g. --repeats 5). About 30 minutes on 2 cores.
+#  3. The per-pixel shadow strategies (tools/convergence_shadows.json) on analytic_wall and default,
+#     and the counts after a specular bounce (tools/convergence_specular.json) on whitted, 192×144 →
+#     tools/reports/convergence_{shadows,specular}_<scene>.md (tools/reports/shadows.md reads them).
+# Extra arguments go to every convergence.py call (e.g. --repeats 5). About 40 minutes on 2 cores.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 mkdir -p "$ROOT/tools/reports"
@@ -36,3 +39,10 @@ mitsuba_compare cones_scene cones.json "$@"
 mitsuba_compare analytic_wall analytic_wall.json "$@"
 mitsuba_compare default_quad_light default.json \
   --set 'lights=[{"type": "quad", "corner": [-0.9, 3.6, -1.2], "edge_u": [1.8, 0, 0], "edge_v": [0, 0, 1.2], "radiance": [14, 13, 12]}]' "$@"
+for pair in shadows:analytic_wall shadows:default specular:whitted; do
+  config="${pair%%:*}" scene="${pair#*:}"
+  "$ROOT/tools/convergence.sh" "$ROOT/scenes/$scene.json" --config "$ROOT/tools/convergence_$config.json" \
+    --set film.width=192 --set film.height=144 --targets 1e-3,1e-4 --threads 2 --repeats 3 \
+    --out-dir "$ROOT/out/convergence/${config}_$scene" --markdown-out "$ROOT/tools/reports/convergence_${config}_$scene.md" "$@"
+  cp "$ROOT/out/convergence/${config}_$scene/convergence.png" "$ROOT/tools/reports/convergence_${config}_$scene.png"
+done
