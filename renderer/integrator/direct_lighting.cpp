@@ -34,7 +34,7 @@ struct LightStream {
     uint32_t firstIndex;  // the sequence's number of this stream's sample 0 (LightSampleKeys)
     int count = 0;
     Color visible[Bsdf::kMaxLobes];
-    Color* unoccluded = nullptr;  // per lobe, every sample's contribution, blocked or not: only when split
+    Color* unoccluded = nullptr;  // per lobe, every sample's contribution, blocked or not: for a split or reuse
     LobeWeight weight[Bsdf::kMaxLobes];
     Color seenMin{INFINITY, INFINITY, INFINITY};
     Color seenMax{0, 0, 0};

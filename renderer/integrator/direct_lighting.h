@@ -69,7 +69,8 @@ struct DirectLightingResult {
 // key from `stream` (and the light's index), and their points are numbered from `firstIndex`.
 // A camera sample of its own: its own key, from 0. A pixel's samples sharing one stratification:
 // the pixel's key, and sample s from s·(rays per stream), so that consecutive samples take
-// consecutive blocks of one (0, 2)-sequence. Every point is uniform on the light either way.
+// consecutive blocks of one (0, 2)-sequence. Every point is uniform on the light either way (the
+// numbers wrap past 2³² points of one pixel's stream, 2²⁸ samples of 32 rays).
 struct LightSampleKeys {
     uint64_t stream = 0;
     uint32_t firstIndex = 0;
