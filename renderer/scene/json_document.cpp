@@ -602,7 +602,7 @@ class SceneReader {
   private:
     // An element of the buffered read: where it starts, or (a scalar, too small to find again) itself.
     struct Pending {
-        size_t index;
+        size_t index = 0;
         size_t span = 0;
         std::unique_ptr<JsonTree> own;
     };
@@ -665,7 +665,8 @@ class SceneReader {
     void startElement(bool isScalar) {
         const size_t index = count_++;
         if (buffered_) {
-            Pending p{index};
+            Pending p;
+            p.index = index;
             if (isScalar) {
                 p.own = std::make_unique<JsonTree>();
                 p.own->file = &file_;
