@@ -101,11 +101,15 @@ std::string SceneBuilder::objectName(Params& object, const std::string& fallback
             key->fail("object name \"" + excerpt(name) +
                       "\" must be non-empty, without '/', '[' or ']' (they join the names of set rows and instanced objects)");
     }
-    // The key path, not the line: finding a line scans the file from its start, once per object.
-    const auto [it, added] = objectNameWhere_.emplace(name, object.self().path());
-    if (!added)
-        at.fail(std::string(key ? "" : "the default ") + "object name \"" + excerpt(name) + "\" is taken: " +
-                it->second + " has it (give one of them another \"name\")");
+    // The first holder is named by its key path, not its line (finding a line scans the file from
+    // its start), and that path is made only for the message: its list's path, the entry's index.
+    const auto [it, added] = objectNameEntry_.emplace(name, uint32_t(objectEntries_ - 1));
+    if (!added) {
+        const std::string path = object.self().path();
+        const std::string first = path.substr(0, path.rfind('/') + 1) + std::to_string(it->second);
+        at.fail(std::string(key ? "" : "the default ") + "object name \"" + excerpt(name) + "\" is taken: " + first +
+                " has it (give one of them another \"name\")");
+    }
     return name;
 }
 

@@ -107,7 +107,7 @@ class SceneBuilder {
     GeometryList& geometries_;
     ObjectNames& objects_;
     size_t objectEntries_ = 0;  // objects named so far: the <index> of default names
-    std::unordered_map<std::string, std::string> objectNameWhere_;  // name → the key path of its object
+    std::unordered_map<std::string, uint32_t> objectNameEntry_;  // name → the index of its entry in this list
     Prototype* prototype_ = nullptr;
     int defaultMaterial_ = -1;
     std::unordered_map<std::string, uint32_t> materialIndex_;
