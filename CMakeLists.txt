@@ -180,6 +180,14 @@ add_test(NAME MeshFormats.PlyRendersAsObj
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_ply_meshes.sh --penumbra $<TARGET_FILE:penumbra>)
 set_tests_properties(MeshFormats.PlyRendersAsObj PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# Cryptomatte opened by a real client: Blender's compositor (PyPI's bpy) picks each object of a
+# small scene by name, and its matte equals the object's object_id mask (tools/blender_cryptomatte.py).
+# bpy is a ~400 MB download, fetched only with PENUMBRA_BLENDER_TEST=1; otherwise skipped (77)
+# unless .venv-tools/ already has it.
+add_test(NAME Blender.CryptomatteMatteEqualsIdMask
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_blender_cryptomatte.sh --penumbra $<TARGET_FILE:penumbra>)
+set_tests_properties(Blender.CryptomatteMatteEqualsIdMask PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 # Farm rendering (tools/farm.py): its plan of parts in plain Python; then on a real 3-worker Dask
 # cluster on loopback and on a private single-node Slurm (each under half a minute here). The
 # runner installs Dask into .venv-tools/ and the Slurm test Debian's slurm-wlm and munge; each
