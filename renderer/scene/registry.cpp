@@ -89,46 +89,83 @@ Param rowsNameParam() {
         "list's objects");
 }
 
-std::string SceneBuilder::objectName(Params& object, const std::string& fallback) {
-    ++objectEntries_;
-    std::string name = fallback;
+namespace {
+
+// Whether `name` has the shape of a default name, "<base>_<digits>".
+bool hasDefaultShape(const std::string& name) {
+    const size_t underscore = name.rfind('_');
+    return underscore != std::string::npos && underscore > 0 && underscore + 1 < name.size() &&
+           name.find_first_not_of("0123456789", underscore + 1) == std::string::npos;
+}
+
+}  // namespace
+
+std::optional<uint32_t> SceneBuilder::defaultHolder(const std::string& name) {
+    if (!defaultsIndexed_) {
+        defaultIndex_.reserve(defaultNames_.size());
+        for (const DefaultName& d : defaultNames_) defaultIndex_.emplace(nameBases_[d.base] + "_" + std::to_string(d.k), d.entry);
+        defaultsIndexed_ = true;
+    }
+    const auto it = defaultIndex_.find(name);
+    if (it == defaultIndex_.end()) return std::nullopt;
+    return it->second;
+}
+
+std::string SceneBuilder::objectName(Params& object, const std::string& base, uint64_t k, Numbering numbering) {
+    const uint32_t entry = uint32_t(objectEntries_++);
     const std::optional<JsonValue> key = object.value("name");
     const JsonValue& at = key ? *key : object.self();
+    // The holder is named by its key path, not its line (finding a line scans the file from its
+    // start), and that path is made only for the message: its list's path, the entry's index.
+    auto taken = [&](const std::string& name, uint32_t holder) {
+        const std::string path = object.self().path();
+        at.fail(std::string(key ? "" : "the default ") + "object name \"" + excerpt(name) + "\" is taken: " +
+                path.substr(0, path.rfind('/') + 1) + std::to_string(holder) + " has it (give one of them another \"name\")");
+    };
     if (key) {
-        name = key->string();
+        std::string name = key->string();
         // The separators of the names made from it (rows, instances: object_names.h).
         if (name.empty() || name.find_first_of("/[]") != std::string::npos)
             key->fail("object name \"" + excerpt(name) +
                       "\" must be non-empty, without '/', '[' or ']' (they join the names of set rows and instanced objects)");
+        const auto [it, added] = givenNames_.emplace(name, entry);
+        if (!added) taken(name, it->second);
+        if (hasDefaultShape(name))
+            if (const std::optional<uint32_t> holder = defaultHolder(name)) taken(name, *holder);
+        return name;
     }
-    // The first holder is named by its key path, not its line (finding a line scans the file from
-    // its start), and that path is made only for the message: its list's path, the entry's index.
-    const auto [it, added] = objectNameEntry_.emplace(name, uint32_t(objectEntries_ - 1));
-    if (!added) {
-        const std::string path = object.self().path();
-        const std::string first = path.substr(0, path.rfind('/') + 1) + std::to_string(it->second);
-        at.fail(std::string(key ? "" : "the default ") + "object name \"" + excerpt(name) + "\" is taken: " + first +
-                " has it (give one of them another \"name\")");
+    std::string name = base + "_" + std::to_string(k);
+    if (const auto it = givenNames_.find(name); it != givenNames_.end()) taken(name, it->second);
+    auto [baseIt, newBase] = nameBaseIndex_.emplace(base, std::pair{uint32_t(nameBases_.size()), uint8_t(numbering)});
+    if (newBase) nameBases_.push_back(base);
+    if ((baseIt->second.second | uint8_t(numbering)) != baseIt->second.second) {
+        baseIt->second.second |= uint8_t(numbering);
+        defaultHolder(name);  // one base numbered both ways: defaults may now meet, so index them
     }
+    if (defaultsIndexed_) {
+        const auto [it, added] = defaultIndex_.emplace(name, entry);
+        if (!added) taken(name, it->second);
+    }
+    defaultNames_.push_back({baseIt->second.first, entry, k});
     return name;
 }
 
 uint32_t SceneBuilder::object(Params& object) {
-    return objects_.addObject(objectName(object, object.string("type") + "_" + std::to_string(objectEntries_)));
+    return objects_.addObject(objectName(object, object.string("type"), objectEntries_, Numbering::Entry));
 }
 
 uint32_t SceneBuilder::objectRows(Params& object, size_t rows) {
-    return objects_.addRows(objectName(object, object.string("type") + "_" + std::to_string(objectEntries_)), rows);
+    return objects_.addRows(objectName(object, object.string("type"), objectEntries_, Numbering::Entry), rows);
 }
 
 uint32_t SceneBuilder::instanceObjects(Params& object, const InstanceSet& set) {
-    const std::string fallback = set.prototype().name + "_" + std::to_string(set.primitiveCount());
-    return objects_.addInstances(objectName(object, fallback), 1, false, set.prototype().objects);
+    return objects_.addInstances(objectName(object, set.prototype().name, set.primitiveCount(), Numbering::Instance), 1,
+                                 false, set.prototype().objects);
 }
 
 uint32_t SceneBuilder::instanceRowsObjects(Params& object, const InstanceSet& set, size_t rows) {
-    return objects_.addInstances(objectName(object, object.string("type") + "_" + std::to_string(objectEntries_)), rows,
-                                 true, set.prototype().objects);
+    return objects_.addInstances(objectName(object, object.string("type"), objectEntries_, Numbering::Entry), rows, true,
+                                 set.prototype().objects);
 }
 
 Param materialParam() {

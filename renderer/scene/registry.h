@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -101,13 +102,32 @@ class SceneBuilder {
     std::filesystem::path baseDir_;
     std::vector<std::filesystem::path> inputs_;  // of the root builder only
     SceneBuilder& root_;  // owner of the material and prototype lookups (itself at the top level)
-    // The object's checked name ("name", else `fallback`), recorded as taken.
-    std::string objectName(Params& object, const std::string& fallback);
+    // How a default name "<base>_<k>" numbers its objects: k the entry's index in the list, or
+    // the instance's number among its prototype's instances.
+    enum class Numbering : uint8_t { Entry = 1, Instance = 2 };
+    // The object's checked name ("name", else "<base>_<k>"), recorded as taken.
+    std::string objectName(Params& object, const std::string& base, uint64_t k, Numbering numbering);
+    // The entry holding the default name `name`, if one does (builds defaultIndex_ on first use).
+    std::optional<uint32_t> defaultHolder(const std::string& name);
 
     GeometryList& geometries_;
     ObjectNames& objects_;
     size_t objectEntries_ = 0;  // objects named so far: the <index> of default names
-    std::unordered_map<std::string, uint32_t> objectNameEntry_;  // name → the index of its entry in this list
+    // Names taken in this list. Given names are few and kept in a map (name → entry). Default
+    // names are many (10⁶ objects written one by one) and kept as (base, k, entry), 12 bytes
+    // each: two of them cannot be equal unless one base string numbers both ways (a prototype
+    // named like an object type), and a given name can equal one only if it has their shape
+    // "<base>_<digits>" — in those cases, and only then, defaultIndex_ is built.
+    struct DefaultName {
+        uint32_t base, entry;
+        uint64_t k;
+    };
+    std::unordered_map<std::string, uint32_t> givenNames_;
+    std::vector<DefaultName> defaultNames_;
+    std::vector<std::string> nameBases_;
+    std::unordered_map<std::string, std::pair<uint32_t, uint8_t>> nameBaseIndex_;  // base → (index, Numbering bits)
+    std::unordered_map<std::string, uint32_t> defaultIndex_;  // default name → entry, once built
+    bool defaultsIndexed_ = false;
     Prototype* prototype_ = nullptr;
     int defaultMaterial_ = -1;
     std::unordered_map<std::string, uint32_t> materialIndex_;

@@ -100,6 +100,15 @@ TEST_F(CryptoObject, DuplicateAndMalformedNamesAreRefusedWithBothPlaces) {
     const std::string prototype = R"({"p": {"objects": [)" + sphere + "}]}}";
     e = loadError(sphere + R"(, "name": "p_0"}, {"type": "instance", "prototype": "p"})", prototype);
     EXPECT_NE(e.find("the default object name \"p_0\" is taken"), std::string::npos) << e;
+    // A given name against an earlier default one (defaults are kept compactly until a given name
+    // of their shape comes), and a default against a default: a prototype named like an object
+    // type numbers its instances' defaults as the type numbers entries.
+    e = loadError(sphere + "}, " + sphere + R"(, "name": "sphere_0"})");
+    EXPECT_NE(e.find("object name \"sphere_0\" is taken: /objects/0 has it"), std::string::npos) << e;
+    EXPECT_EQ(loadError(sphere + "}, " + sphere + R"(, "name": "sphere_01"})"), "(no error)");
+    e = loadError(sphere + R"(}, {"type": "instance", "prototype": "sphere"})",
+                  R"({"sphere": {"objects": [)" + sphere + "}]}}");
+    EXPECT_NE(e.find("the default object name \"sphere_0\" is taken: /objects/0 has it"), std::string::npos) << e;
     // Prototypes have names of their own: the same name inside and outside is no duplicate.
     EXPECT_EQ(loadError(sphere + R"(, "name": "s"}, {"type": "instance", "prototype": "p"})",
                         R"({"p": {"objects": [)" + sphere + R"(, "name": "s"}]}})"),
