@@ -269,25 +269,28 @@ class MergeLayers : public Merge {
                                    aovs + " " + args + " -o " + path(name));
         ASSERT_EQ(r.status, 0) << r.err;
     }
+    // whole.exr at `spp`, the same as two parts of `split` ("--tile" or "--spp-split"), and the
+    // parts merged into merged.exr; returns the merge's result.
+    CliResult renderWholeAndMergedHalves(const std::string& aovs, int spp, const std::string& split) const {
+        const std::string samples = "--spp " + std::to_string(spp);
+        renderLayers("whole.exr", aovs, samples);
+        renderLayers("part0.exr", aovs, samples + " " + split + " 0/2");
+        renderLayers("part1.exr", aovs, samples + " " + split + " 1/2");
+        return merge({"part0.exr", "part1.exr"}, "merged.exr");
+    }
 };
 
 TEST_F(MergeLayers, TilesOfEveryLayerMergeBitForBit) {
     const std::string all = "diffuse_direct,specular_direct,reflection,transmission,emission,light_groups,shadow,P,"
                             "material_id,crypto_material,object_id,crypto_object";
-    renderLayers("whole.exr", all, "--spp 4");
-    renderLayers("t0.exr", all, "--spp 4 --tile 0/2");
-    renderLayers("t1.exr", all, "--spp 4 --tile 1/2");
-    const CliResult r = merge({"t0.exr", "t1.exr"}, "merged.exr");
+    const CliResult r = renderWholeAndMergedHalves(all, 4, "--tile");
     ASSERT_EQ(r.status, 0) << r.err;
     expectBitIdentical(readImage(path("whole.exr")), readImage(path("merged.exr")));
 }
 
 TEST_F(MergeLayers, SppPartsOfRadianceLayersAverageAndNearestHitsAreRefused) {
     const std::string radiance = "diffuse_direct,specular_direct,reflection,transmission,emission,light_groups";
-    renderLayers("whole.exr", radiance, "--spp 16");
-    renderLayers("p0.exr", radiance, "--spp 16 --spp-split 0/2");
-    renderLayers("p1.exr", radiance, "--spp 16 --spp-split 1/2");
-    ASSERT_EQ(merge({"p0.exr", "p1.exr"}, "merged.exr").status, 0);
+    ASSERT_EQ(renderWholeAndMergedHalves(radiance, 16, "--spp-split").status, 0);
     const Image whole = readImage(path("whole.exr")), merged = readImage(path("merged.exr"));
     ASSERT_EQ(channelTypes(whole.spec), channelTypes(merged.spec));
     for (size_t i = 0; i < whole.pixels.size(); ++i)
@@ -313,10 +316,7 @@ TEST_F(MergeLayers, SppPartsOfRadianceLayersAverageAndNearestHitsAreRefused) {
 // dropped one), and the ids are exactly the same set.
 TEST_F(MergeLayers, SppPartsOfCryptomattesReRankToTheWholeRendersCoverage) {
     const std::string crypto = "crypto_material,crypto_object";
-    renderLayers("whole.exr", crypto, "--spp 16");
-    renderLayers("p0.exr", crypto, "--spp 16 --spp-split 0/2");
-    renderLayers("p1.exr", crypto, "--spp 16 --spp-split 1/2");
-    ASSERT_EQ(merge({"p0.exr", "p1.exr"}, "merged.exr").status, 0);
+    ASSERT_EQ(renderWholeAndMergedHalves(crypto, 16, "--spp-split").status, 0);
     for (const char* layer : {"CryptoMaterial", "CryptoObject"}) {
         const Decoded whole = decodeCryptomatte(path("whole.exr"), layer), merged = decodeCryptomatte(path("merged.exr"), layer);
         EXPECT_EQ(merged.manifest, whole.manifest);
