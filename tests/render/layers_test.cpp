@@ -18,6 +18,7 @@
 #include "image/exr_writer.h"
 #include "math/polygon_moments.h"
 #include "support/render_text.h"
+#include "support/shadow_setup.h"
 
 namespace penumbra {
 namespace {
@@ -171,16 +172,8 @@ TEST(Layers, AGroupNameMustBeALayerName) {
     }
 }
 
-// The floor, an occluder and one light of tests/render/shadow_test.cpp's set-up: a top-down
-// camera whose pixel footprints are rectangles of the floor, classified against the shadow.
-struct Rect {
-    double x0, x1, z0, z1;
-    bool contains(const Rect& r) const { return r.x0 >= x0 && r.x1 <= x1 && r.z0 >= z0 && r.z1 <= z1; }
-    bool disjoint(const Rect& r) const { return r.x1 <= x0 || r.x0 >= x1 || r.z1 <= z0 || r.z0 >= z1; }
-};
-constexpr int kSize = 64;
-constexpr double kS = 4.0 / 3.0;  // light at height 4, occluder at 1
-const Rect kOccluder{-0.9, -0.6, -0.3, 0.3};
+// The floor, an occluder and one light of the shadow tests' set-up (support/shadow_setup.h).
+using namespace shadow_setup;
 
 std::string shadowScene(const std::string& material, const std::string& sampling) {
     return R"({
@@ -196,11 +189,6 @@ std::string shadowScene(const std::string& material, const std::string& sampling
         {"type": "quad", "corner": [-0.9, 1, -0.3], "edge_u": [0.3, 0, 0], "edge_v": [0, 0, 0.6], "material": "m"}]})";
 }
 
-Rect footprint(const PerspectiveCamera& camera, int x, int y) {
-    const Vec3d a = floorPoint(camera, x, y), b = floorPoint(camera, x + 1, y + 1);
-    return {std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.z, b.z), std::max(a.z, b.z)};
-}
-
 // Lit: every shadow ray of every sample reaches the light, so shadowed = unshadowed bit for bit
 // and the matte is exactly 0. Umbra: none does, the matte is exactly 1. With the ratio
 // estimator the unshadowed light of a matte floor is Lambert's closed form (no noise): within
@@ -210,10 +198,7 @@ void expectShadowMatte(const std::string& material, const std::string& sampling,
     ASSERT_EQ(r.film->lightGroups(), std::vector<std::string>{"sun"});
     const PerspectiveCamera camera(r.scene.camera, kSize, kSize);
     const Rect light{-3.3, -2.7, -0.3, 0.3};
-    const Rect whole{kS * kOccluder.x0 - (kS - 1) * light.x1, kS * kOccluder.x1 - (kS - 1) * light.x0,
-                     kS * kOccluder.z0 - (kS - 1) * light.z1, kS * kOccluder.z1 - (kS - 1) * light.z0};
-    const Rect umbra{kS * kOccluder.x0 - (kS - 1) * light.x0, kS * kOccluder.x1 - (kS - 1) * light.x1,
-                     kS * kOccluder.z0 - (kS - 1) * light.z0, kS * kOccluder.z1 - (kS - 1) * light.z1};
+    const auto [whole, umbra] = quadShadow(light);
     const std::vector<Vec3d> quad = {{-3.3, 4, -0.3}, {-2.7, 4, -0.3}, {-2.7, 4, 0.3}, {-3.3, 4, 0.3}};
     int umbraPixels = 0, litPixels = 0, penumbraPixels = 0;
     for (int y = 0; y < kSize; ++y)

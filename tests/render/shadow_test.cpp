@@ -1,31 +1,18 @@
-// Shadow geometry: a horizontal square occluder between a light and the floor. With the light
-// and occluder parallel to the floor, every shadow region is an axis-aligned rectangle given
-// by similar triangles: a floor point p receives the shadow of occluder point o from light
-// point l when p = s·o − (s−1)·l with s = H/(H−h). For a point light that rectangle is the
-// hard shadow; for a quad light the union over l is the whole shadow (penumbra + umbra) and
-// the intersection is the umbra. The top-down camera's pixel footprints are axis-aligned
-// rectangles on the floor, so a pixel can be classified exactly as inside, outside or
-// straddling each region: umbra pixels must be exactly black, lit pixels must carry the
-// unoccluded value, penumbra pixels something strictly in between.
+// Shadow geometry (tests/render/support/shadow_setup.h): umbra pixels must be exactly black,
+// lit pixels must carry the unoccluded value, penumbra pixels something strictly in between.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "math/polygon_moments.h"
 #include "support/render_text.h"
+#include "support/shadow_setup.h"
 
 namespace penumbra {
 namespace {
 
-struct Rect {
-    double x0, x1, z0, z1;
-    bool contains(const Rect& r) const { return r.x0 >= x0 && r.x1 <= x1 && r.z0 >= z0 && r.z1 <= z1; }
-    bool disjoint(const Rect& r) const { return r.x1 <= x0 || r.x0 >= x1 || r.z1 <= z0 || r.z0 >= z1; }
-};
+using namespace shadow_setup;
 
-constexpr int kSize = 64;
-constexpr double kH = 4, kOccluderH = 1, kS = kH / (kH - kOccluderH);
-const Rect kOccluder{-0.9, -0.6, -0.3, 0.3};
 const double kAlbedo = 0.5;
 
 // Camera below the occluder (it must not see it) looking straight down at the floor.
@@ -39,11 +26,6 @@ std::string scene(const std::string& light, const std::string& extra) {
       "objects": [
         {"type": "quad", "corner": [-10, 0, -10], "edge_u": [0, 0, 20], "edge_v": [20, 0, 0], "material": "m"},
         {"type": "quad", "corner": [-0.9, 1, -0.3], "edge_u": [0.3, 0, 0], "edge_v": [0, 0, 0.6], "material": "m"}]})";
-}
-
-Rect footprint(const PerspectiveCamera& camera, int x, int y) {
-    const Vec3d a = floorPoint(camera, x, y), b = floorPoint(camera, x + 1, y + 1);
-    return {std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.z, b.z), std::max(a.z, b.z)};
 }
 
 TEST(Shadow, PointLightHardShadowIsTheProjectedSquare) {
@@ -86,10 +68,7 @@ void expectSoftShadow(const std::string& samplingKeys, bool strictPenumbra) {
         R"({"type": "quad", "corner": [-3.3, 4, -0.3], "edge_u": [0.6, 0, 0], "edge_v": [0, 0, 0.6], "radiance": 100})",
         samplingKeys));
     const PerspectiveCamera camera(r.scene.camera, kSize, kSize);
-    const Rect whole{kS * kOccluder.x0 - (kS - 1) * light.x1, kS * kOccluder.x1 - (kS - 1) * light.x0,
-                     kS * kOccluder.z0 - (kS - 1) * light.z1, kS * kOccluder.z1 - (kS - 1) * light.z0};
-    const Rect umbra{kS * kOccluder.x0 - (kS - 1) * light.x0, kS * kOccluder.x1 - (kS - 1) * light.x1,
-                     kS * kOccluder.z0 - (kS - 1) * light.z0, kS * kOccluder.z1 - (kS - 1) * light.z1};
+    const auto [whole, umbra] = quadShadow(light);
     const std::vector<Vec3d> quad = {{-3.3, 4, -0.3}, {-2.7, 4, -0.3}, {-2.7, 4, 0.3}, {-3.3, 4, 0.3}};
     int umbraPixels = 0, litPixels = 0, penumbraPixels = 0;
     for (int y = 0; y < kSize; ++y)
