@@ -197,9 +197,8 @@ void expectShadowMatte(const std::string& material, const std::string& sampling,
     const Rendered r = renderText(shadowScene(material, sampling));
     ASSERT_EQ(r.film->lightGroups(), std::vector<std::string>{"sun"});
     const PerspectiveCamera camera(r.scene.camera, kSize, kSize);
-    const Rect light{-3.3, -2.7, -0.3, 0.3};
-    const auto [whole, umbra] = quadShadow(light);
-    const std::vector<Vec3d> quad = {{-3.3, 4, -0.3}, {-2.7, 4, -0.3}, {-2.7, 4, 0.3}, {-3.3, 4, 0.3}};
+    const auto [whole, umbra] = quadShadow(kQuadLight);
+    const std::vector<Vec3d>& quad = kQuadLightCorners;
     int umbraPixels = 0, litPixels = 0, penumbraPixels = 0;
     for (int y = 0; y < kSize; ++y)
         for (int x = 0; x < kSize; ++x) {

@@ -63,13 +63,12 @@ TEST(Shadow, PointLightHardShadowIsTheProjectedSquare) {
 // noise-free; tests/render/adaptive_test.cpp checks its mean), so there only the range
 // [0, 1.05·lit] is required.
 void expectSoftShadow(const std::string& samplingKeys, bool strictPenumbra) {
-    const Rect light{-3.3, -2.7, -0.3, 0.3};
     const Rendered r = renderText(scene(
         R"({"type": "quad", "corner": [-3.3, 4, -0.3], "edge_u": [0.6, 0, 0], "edge_v": [0, 0, 0.6], "radiance": 100})",
         samplingKeys));
     const PerspectiveCamera camera(r.scene.camera, kSize, kSize);
-    const auto [whole, umbra] = quadShadow(light);
-    const std::vector<Vec3d> quad = {{-3.3, 4, -0.3}, {-2.7, 4, -0.3}, {-2.7, 4, 0.3}, {-3.3, 4, 0.3}};
+    const auto [whole, umbra] = quadShadow(kQuadLight);
+    const std::vector<Vec3d>& quad = kQuadLightCorners;
     int umbraPixels = 0, litPixels = 0, penumbraPixels = 0;
     for (int y = 0; y < kSize; ++y)
         for (int x = 0; x < kSize; ++x) {

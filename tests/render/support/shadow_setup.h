@@ -8,6 +8,7 @@
 #pragma once
 
 #include <algorithm>
+#include <vector>
 
 #include "camera/camera.h"
 #include "support/render_text.h"
@@ -30,6 +31,10 @@ inline Rect footprint(const PerspectiveCamera& camera, int x, int y) {
     const Vec3d a = floorPoint(camera, x, y), b = floorPoint(camera, x + 1, y + 1);
     return {std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.z, b.z), std::max(a.z, b.z)};
 }
+
+// The quad light both tests use: 0.6 × 0.6 at height kH, its footprint and its corners (world).
+inline const Rect kQuadLight{-3.3, -2.7, -0.3, 0.3};
+inline const std::vector<Vec3d> kQuadLightCorners = {{-3.3, kH, -0.3}, {-2.7, kH, -0.3}, {-2.7, kH, 0.3}, {-3.3, kH, 0.3}};
 
 // The whole shadow and the umbra of the occluder under a quad light spanning `light` at height kH.
 struct QuadShadow {
