@@ -6,11 +6,8 @@
 # /tmp/penumbra-measure.lock (flock). PENUMBRA_BUILD_DIR picks the build folder (build/).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
-BUILD_DIR="${PENUMBRA_BUILD_DIR:-$ROOT/build}"
-if [ ! -f "$BUILD_DIR/build.ninja" ]; then
-  cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >&2
-fi
-cmake --build "$BUILD_DIR" --target bump_bench >&2
+source "$ROOT/tools/build_targets.sh"
+build_targets bump_bench
 RESULTS="$(mktemp --suffix=.json)"
 trap 'rm -f "$RESULTS"' EXIT
 flock /tmp/penumbra-measure.lock "$BUILD_DIR/bump_bench" --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \

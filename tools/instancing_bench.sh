@@ -5,9 +5,6 @@
 # the benchmark (--instances N ..., --rays N). PENUMBRA_BUILD_DIR picks the build folder (build/).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
-BUILD_DIR="${PENUMBRA_BUILD_DIR:-$ROOT/build}"
-if [ ! -f "$BUILD_DIR/build.ninja" ]; then
-  cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >&2
-fi
-cmake --build "$BUILD_DIR" --target instancing_bench >&2
+source "$ROOT/tools/build_targets.sh"
+build_targets instancing_bench
 "$BUILD_DIR/instancing_bench" "$@"

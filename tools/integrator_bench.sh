@@ -15,13 +15,10 @@
 # tools/reports/integrator_instructions.md.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
-BUILD_DIR="${PENUMBRA_BUILD_DIR:-$ROOT/build}"
+source "$ROOT/tools/build_targets.sh"
 REPORT="$ROOT/tools/reports/integrator.md"
 LOCK=/tmp/penumbra-measure.lock
-if [ ! -f "$BUILD_DIR/build.ninja" ]; then
-  cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >&2
-fi
-cmake --build "$BUILD_DIR" --target integrator_bench >&2
+build_targets integrator_bench
 
 cd "$ROOT"
 SCENES=(scenes/default.json scenes/cones.json scenes/analytic_wall.json)

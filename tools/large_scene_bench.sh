@@ -7,12 +7,9 @@
 # PENUMBRA_BUILD_DIR picks the build folder (build/).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
-BUILD_DIR="${PENUMBRA_BUILD_DIR:-$ROOT/build}"
+source "$ROOT/tools/build_targets.sh"
 source "$ROOT/tools/venv.sh"
-if [ ! -f "$BUILD_DIR/build.ninja" ]; then
-  cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >&2
-fi
-cmake --build "$BUILD_DIR" --target penumbra integrator_bench >&2
+build_targets penumbra integrator_bench
 tools_venv numpy numpy
 exec "$VENV/bin/python" "$ROOT/tools/large_scene_bench.py" --penumbra "$BUILD_DIR/penumbra" \
   --integrator-bench "$BUILD_DIR/integrator_bench" "$@"

@@ -5,11 +5,8 @@
 # tools/shapes_bench.sh --benchmark_filter=cone. PENUMBRA_BUILD_DIR picks the build folder (build/).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
-BUILD_DIR="${PENUMBRA_BUILD_DIR:-$ROOT/build}"
-if [ ! -f "$BUILD_DIR/build.ninja" ]; then
-  cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >&2
-fi
-cmake --build "$BUILD_DIR" --target penumbra_bench >&2
+source "$ROOT/tools/build_targets.sh"
+build_targets penumbra_bench
 RESULTS="$(mktemp --suffix=.json)"
 trap 'rm -f "$RESULTS"' EXIT
 "$BUILD_DIR/penumbra_bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
