@@ -11,17 +11,20 @@
 #  3. The per-pixel shadow strategies (tools/convergence_shadows.json) on analytic_wall and default,
 #     and the counts after a specular bounce (tools/convergence_specular.json) on whitted, 192×144 →
 #     tools/reports/convergence_{shadows,specular}_<scene>.md (tools/reports/shadows.md reads them).
-# Extra arguments go to every convergence.py call (e.g. --repeats 5). About 40 minutes on 2 cores.
+# Extra arguments go to every convergence.py call (e.g. --repeats 5). About 60 minutes on 2 cores.
+# PARTS picks the parts to run (default "ladders mitsuba shadows"), e.g. PARTS=mitsuba.
 set -euo pipefail
+PARTS="${PARTS:-ladders mitsuba shadows}"
+part() { [[ " $PARTS " == *" $1 "* ]]; }
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 mkdir -p "$ROOT/tools/reports"
 # analytic_wall and whitted: issue 13's analytic-heavy matte scene and its Whitted scene (glass, mirror).
-for scene in default cones seed analytic_wall whitted; do
+if part ladders; then for scene in default cones seed analytic_wall whitted; do
   "$ROOT/tools/convergence.sh" "$ROOT/scenes/$scene.json" --config "$ROOT/tools/convergence_strategies.json" \
     --set film.width=192 --set film.height=144 --targets 1e-3,1e-4 --threads 2 --repeats 3 \
     --markdown-out "$ROOT/tools/reports/convergence_$scene.md" "$@"
   cp "$ROOT/out/convergence/$scene/convergence.png" "$ROOT/tools/reports/convergence_$scene.png"
-done
+done; fi
 # name, scene, extra overrides. The default scene goes without its point light: in Mitsuba the
 # quad light's rectangle would shadow it (in Penumbra lights cast no shadows), so the two
 # renderers would converge to images that differ in about 1 % of the pixels.
@@ -29,20 +32,22 @@ mitsuba_compare() {
   local name="$1" scene="$2"
   shift 2
   "$ROOT/tools/convergence.sh" "$ROOT/scenes/$scene" --config "$ROOT/tools/convergence_mitsuba.json" \
-    --set film.width=512 --set film.height=384 --targets 1e-2,1e-3 --threads 2 --repeats 3 \
+    --set film.width=512 --set film.height=384 --targets 1e-3,1e-4 --threads 2 --repeats 3 \
     --out-dir "$ROOT/out/convergence/mitsuba_$name" --markdown-out "$ROOT/tools/reports/convergence_mitsuba_$name.md" "$@"
   cp "$ROOT/out/convergence/mitsuba_$name/convergence.png" "$ROOT/tools/reports/convergence_mitsuba_$name.png"
 }
-mitsuba_compare cylinders compare_cylinders.json "$@"
-mitsuba_compare cones compare_cones.json "$@"
-mitsuba_compare cones_scene cones.json "$@"
-mitsuba_compare analytic_wall analytic_wall.json "$@"
-mitsuba_compare default_quad_light default.json \
-  --set 'lights=[{"type": "quad", "corner": [-0.9, 3.6, -1.2], "edge_u": [1.8, 0, 0], "edge_v": [0, 0, 1.2], "radiance": [14, 13, 12]}]' "$@"
-for pair in shadows:analytic_wall shadows:default specular:whitted; do
+if part mitsuba; then
+  mitsuba_compare cylinders compare_cylinders.json "$@"
+  mitsuba_compare cones compare_cones.json "$@"
+  mitsuba_compare cones_scene cones.json "$@"
+  mitsuba_compare analytic_wall analytic_wall.json "$@"
+  mitsuba_compare default_quad_light default.json \
+    --set 'lights=[{"type": "quad", "corner": [-0.9, 3.6, -1.2], "edge_u": [1.8, 0, 0], "edge_v": [0, 0, 1.2], "radiance": [14, 13, 12]}]' "$@"
+fi
+if part shadows; then for pair in shadows:analytic_wall shadows:default specular:whitted; do
   config="${pair%%:*}" scene="${pair#*:}"
   "$ROOT/tools/convergence.sh" "$ROOT/scenes/$scene.json" --config "$ROOT/tools/convergence_$config.json" \
     --set film.width=192 --set film.height=144 --targets 1e-3,1e-4 --threads 2 --repeats 3 \
     --out-dir "$ROOT/out/convergence/${config}_$scene" --markdown-out "$ROOT/tools/reports/convergence_${config}_$scene.md" "$@"
   cp "$ROOT/out/convergence/${config}_$scene/convergence.png" "$ROOT/tools/reports/convergence_${config}_$scene.png"
-done
+done; fi
