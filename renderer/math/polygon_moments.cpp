@@ -49,6 +49,29 @@ double convexSolidAngle(const Vec3d* u, int count) {
     return omega;
 }
 
+// The unit directions from p to each vertex: the polygon projected onto the unit sphere about p.
+void toUnitSphere(const Vec3d& p, const Vec3d* poly, int count, Vec3d* u) {
+    for (int i = 0; i < count; ++i) u[i] = normalize(poly[i] - p);
+}
+
+// The great-circle arc from uᵢ to uⱼ: c = uᵢ × uⱼ (|c| = sin Θ, c/|c| the edge plane's unit
+// normal Γ) and its angle Θ, the parts both Lambert's formula and the moment recurrences need.
+struct Arc {
+    Vec3d c;
+    double sinTheta, cosTheta, theta;
+};
+
+// False for an edge seen end-on (sin Θ = 0), which contributes nothing to any edge integral.
+bool arcBetween(const Vec3d& ui, const Vec3d& uj, Arc& arc) {
+    arc.c = cross(ui, uj);
+    arc.sinTheta = length(arc.c);
+    if (arc.sinTheta == 0) return false;
+    arc.cosTheta = std::clamp(dot(ui, uj), -1.0, 1.0);
+    // atan2 keeps Θ accurate for tiny angles where acos loses all digits.
+    arc.theta = std::atan2(arc.sinTheta, arc.cosTheta);
+    return true;
+}
+
 // One edge's part of the recurrences (see the derivation above), w = r.
 struct EdgeTerms {
     double I;            // Iᵐ at the current order m
@@ -76,7 +99,7 @@ double polygonPhongMoment(const Vec3d& p, const Vec3d& n, const Vec3d& r, int ex
     if (m < 3) return 0.0;
 
     Vec3d u[kMaxPolygonVertices + 2];
-    for (int i = 0; i < m; ++i) u[i] = normalize(both[i] - p);
+    toUnitSphere(p, both, m, u);
     // The sign s with outward conormals ν = −s·Γ: Γ = uᵢ × uᵢ₊₁ / |…| points into the polygon
     // when the vertices turn counter-clockwise seen from outside the sphere, which is when
     // their Newell normal points along the polygon's mean direction.
@@ -93,21 +116,17 @@ double polygonPhongMoment(const Vec3d& p, const Vec3d& n, const Vec3d& r, int ex
     for (int i = 0; i < m; ++i) {
         const Vec3d& ui = u[i];
         const Vec3d& uj = u[(i + 1) % m];
-        const Vec3d c = cross(ui, uj);
-        const double sinTheta = length(c);
-        if (sinTheta == 0) continue;  // an edge seen end-on contributes nothing
-        const double cosTheta = std::clamp(dot(ui, uj), -1.0, 1.0);
-        const Vec3d gamma = c / sinTheta;
+        Arc arc;
+        if (!arcBetween(ui, uj, arc)) continue;
+        const Vec3d gamma = arc.c / arc.sinTheta;
         const Vec3d t = cross(gamma, ui);  // unit, in the edge's plane, from uᵢ toward uᵢ₊₁
-        // atan2 keeps Θ accurate for tiny angles where acos loses all digits.
-        const double theta = std::atan2(sinTheta, cosTheta);
         EdgeTerms& e = edges[edgeCount++];
         e.a = dot(r, ui);
         e.b = dot(r, t);
         e.c2 = e.a * e.a + e.b * e.b;
         e.gEnd = dot(r, uj);
-        e.dgEnd = -e.a * sinTheta + e.b * cosTheta;
-        e.I = odd ? e.b - e.dgEnd : theta;
+        e.dgEnd = -e.a * arc.sinTheta + e.b * arc.cosTheta;
+        e.I = odd ? e.b - e.dgEnd : arc.theta;
         e.aPower = odd ? e.a * e.a : e.a;
         e.endPower = odd ? e.gEnd * e.gEnd : e.gEnd;
         e.nGamma = dot(n, gamma);
@@ -143,17 +162,12 @@ double polygonProjectedSolidAngle(const Vec3d& p, const Vec3d& n, const Vec3d* v
     const int m = clipToHalfSpace(p, n, vertices, count, above);
     if (m < 3) return 0.0;
     Vec3d u[kMaxPolygonVertices + 1];
-    for (int i = 0; i < m; ++i) u[i] = normalize(above[i] - p);
+    toUnitSphere(p, above, m, u);
     // Σ θᵢ (n·Γᵢ) has one sign for the clipped (convex) polygon, set by its winding.
     double sum = 0;
     for (int i = 0; i < m; ++i) {
-        const Vec3d& ui = u[i];
-        const Vec3d& uj = u[(i + 1) % m];
-        const Vec3d c = cross(ui, uj);
-        const double sinTheta = length(c);
-        if (sinTheta == 0) continue;  // an edge seen end-on contributes nothing
-        // atan2 keeps Θ accurate for tiny angles where acos loses all digits.
-        sum += std::atan2(sinTheta, std::clamp(dot(ui, uj), -1.0, 1.0)) * (dot(n, c) / sinTheta);
+        Arc arc;
+        if (arcBetween(u[i], u[(i + 1) % m], arc)) sum += arc.theta * (dot(n, arc.c) / arc.sinTheta);
     }
     return 0.5 * std::abs(sum);
 }
