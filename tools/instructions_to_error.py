@@ -68,6 +68,7 @@ def main(argv):
     p.add_argument("--targets", type=lambda s: [float(v) for v in s.split(",")], default=[1e-3, 1e-4])
     p.add_argument("--penumbra", type=Path, default=Path(os.environ.get("PENUMBRA_BUILD_DIR", ROOT / "build")) / "penumbra")
     p.add_argument("--markdown-out", type=Path)
+    p.add_argument("--strategies", type=lambda s: s.split(","), help="only these of the config (comma-separated)")
     args = p.parse_args(argv[1:])
     _, strategies = convergence.load_config(args.config)
     rows = list(csv.DictReader(open(args.csv)))
@@ -79,7 +80,7 @@ def main(argv):
              "|---|---:|" + "---:|---:|" * len(args.targets)]
     first = {}
     for name, spec in strategies.items():
-        if spec["renderer"] != "penumbra":
+        if spec["renderer"] != "penumbra" or (args.strategies and name not in args.strategies):
             continue
         common = [s for s in spec["rungs"][0] if not s.startswith("render.spp=")]
         mine = [r for r in rows if r["strategy"] == name]

@@ -20,6 +20,7 @@
 #include "image/preview.h"
 #include "integrator/checkpoint.h"
 #include "integrator/renderer.h"
+#include "integrator/target_error.h"
 #include "math/hash.h"
 #include "scene/loader.h"
 
@@ -181,7 +182,12 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options, s
     run.pinThreads = options.pinThreads;
     run.observer = &progress;
     TileLog restored;
+    const bool toTarget = loaded.render.targetError > 0;
     if (options.resume) {
+        // A round's pixels hold the halves' sums only in memory: there is nothing to resume from.
+        if (toTarget)
+            throw Error(scenePath + ": --resume cannot continue a render.target_error render (its interrupted render "
+                                    "writes no checkpoint); render it again");
         restored = readCheckpoint(checkpoint, fingerprintOf(scenePath, options, scene), film, stats.grid);
         run.resume = &restored;
         stats.tilesResumed = restored.doneCount();
@@ -190,13 +196,16 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options, s
 
     start = std::chrono::steady_clock::now();
     ProgressReporter reporter(progress, scenePath, !options.quiet);
-    RenderStats render = renderImage(scene, accel, camera, loaded.render, film, run);
+    RenderStats render = toTarget ? renderToTarget(scene, accel, camera, loaded.render, film, run)
+                                  : renderImage(scene, accel, camera, loaded.render, film, run);
     reporter.stop();
     stats.phases.push_back({"render", start, render.seconds});
     stats.renderSeconds = render.seconds;
     stats.rays = render.rays;
     stats.spp = render.samplesPerPixel;
     stats.meanSpp = render.meanSamplesPerPixel;
+    stats.targetError = loaded.render.targetError;
+    stats.targetRounds = render.rounds;
     stats.tiles = std::move(render.log);
     stats.interruptSignal = stats.tiles.interrupted ? stats.tiles.interruptSignal : 0;
 
@@ -218,6 +227,8 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options, s
     meta.sceneHash = loaded.sceneHash;
     meta.sampleBegin = render.sampleBegin;
     meta.sampleEnd = render.sampleEnd;
+    meta.targetError = loaded.render.targetError;
+    if (!render.rounds.empty()) meta.estimatedRelMse = render.rounds.back().estimatedRelMse;
     meta.tile = filmSettings.tile;
     meta.tileSize = stats.grid.size;
     meta.tilesTotal = stats.grid.count();
@@ -233,13 +244,13 @@ JobStats renderSceneFile(const std::string& scenePath, const Options& options, s
     const std::string exrPath = stats.interruptSignal ? partialPathFor(loaded.output.path) : loaded.output.path;
     writeExr(exrPath, film, meta, loaded.output.exr, &outputs);
     if (!loaded.output.preview.empty()) writePreview(loaded.output.preview, film, preview, &outputs);
-    if (stats.interruptSignal)
+    if (stats.interruptSignal && !toTarget)
         writeCheckpoint(checkpoint, fingerprintOf(scenePath, options, scene), film, stats.grid, stats.tiles, &outputs);
     outputs.commit();
     stats.exrPath = exrPath;
     stats.previewPath = loaded.output.preview;
     if (stats.interruptSignal) {
-        stats.checkpointPath = checkpoint;
+        if (!toTarget) stats.checkpointPath = checkpoint;
     } else {
         // The image is complete: a checkpoint or partial image beside it belongs to no image any more.
         std::error_code ignored;

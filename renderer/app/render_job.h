@@ -16,6 +16,7 @@
 #include "accel/accel.h"
 #include "app/options.h"
 #include "core/stats.h"
+#include "integrator/renderer.h"
 #include "integrator/tile_grid.h"
 #include "integrator/tile_scheduler.h"
 
@@ -28,6 +29,8 @@ struct JobStats {
     int cropX0 = 0, cropX1 = 0, cropY0 = 0, cropY1 = 0;
     int spp = 0;
     double meanSpp = 0;
+    double targetError = 0;                // render.target_error, 0 for a fixed spp
+    std::vector<TargetRound> targetRounds;  // its rounds (integrator/target_error.h)
     int threads = 0;
     std::vector<std::pair<std::string, size_t>> primitives;  // per kind of geometry, in first-seen order
     size_t lights = 0;

@@ -41,6 +41,21 @@ const std::vector<StatsField>& statsFields() {
         field("image.spp", "", "camera samples per pixel of the stratum grid", [](const JobStats& s) { return s.spp; }),
         field("image.mean_spp", "", "camera samples taken per pixel (differs with adaptive sampling)",
               [](const JobStats& s) { return s.meanSpp; }),
+        {"target.error", "", "`render.target_error`, or null for a fixed spp",
+         [](JsonWriter& w, const JobStats& s) { s.targetError > 0 ? w.value(s.targetError) : w.null(); }},
+        {"target.estimated_relmse", "",
+         "the image's relMSE estimated from the two halves of its samples when the render stopped (`image.spp` is "
+         "the spp chosen), or null for a fixed spp",
+         [](JsonWriter& w, const JobStats& s) {
+             s.targetRounds.empty() ? w.null() : w.value(s.targetRounds.back().estimatedRelMse);
+         }},
+        {"target.rounds", "", "each round's `spp` so far and `estimated_relmse` (the first is the pilot); empty for a fixed spp",
+         [](JsonWriter& w, const JobStats& s) {
+             w.beginArray();
+             for (const TargetRound& r : s.targetRounds)
+                 w.beginObject().key("spp").value(r.spp).key("estimated_relmse").value(r.estimatedRelMse).endObject();
+             w.endArray();
+         }},
         field("threads", "", "worker threads", [](const JobStats& s) { return s.threads; }),
         {"per_thread", "s, tiles, rays",
          "one object per worker thread (0 is the main thread): `busy_seconds` inside tiles, `idle_seconds` the rest "

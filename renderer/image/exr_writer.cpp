@@ -3,6 +3,7 @@
 
 #include <OpenEXR/ImfBoxAttribute.h>
 #include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfDoubleAttribute.h>
 #include <OpenEXR/ImfFloatAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
@@ -147,6 +148,10 @@ Imf::Header headerFor(const Film& film, const std::vector<ExrChannelSource>& cha
     if (meta.tile.count > 0) {
         header.insert(kTileAttribute, Imf::V2iAttribute(Imath::V2i(meta.tile.index, meta.tile.count)));
         header.insert(kTiledWindowAttribute, Imf::Box2iAttribute(boxOf(meta.tile.window)));
+    }
+    if (meta.targetError > 0) {
+        header.insert("penumbra:targetError", Imf::DoubleAttribute(meta.targetError));
+        header.insert("penumbra:estimatedRelMSE", Imf::DoubleAttribute(meta.estimatedRelMse));
     }
     // The chromaticities are the standard record, the penumbra: name the one our tools match on.
     header.insert("penumbra:colorSpace", Imf::StringAttribute("lin_rec709"));

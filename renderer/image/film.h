@@ -166,6 +166,8 @@ struct ImageMetadata {
     size_t tilesDoneCount = 0;
     std::string tilesDone;
     std::string interruptedBy;  // "SIGINT", "SIGTERM"; empty for a complete render
+    // render.target_error: the relMSE asked for and the one estimated at the end (0: a fixed spp).
+    double targetError = 0, estimatedRelMse = 0;
     std::vector<CryptomatteLayer> cryptomatte;  // the names behind each Cryptomatte layer written
 };
 

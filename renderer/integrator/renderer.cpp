@@ -13,6 +13,7 @@
 #include "integrator/direct_lighting.h"
 #include "integrator/layers.h"
 #include "integrator/pixel_sampler.h"
+#include "integrator/sample_halves.h"
 #include "integrator/tile_order.h"
 #include "math/hash.h"
 #include "math/sobol2d.h"
@@ -31,6 +32,7 @@ struct TileContext {
     Film& film;
     LayerLayout layers;
     ShadowSampling afterBounce;  // at hits reached through a specular bounce
+    bool halves = false;         // samples alternate between two decorrelated halves (SampleHalves)
 };
 
 ShadowSampling shadowAfterBounce(const ShadowSampling& shadow) {
@@ -201,8 +203,10 @@ bool accumulate(Color& sum, const Color& L) {
     return true;
 }
 
+// halfSums: with c.halves, each half's radiance sum of the samples taken here (2 colours).
 template <bool kLayers>
-FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch, RayCounts& rays, LayerTally* layers) {
+FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch, RayCounts& rays, LayerTally* layers,
+                      Color* halfSums = nullptr) {
     const AovSet aovs = c.film.aovs();
     const AdaptiveSampling& adaptive = c.settings.adaptive;
     const int round = c.grid.count();
@@ -210,6 +214,10 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
     // begin = 0), or rounds of the grid up to max_spp.
     const int begin = c.sampleBegin, end = adaptive.enabled ? std::max(round, adaptive.maxSpp) : c.sampleEnd;
     const uint64_t pixelKey = hashWords(c.settings.seed, uint64_t(uint32_t(x)) << 32 | uint32_t(y));
+    // With halves, sample s is sample s / 2 of half s % 2, each half keyed on its own (half 0 by
+    // the pixel's key), so that the halves' numbers are independent and every prefix of a half
+    // is stratified as a render of that many samples is.
+    const uint64_t halfKeys[2] = {pixelKey, c.halves ? hashWords(pixelKey, 0x48414c46ull) : 0};
     FilmPixel px;
     px.depth = std::numeric_limits<float>::infinity();
     int hits = 0, s = begin;
@@ -220,19 +228,22 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
         state.history = scratch.history.data();
     }
     // The pixel's light samples, when its camera samples share them (render.shadow_samples.stratification).
-    const uint64_t pixelLightKey = hashWords(pixelKey, 0x4c49474854ull);
+    const uint64_t pixelLightKeys[2] = {hashWords(halfKeys[0], 0x4c49474854ull),
+                                        c.halves ? hashWords(halfKeys[1], 0x4c49474854ull) : 0};
     if constexpr (kLayers) layers->clear();
     for (int target = std::min(begin + round, end);; target = std::min(target + round, end)) {
         for (; s < target; ++s) {
-            SampleStream stream(hashWords(pixelKey, uint64_t(s)));
-            state.sampleIndex = uint32_t(s);
+            const int half = c.halves ? s & 1 : 0, index = c.halves ? s >> 1 : s;
+            const uint64_t key = halfKeys[half];
+            SampleStream stream(hashWords(key, uint64_t(index)));
+            state.sampleIndex = uint32_t(index);
             float ox, oy;
-            cameraSampleOffset(c, pixelKey, s, stream, ox, oy);
+            cameraSampleOffset(c, key, index, stream, ox, oy);
             const Ray ray = c.camera.generateRay(float(x) + ox, float(y) + oy);
             ++rays.camera;
             FirstHit first;
             const LayerPath camera;
-            Color L = radiance<kLayers>(c, ray, 0, 1.0f, c.settings.specularSplits, {stream.nextBits(), pixelLightKey},
+            Color L = radiance<kLayers>(c, ray, 0, 1.0f, c.settings.specularSplits, {stream.nextBits(), pixelLightKeys[half]},
                                         state, &first, kLayers ? &camera : nullptr);
             const bool finite = accumulate(px.rgb, L);
             if constexpr (kLayers) layers->endSample(finite);  // a dropped sample is dropped from the layers too
@@ -240,6 +251,7 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
                 L = Color();
                 ++rays.nonFiniteSamples;
             }
+            if (halfSums) halfSums[half] += L;
             sumY += L.luminance();
             sumY2 += double(L.luminance()) * L.luminance();
             if (!first.hit) continue;
@@ -285,7 +297,7 @@ std::vector<double> estimateTileCosts(const TileContext& full, const TileGrid& g
     quick.spp = 1;
     quick.adaptive.enabled = false;
     const TileContext c{full.scene, full.accel, full.camera, quick,      StratumGrid::forSpp(1), 0, 1,
-                        full.film,  full.layers, full.afterBounce};
+                        full.film,  full.layers, full.afterBounce, false};
     std::vector<double> cost(grid.count());
     parallelForWorkers(
         grid.count(),
@@ -314,9 +326,24 @@ RenderStats renderImage(const RenderScene& scene, const Accel& accel, const Pers
     const StratumGrid strata = StratumGrid::forSpp(settings.spp);
     // Part k of K: samples ⌊k·n/K⌋ … ⌊(k+1)·n/K⌋ − 1 of the grid's n.
     const long long n = strata.count(), k = settings.splitPart, parts = std::max(1, settings.splitParts);
-    const TileContext context{scene, accel, camera, settings, strata, int(n * k / parts), int(n * (k + 1) / parts),
-                              film,  LayerLayout(film, scene), shadowAfterBounce(settings.shadow)};
+    SampleHalves* halves = options.halves;
+    const TileContext context{scene,
+                              accel,
+                              camera,
+                              settings,
+                              strata,
+                              halves ? halves->begin : int(n * k / parts),
+                              halves ? halves->end : int(n * (k + 1) / parts),
+                              film,
+                              LayerLayout(film, scene),
+                              shadowAfterBounce(settings.shadow),
+                              halves != nullptr};
     if (context.layers.any()) CHECK_EQ(scene.lightGroup.size(), scene.lights.size());
+    // The compositing layers hold per-sample averages that a round could not add to (refused by the caller).
+    if (halves) {
+        CHECK(!context.layers.any() && !settings.adaptive.enabled);
+        CHECK_EQ(halves->sums.size(), 2 * size_t(grid.window.width()) * size_t(grid.window.height()));
+    }
 
     ScheduleOptions schedule;
     schedule.parallel = {settings.partitioner, options.pinThreads};
@@ -342,6 +369,18 @@ RenderStats renderImage(const RenderScene& scene, const Accel& accel, const Pers
             for (int y = b.y0; y < b.y1; ++y) {
                 if (scheduler.abandoning()) return false;
                 for (int x = b.x0; x < b.x1; ++x) {
+                    if (halves) {
+                        const size_t i =
+                            size_t(y - grid.window.y0) * size_t(grid.window.width()) + size_t(x - grid.window.x0);
+                        const auto pixelStart = std::chrono::steady_clock::now();
+                        FilmPixel px = renderPixel<false>(context, x, y, scratch, rays, nullptr, &halves->sums[2 * i]);
+                        if (timePixels)
+                            px.cost = std::chrono::duration<float>(std::chrono::steady_clock::now() - pixelStart).count();
+                        if (halves->begin > 0)
+                            px = continuePixel(film.pixel(x, y), halves->begin, px, &halves->sums[2 * i]);
+                        film.set(x, y, px);
+                        continue;
+                    }
                     if (!timePixels && !layers) {
                         film.set(x, y, renderPixel<false>(context, x, y, scratch, rays, nullptr));
                         continue;

@@ -11,11 +11,13 @@
 
 #include <atomic>
 #include <cstddef>
+#include <vector>
 
 #include "accel/accel.h"
 #include "camera/camera.h"
 #include "core/stats.h"
 #include "image/film.h"
+#include "integrator/sample_halves.h"
 #include "integrator/tile_grid.h"
 #include "integrator/tile_scheduler.h"
 #include "scene/render_scene.h"
@@ -40,6 +42,15 @@ struct RenderOptions {
     TileObserver* observer = nullptr;
     // Tiles already done, their pixels already in the film (a resumed render); null: none.
     const TileLog* resume = nullptr;
+    // A round of a render in two halves (integrator/sample_halves.h): the samples it takes, added
+    // to the film's earlier ones and to the halves' sums; null: the samples settings.spp says.
+    SampleHalves* halves = nullptr;
+};
+
+// render.target_error: a round's end (camera samples per pixel so far) and the relMSE then estimated.
+struct TargetRound {
+    int spp = 0;
+    double estimatedRelMse = 0;
 };
 
 struct RenderStats {
@@ -49,6 +60,7 @@ struct RenderStats {
     int sampleBegin = 0, sampleEnd = 0;  // the part of them taken (render.spp_split; else 0 and samplesPerPixel)
     double meanSamplesPerPixel = 0;  // camera samples actually taken, per pixel
     TileLog log;                     // what every tile and thread did
+    std::vector<TargetRound> rounds; // render.target_error's rounds (integrator/target_error.h), else empty
 };
 
 TileGrid tileGridOf(const Film& film, const RenderSettings& settings);

@@ -66,7 +66,7 @@ class SceneLoader final : public SceneJsonHandler {
         section("camera", kCameraSpec, [&](Params& p) { parseCamera(p, out_.camera); });
         section("render", kRenderSpec, [&](Params& p) { parseRender(p, out_.render); });
         const std::string stem = std::filesystem::path(file_).stem().string();
-        section("output", kOutputSpec, [&](Params& p) { parseOutput(p, out_.output, stem.empty() ? "penumbra" : stem); });
+        section("output", kOutputSpec, [&](Params& p) { parseOutput(p, out_.output, stem.empty() ? "penumbra" : stem, out_.render); });
         if (const auto materials = top.value("materials")) {
             JsonObject table(*materials);  // must be an object
             // By index, not by name: a lookup per name made 10^5 materials take minutes.

@@ -26,7 +26,7 @@ const TypeSpec kOutputSpec{
      Param::string("view").byDefault("Standard").means(
          "OCIO view: `\"Standard\"` (sRGB transfer) or `\"Raw\"` in the shipped config")}};
 
-void parseOutput(Params& output, OutputSettings& o, const std::string& sceneStem) {
+void parseOutput(Params& output, OutputSettings& o, const std::string& sceneStem, const RenderSettings& render) {
     o.path = output.has("path") ? output.string("path") : sceneStem + ".exr";
     if (o.path.empty()) output.value("path")->fail("path must not be empty");
     o.preview = output.has("preview") ? output.string("preview") : std::string();
@@ -53,7 +53,14 @@ void parseOutput(Params& output, OutputSettings& o, const std::string& sceneStem
                 for (const std::string& n : names) list += (list.empty() ? "\"" : ", \"") + n + "\"";
                 item.fail("unknown value \"" + excerpt(name) + "\"" + didYouMean(name, names) + "; allowed: " + list);
             }
-            o.aovs |= uint32_t(aovTable()[size_t(it - names.begin())].aov);
+            const AovInfo& aov = aovTable()[size_t(it - names.begin())];
+            // A round of a target_error render adds to the film's pixels; the layers hold per-sample averages
+            // of the pixel loop's own (integrator/layers.h) that a round cannot add to.
+            if (aov.layer && render.targetError > 0)
+                item.fail("\"" + name + "\" is a compositing AOV, which render.target_error cannot render (its "
+                          "rounds add to the pixels; the compositing layers cannot be added to); leave it out or "
+                          "render a fixed render.spp");
+            o.aovs |= uint32_t(aov.aov);
         }
     }
     o.exr.beautyFormat = output.choice("format") == "float" ? PixelFormat::Float : PixelFormat::Half;

@@ -4,6 +4,14 @@
 
 namespace penumbra {
 
+namespace {
+
+// Below this target 4 shadow rays per camera sample reach it with fewer instructions than 8.
+constexpr double kFewerRaysBelow = 3e-4;
+#define TARGET_SHADOW_RULE_TEXT "8 shadow rays per quad light per camera sample at targets ≥ 3e-4, 4 below"
+
+}  // namespace
+
 const TypeSpec kRenderSpec{
     "section", "render", "sampling settings",
     {Param::integer("spp").within(1, 1 << 20).byDefault(16).means(
@@ -54,6 +62,18 @@ const TypeSpec kRenderSpec{
          .byDefault("stratified")
          .means("camera-sample pattern inside the pixel: jittered strata, or Owen-scrambled Sobol′ points"),
      Param::object("adaptive", "render.adaptive").defaultIs("off").means("adaptive anti-aliasing, below"),
+     Param::number("target_error").positive().atMost(1).defaultIs("none: render `spp` samples").means(
+         "render until the image's relMSE, mean over pixels and R, G, B of (x − r)²/(r² + 0.01) against the "
+         "converged image r, is estimated at or below this (1e-3: noise hard to see; 1e-4: hardly measurable). "
+         "Each pixel's samples alternate between two decorrelated halves; a pilot of 2 samples per pixel, then "
+         "rounds whose spp is predicted from the halves' difference (E[(a − b)²]/4 is the variance of their mean) "
+         "until the estimate reaches the target or `max_spp`; every sample counts in the image, which stays unbiased. "
+         "`spp` is not used (a scene's own spp is a fixed render's). Picks its own sampling: "
+         "Owen-scrambled Sobol′ camera samples (`camera_sampling` may not be `stratified`) and, unless "
+         "`shadow_samples` is given, " TARGET_SHADOW_RULE_TEXT ". Not with `adaptive`, `spp_split`, `shadow_samples.reuse` or `--resume` "
+         "(an interrupted render writes its partial image, no checkpoint), nor with the compositing AOVs"),
+     Param::integer("max_spp").within(2, 1 << 20).byDefault(4096).means(
+         "with `target_error`: the most camera samples per pixel it may take (rounded down to even)"),
      Param::choice("shape_storage", {"auto", "compact", "expanded"})
          .byDefault("auto")
          .means("how analytic shapes are kept: as given (a cone in 36 bytes, its double-precision frame rebuilt "
@@ -128,6 +148,38 @@ void parseShadowSamples(const JsonValue& value, ShadowSampling& out) {
 
 }  // namespace
 
+namespace {
+
+// render.target_error's choice of shadow rays per quad light per camera sample, the winner of
+// tools/reports/target_error.md at each target.
+int shadowRaysForTarget(double targetError) { return targetError >= kFewerRaysBelow ? 8 : 4; }
+
+// render.target_error: checks what it cannot be combined with and picks the sampling it renders
+// with (after the other keys are read).
+void parseTargetError(Params& render, RenderSettings& r) {
+    const auto v = render.value("target_error");
+    if (!v) {
+        if (const auto max = render.value("max_spp")) max->fail("max_spp applies only with render.target_error");
+        return;
+    }
+    r.targetError = render.number("target_error");
+    r.spp = int(render.integer("max_spp"));
+    if (render.value("adaptive")) v->fail("target_error cannot be combined with render.adaptive");
+    if (render.value("spp_split")) v->fail("target_error cannot be combined with render.spp_split");
+    // Strata are laid out for a known spp; the rounds need samples whose every prefix is stratified.
+    if (const auto sampling = render.value("camera_sampling"); sampling && r.cameraSampling != CameraSampling::Sobol)
+        sampling->fail("target_error renders with camera_sampling \"sobol\" (its rounds need every prefix of a "
+                       "pixel's samples stratified); leave camera_sampling out");
+    r.cameraSampling = CameraSampling::Sobol;
+    // Reuse shares what a pixel's samples found between them, so the halves would not be independent.
+    if (r.shadow.reuseProbability < 1)
+        v->fail("target_error cannot be combined with render.shadow_samples.reuse (the two halves of a pixel's "
+                "samples must not share what they found)");
+    if (!render.value("shadow_samples")) r.shadow.minSamples = r.shadow.maxSamples = shadowRaysForTarget(r.targetError);
+}
+
+}  // namespace
+
 void parseRender(Params& render, RenderSettings& r) {
     r.spp = int(render.integer("spp"));
     r.maxDepth = int(render.integer("max_depth"));
@@ -165,6 +217,7 @@ void parseRender(Params& render, RenderSettings& r) {
         r.splitPart = int(part);
         r.splitParts = int(parts);
     }
+    parseTargetError(render, r);
 }
 
 }  // namespace penumbra

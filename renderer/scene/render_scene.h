@@ -74,6 +74,9 @@ struct RenderSettings {
     ShapeStorage shapeStorage = ShapeStorage::Auto;
     // spp_split: this render takes part splitPart of splitParts of each pixel's samples.
     int splitPart = 0, splitParts = 1;
+    // render.target_error: the relMSE to render to (integrator/target_error.h), 0 for a fixed
+    // spp; then spp is render.max_spp, the most camera samples per pixel it may take.
+    double targetError = 0;
 };
 
 struct RenderScene {

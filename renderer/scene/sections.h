@@ -15,6 +15,7 @@ void parseFilm(Params& film, FilmSettings& out);
 void parseCamera(Params& camera, CameraDesc& out);
 void parseRender(Params& render, RenderSettings& out);
 // sceneStem: the scene file's name without folder and extension, for the default output path.
-void parseOutput(Params& output, OutputSettings& out, const std::string& sceneStem);
+// `render`: the render section, already read (render.target_error refuses the compositing AOVs).
+void parseOutput(Params& output, OutputSettings& out, const std::string& sceneStem, const RenderSettings& render);
 
 }  // namespace penumbra

@@ -2,6 +2,7 @@
 
 #include "accel/accel.h"
 #include "core/parallel.h"
+#include "integrator/target_error.h"
 
 namespace penumbra {
 
@@ -13,7 +14,8 @@ Rendered renderText(const std::string& json, const std::vector<std::string>& ove
     const PerspectiveCamera camera(r.scene.camera, r.scene.film.width, r.scene.film.height);
     r.film = std::make_unique<Film>(r.scene.film.width, r.scene.film.height, r.scene.film.window, r.scene.output.aovs,
                                     r.scene.scene.lightGroupNames);
-    r.stats = renderImage(r.scene.scene, accel, camera, r.scene.render, *r.film);
+    r.stats = r.scene.render.targetError > 0 ? renderToTarget(r.scene.scene, accel, camera, r.scene.render, *r.film)
+                                             : renderImage(r.scene.scene, accel, camera, r.scene.render, *r.film);
     return r;
 }
 

@@ -1,4 +1,5 @@
-// Test support: render a scene given as JSON text, in memory (no files), with a thread limit.
+// Test support: render a scene given as JSON text, in memory (no files), with a thread limit
+// (to render.target_error when the scene sets it).
 #pragma once
 
 #include <memory>
