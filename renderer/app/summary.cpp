@@ -30,6 +30,9 @@ void printSummary(const JobStats& s) {
     fmt::print(stderr, "Penumbra {}: {}\n", kVersion, s.scene);
     fmt::print(stderr, "  image      {}x{}, pixels [{},{})x[{},{}), {} spp (mean {:.1f}), {} threads\n", s.width, s.height,
                s.cropX0, s.cropX1, s.cropY0, s.cropY1, s.spp, s.meanSpp, s.threads);
+    if (!s.targetRounds.empty())
+        fmt::print(stderr, "  target     relMSE {:.3g}: estimated {:.3g} at {} spp after {} rounds\n", s.targetError,
+                   s.targetRounds.back().estimatedRelMse, s.targetRounds.back().spp, s.targetRounds.size());
     std::string sizes;
     for (const auto& [kind, count] : s.primitives) sizes += fmt::format("{} {}, ", kind, count);
     fmt::print(stderr, "  scene      {}lights {}\n", sizes, s.lights);
@@ -52,7 +55,10 @@ void printSummary(const JobStats& s) {
         fmt::print(stderr, "  dropped    {} camera samples whose radiance was not finite (counted as black)\n",
                    s.rays.nonFiniteSamples);
     fmt::print(stderr, "  memory     peak {:.1f} MiB\n", double(s.peakBytes) / kMiB);
-    if (s.interruptSignal)
+    if (s.interruptSignal && s.checkpointPath.empty())  // render.target_error writes none
+        fmt::print(stderr, "  interrupted by {}: {} of {} tiles of the last round in {}, no checkpoint\n",
+                   signalName(s.interruptSignal), s.tiles.doneCount(), s.grid.count(), s.exrPath);
+    else if (s.interruptSignal)
         fmt::print(stderr, "  interrupted by {}: {} of {} tiles in {}, checkpoint {}; `--resume` continues\n",
                    signalName(s.interruptSignal), s.tiles.doneCount(), s.grid.count(), s.exrPath, s.checkpointPath);
 }

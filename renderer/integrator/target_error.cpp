@@ -9,14 +9,19 @@ namespace penumbra {
 
 namespace {
 
-// The pilot: one sample per half, the fewest that give an estimate.
-constexpr int kPilotSpp = 2;
-// relMSE ∝ spp^−α after the pilot, until two rounds measure α: the steepest fall of the 1–64 spp
-// ladders of tools/reports/target_error.md, so that the first prediction falls short of the
-// target rather than past it (a short round costs one more round; a long one, samples).
-constexpr double kPilotRate = 1.4;
-// α measured from two rounds is clamped to the ladders' range, as estimates at a few spp are noisy.
-constexpr double kMinRate = 0.8, kMaxRate = 1.6;
+// The pilot: two samples per half. One per half is the fewest that give an estimate, but its
+// relMSE estimate is biased low where a pixel's samples are heavy-tailed (the mean in the metric's
+// denominator grows with the samples' spread): 0.39× the true relMSE on the glass and mirror scene
+// of tests/render/target_error_test.cpp at 2 spp.
+constexpr int kPilotSpp = 4;
+// relMSE ∝ spp^−α after the pilot, until two rounds measure α: the steepest fall of the ladders
+// of tools/reports/target_error.md (1 → 2 spp per half; the slope flattens as spp grows), so that
+// the first prediction falls short of the target rather than past it: a short round costs one
+// more pass over the tiles, a long one samples.
+constexpr double kPilotRate = 2.0;
+// α measured from two rounds (a secant: at least the local slope, which falls with spp) is clamped
+// to the ladders' range, as estimates at a few spp are noisy.
+constexpr double kMinRate = 0.4, kMaxRate = 2.0;
 // A round grows the spp by at most this factor, so one bad estimate cannot overshoot far.
 constexpr double kMaxGrowth = 16;
 

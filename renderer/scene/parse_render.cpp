@@ -65,7 +65,7 @@ const TypeSpec kRenderSpec{
      Param::number("target_error").positive().atMost(1).defaultIs("none: render `spp` samples").means(
          "render until the image's relMSE, mean over pixels and R, G, B of (x − r)²/(r² + 0.01) against the "
          "converged image r, is estimated at or below this (1e-3: noise hard to see; 1e-4: hardly measurable). "
-         "Each pixel's samples alternate between two decorrelated halves; a pilot of 2 samples per pixel, then "
+         "Each pixel's samples alternate between two decorrelated halves; a pilot of 4 samples per pixel, then "
          "rounds whose spp is predicted from the halves' difference (E[(a − b)²]/4 is the variance of their mean) "
          "until the estimate reaches the target or `max_spp`; every sample counts in the image, which stays unbiased. "
          "`spp` is not used (a scene's own spp is a fixed render's). Picks its own sampling: "
