@@ -6,10 +6,6 @@ namespace penumbra {
 
 namespace {
 
-// Below this target 4 shadow rays per camera sample reach it with fewer instructions than 8.
-constexpr double kFewerRaysBelow = 3e-4;
-#define TARGET_SHADOW_RULE_TEXT "8 shadow rays per quad light per camera sample at targets ≥ 3e-4, 4 below"
-
 }  // namespace
 
 const TypeSpec kRenderSpec{
@@ -68,9 +64,10 @@ const TypeSpec kRenderSpec{
          "Each pixel's samples alternate between two decorrelated halves; a pilot of 4 samples per pixel, then "
          "rounds whose spp is predicted from the halves' difference (E[(a − b)²]/4 is the variance of their mean) "
          "until the estimate reaches the target or `max_spp`; every sample counts in the image, which stays unbiased. "
-         "`spp` is not used (a scene's own spp is a fixed render's). Picks its own sampling: "
-         "Owen-scrambled Sobol′ camera samples (`camera_sampling` may not be `stratified`) and, unless "
-         "`shadow_samples` is given, " TARGET_SHADOW_RULE_TEXT ". Not with `adaptive`, `spp_split`, `shadow_samples.reuse` or `--resume` "
+         "`spp` is not used (a scene's own spp is a fixed render's). Renders with "
+         "Owen-scrambled Sobol′ camera samples (`camera_sampling` may not be `stratified`) and the default 8 shadow "
+         "rays per quad light per camera sample, which need the fewest instructions to 1e-3 and 1e-4 with them "
+         "(tools/reports/target_error.md; 4 rays take 0.93–1.08× at 1e-3, 1.06–3.0× at 1e-4). Not with `adaptive`, `spp_split`, `shadow_samples.reuse` or `--resume` "
          "(an interrupted render writes its partial image, no checkpoint), nor with the compositing AOVs"),
      Param::integer("max_spp").within(2, 1 << 20).byDefault(4096).means(
          "with `target_error`: the most camera samples per pixel it may take (rounded down to even)"),
@@ -150,12 +147,8 @@ void parseShadowSamples(const JsonValue& value, ShadowSampling& out) {
 
 namespace {
 
-// render.target_error's choice of shadow rays per quad light per camera sample, the winner of
-// tools/reports/target_error.md at each target.
-int shadowRaysForTarget(double targetError) { return targetError >= kFewerRaysBelow ? 8 : 4; }
-
-// render.target_error: checks what it cannot be combined with and picks the sampling it renders
-// with (after the other keys are read).
+// render.target_error: checks what it cannot be combined with and picks the camera sampling it
+// renders with (after the other keys are read).
 void parseTargetError(Params& render, RenderSettings& r) {
     const auto v = render.value("target_error");
     if (!v) {
@@ -175,7 +168,6 @@ void parseTargetError(Params& render, RenderSettings& r) {
     if (r.shadow.reuseProbability < 1)
         v->fail("target_error cannot be combined with render.shadow_samples.reuse (the two halves of a pixel's "
                 "samples must not share what they found)");
-    if (!render.value("shadow_samples")) r.shadow.minSamples = r.shadow.maxSamples = shadowRaysForTarget(r.targetError);
 }
 
 }  // namespace

@@ -146,15 +146,11 @@ TEST(TargetError, BadValuesAndCombinationsAreSceneErrors) {
     expectError({"render.target_error=1e-3", "render.shadow_samples.reuse=0.5"}, "cannot be combined with render.shadow");
     expectError({"render.max_spp=64"}, "max_spp applies only with render.target_error");
     expectError({"render.target_error=1e-3", "render.max_spp=1"}, "/render/max_spp");
-    // The strategy it picks, and what the user gives instead.
+    // The sampling it renders with.
     const LoadedScene fine = loadSceneFromText(kShadows, "t.json", ".", {"render.target_error=1e-4"});
-    EXPECT_EQ(fine.render.shadow.maxSamples, 4);
+    EXPECT_EQ(fine.render.shadow.maxSamples, 8);
     EXPECT_EQ(fine.render.cameraSampling, CameraSampling::Sobol);
-    const LoadedScene coarse = loadSceneFromText(kShadows, "t.json", ".", {"render.target_error=1e-3"});
-    EXPECT_EQ(coarse.render.shadow.maxSamples, 8);
-    const LoadedScene given =
-        loadSceneFromText(kShadows, "t.json", ".", {"render.target_error=1e-4", "render.shadow_samples.max=16"});
-    EXPECT_EQ(given.render.shadow.maxSamples, 16);
+    EXPECT_EQ(fine.render.spp, 4096);
 }
 
 }  // namespace
