@@ -168,7 +168,7 @@ TEST(Parser, UnknownKeyNamesPathAndAllowedKeys) {
     EXPECT_EQ(e, "test.json: /render/sppp: unknown key \"sppp\" (did you mean \"spp\"?); allowed here: \"spp\", \"spp_split\", "
                  "\"max_depth\", \"throughput_cutoff\", \"specular_splits\", \"seed\", \"tile_size\", \"tile_order\", \"partitioner\", "
                  "\"shadow_samples\", \"light_sampling\", "
-                 "\"estimator\", \"camera_sampling\", \"adaptive\", \"shape_storage\"");
+                 "\"estimator\", \"camera_sampling\", \"adaptive\", \"target_error\", \"max_spp\", \"shape_storage\"");
 }
 
 TEST(Parser, UnknownTopLevelKey) {
