@@ -115,6 +115,10 @@ penumbra_module(math)
 penumbra_module(geometry DEPENDS core math)
 penumbra_module(camera DEPENDS geometry)
 penumbra_module(lights DEPENDS geometry)
+# Nothing enables floating-point traps or reads the exception flags; without this GCC may not
+# compute a product before a select (it could trap), so the quad light's loop over a batch's
+# lanes (math/batch.h) keeps a branch per lane and does not vectorise. Values are unchanged.
+set_source_files_properties(renderer/lights/quad_light.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 penumbra_module(textures DEPENDS geometry)
 penumbra_module(materials DEPENDS textures)
 penumbra_module(accel DEPENDS geometry PRIVATE embree)

@@ -27,12 +27,12 @@ namespace penumbra {
 
 namespace {
 
-// Embree's intersect context with the rays of the call beside it: the filter reads what ray
-// `id` leaves from rays[id]. Embree hands the filter back the very context it was given, and the
-// instance adapter passes it on into the prototype's scene with the ray's id.
+// Embree's intersect context with what the rays of the call leave beside it (one ray, or a
+// batch of shadow rays from one point: one primitive for all). Embree hands the filter back the
+// very context it was given, and the instance adapter passes it on into the prototype's scene.
 struct SpawnContext {
     RTCIntersectContext embree;
-    const Ray* rays;
+    PrimitiveRef leaving;
 };
 
 // A native geometry's vertices and indices as Embree reads them: the filter's user data.
@@ -53,12 +53,11 @@ struct NativeBuffers {
 // compared them. Analytic geometry never comes here (its callbacks run no filter): a refracted
 // ray meets its own solid again.
 void dropFalseHits(const RTCFilterFunctionNArguments* args) {
-    const Ray* rays = reinterpret_cast<const SpawnContext*>(args->context)->rays;
+    const auto* context = reinterpret_cast<const SpawnContext*>(args->context);
     const auto* buffers = static_cast<const NativeBuffers*>(args->geometryUserPtr);
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
-        const PrimitiveRef& leaving = rays[RTCRayN_id(args->ray, args->N, i)].leaving;
-        if (leaving.isNone()) continue;
+        const PrimitiveRef& leaving = context->leaving;
         const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
         if (RTCHitN_geomID(args->hit, args->N, i) == leaving.geomID && prim == leaving.primID &&
             RTCHitN_instID(args->hit, args->N, i, 0) == leaving.instID) {
@@ -82,16 +81,12 @@ void dropFalseHits(const RTCFilterFunctionNArguments* args) {
     }
 }
 
-// A context for `count` rays, ray i of Embree's calls being rays[i] (RTCRay::id): it runs
-// dropFalseHits when one of them was spawned at a surface.
-void initContext(SpawnContext& context, const Ray* rays, int count) {
+// A context for rays that leave `leaving`: it runs dropFalseHits when they were spawned at a
+// surface.
+void initContext(SpawnContext& context, const PrimitiveRef& leaving) {
     rtcInitIntersectContext(&context.embree);
-    context.rays = rays;
-    for (int i = 0; i < count; ++i)
-        if (!rays[i].leaving.isNone()) {
-            context.embree.filter = &dropFalseHits;
-            return;
-        }
+    context.leaving = leaving;
+    if (!leaving.isNone()) context.embree.filter = &dropFalseHits;
 }
 
 // The first error Embree reported on any thread. Embree calls the error function on the thread
@@ -362,7 +357,7 @@ void Accel::checkErrors(const char* step) const { impl_->errors.check(step); }
 
 bool Accel::intersect(const Ray& ray, HitRecord& hit) const {
     SpawnContext context;
-    initContext(context, &ray, 1);
+    initContext(context, ray.leaving);
     RTCRayHit rh;
     fillRay(ray, kAllMask, rh.ray);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
@@ -381,7 +376,7 @@ bool Accel::intersect(const Ray& ray, HitRecord& hit) const {
 
 bool Accel::occluded(const Ray& ray) const {
     SpawnContext context;
-    initContext(context, &ray, 1);
+    initContext(context, ray.leaving);
     RTCRay r;
     fillRay(ray, kSurfaceMask, r);
     rtcOccluded1(impl_->rtcScene, &context.embree, &r);
@@ -390,57 +385,60 @@ bool Accel::occluded(const Ray& ray) const {
 
 namespace {
 
-// Traces up to N rays as one Embree packet of width N (4, 8 or 16); lanes past `count` are
-// masked off by `valid`.
+// Traces rays [base, base + count) of the batch, count ≤ N, as one Embree packet of width N (4,
+// 8 or 16): straight copies of the batch's arrays; lanes past `count` repeat the last ray and
+// are masked off by `valid`.
 template <int N, typename Packet, typename Trace>
-void occludedPacket(RTCScene scene, SpawnContext& context, const Ray* rays, int count, uint8_t* blocked,
-                    Trace trace) {
-    context.rays = rays;
+void occludedPacket(RTCScene scene, SpawnContext& context, const ShadowRays& rays, int base, int count,
+                    uint8_t* blocked, Trace trace) {
     alignas(64) int valid[N];
     alignas(64) Packet packet;
+    const float tnear = embreeTnear(0);
     for (int i = 0; i < N; ++i) {
+        const int j = base + std::min(i, count - 1);
         valid[i] = i < count ? -1 : 0;
-        const Ray& ray = rays[std::min(i, count - 1)];
-        packet.org_x[i] = ray.o.x;
-        packet.org_y[i] = ray.o.y;
-        packet.org_z[i] = ray.o.z;
-        packet.dir_x[i] = ray.d.x;
-        packet.dir_y[i] = ray.d.y;
-        packet.dir_z[i] = ray.d.z;
-        packet.tnear[i] = embreeTnear(ray.tMin);
-        packet.tfar[i] = ray.tMax;
+        packet.org_x[i] = rays.o.x[j];
+        packet.org_y[i] = rays.o.y[j];
+        packet.org_z[i] = rays.o.z[j];
+        packet.dir_x[i] = rays.d.x[j];
+        packet.dir_y[i] = rays.d.y[j];
+        packet.dir_z[i] = rays.d.z[j];
+        packet.tnear[i] = tnear;
+        packet.tfar[i] = 1;
         packet.time[i] = 0;
         packet.mask[i] = Accel::kSurfaceMask;
-        packet.id[i] = unsigned(i);
+        packet.id[i] = 0;
         packet.flags[i] = 0;
     }
     trace(valid, scene, &context.embree, &packet);
-    for (int i = 0; i < count; ++i) blocked[i] = packet.tfar[i] == -std::numeric_limits<float>::infinity() ? 1 : 0;
+    for (int i = 0; i < count; ++i)
+        blocked[base + i] = packet.tfar[i] == -std::numeric_limits<float>::infinity() ? 1 : 0;
 }
 
 }  // namespace
 
-void Accel::occluded(const Ray* rays, int count, uint8_t* blocked) const {
-    DCHECK_GE(count, 0);
+void Accel::occluded(const ShadowRays& rays, uint8_t* blocked) const {
+    DCHECK_GE(rays.count, 0);
+    DCHECK_LE(rays.count, ShadowRays::kMax);
     SpawnContext context;
-    initContext(context, rays, count);
+    initContext(context, rays.leaving);
     // Shadow rays of one shading point toward one light are coherent: packets let Embree
     // traverse them together. The packet width follows the count so few lanes idle.
     RTCScene scene = impl_->rtcScene;
-    for (int base = 0; base < count;) {
-        const int n = count - base;
+    for (int base = 0; base < rays.count;) {
+        const int n = rays.count - base;
         if (n == 1) {
             blocked[base] = occluded(rays[base]) ? 1 : 0;
             base += 1;
         } else if (n <= 4) {
-            occludedPacket<4, RTCRay4>(scene, context, rays + base, n, blocked + base, rtcOccluded4);
+            occludedPacket<4, RTCRay4>(scene, context, rays, base, n, blocked, rtcOccluded4);
             base += n;
         } else if (n <= 8) {
-            occludedPacket<8, RTCRay8>(scene, context, rays + base, n, blocked + base, rtcOccluded8);
+            occludedPacket<8, RTCRay8>(scene, context, rays, base, n, blocked, rtcOccluded8);
             base += n;
         } else {
             const int m = std::min(n, 16);
-            occludedPacket<16, RTCRay16>(scene, context, rays + base, m, blocked + base, rtcOccluded16);
+            occludedPacket<16, RTCRay16>(scene, context, rays, base, m, blocked, rtcOccluded16);
             base += m;
         }
     }

@@ -27,6 +27,7 @@
 
 #include "geometry/geometry.h"
 #include "geometry/ray.h"
+#include "geometry/shadow_rays.h"
 #include "geometry/surface_hit.h"
 
 // The Embree scene handle, for code that traces it directly (tools/bench: bare Embree against
@@ -64,9 +65,9 @@ class Accel {
     bool intersect(const Ray& ray, HitRecord& hit) const;
     // Whether a non-emitting surface blocks (ray.tMin, ray.tMax); for shadow rays.
     bool occluded(const Ray& ray) const;
-    // Batched shadow rays (e.g. all samples of one light at a shading point): blocked[i]
-    // is set to 1 when rays[i] is occluded, else 0. Traced as Embree packets.
-    void occluded(const Ray* rays, int count, uint8_t* blocked) const;
+    // A batch of shadow rays (all samples of one light at a shading point): blocked[i] is set
+    // to 1 when ray i is occluded, else 0, for i < rays.count. Traced as Embree packets.
+    void occluded(const ShadowRays& rays, uint8_t* blocked) const;
 
     // The full shading record of a hit intersect() returned, built by its geometry's kind.
     SurfaceHit surfaceHit(const Ray& ray, const HitRecord& hit) const;

@@ -20,8 +20,7 @@ namespace penumbra {
 // while tracing (core/fpu.h), which would make the smallest of them 0 again.
 inline float embreeTnear(float tMin) { return tMin > 0 ? nextFloatUp(tMin) : FLT_MIN; }
 
-// `id` names the ray among those of the call (Accel's spawned-ray filter reads it).
-inline void fillRay(const Ray& ray, unsigned mask, RTCRay& r, unsigned id = 0) {
+inline void fillRay(const Ray& ray, unsigned mask, RTCRay& r) {
     r.org_x = ray.o.x;
     r.org_y = ray.o.y;
     r.org_z = ray.o.z;
@@ -32,7 +31,7 @@ inline void fillRay(const Ray& ray, unsigned mask, RTCRay& r, unsigned id = 0) {
     r.tfar = ray.tMax;
     r.time = 0;
     r.mask = mask;
-    r.id = id;
+    r.id = 0;
     r.flags = 0;
 }
 

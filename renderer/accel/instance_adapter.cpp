@@ -24,8 +24,7 @@ void InstanceAdapter::intersect(const RTCIntersectFunctionNArguments* args) {
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
         RTCRayHit inner;
-        fillRay(placement.objectRay(rayOf(rays, args->N, i)), RTCRayN_mask(rays, args->N, i), inner.ray,
-                RTCRayN_id(rays, args->N, i));
+        fillRay(placement.objectRay(rayOf(rays, args->N, i)), RTCRayN_mask(rays, args->N, i), inner.ray);
         inner.hit.geomID = RTC_INVALID_GEOMETRY_ID;
         args->context->instID[0] = b.firstNumber + args->primID;
         rtcIntersect1(b.prototype, args->context, &inner);
@@ -49,8 +48,7 @@ void InstanceAdapter::occluded(const RTCOccludedFunctionNArguments* args) {
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
         RTCRay inner;
-        fillRay(placement.objectRay(rayOf(args->ray, args->N, i)), RTCRayN_mask(args->ray, args->N, i), inner,
-                RTCRayN_id(args->ray, args->N, i));
+        fillRay(placement.objectRay(rayOf(args->ray, args->N, i)), RTCRayN_mask(args->ray, args->N, i), inner);
         args->context->instID[0] = b.firstNumber + args->primID;  // for the spawned-ray filter's hits
         rtcOccluded1(b.prototype, args->context, &inner);
         args->context->instID[0] = RTC_INVALID_GEOMETRY_ID;

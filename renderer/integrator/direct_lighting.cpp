@@ -77,62 +77,80 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
     // offsetRayOrigin depends on w only through the side of ng it points to: two origins
     // serve every shadow ray of this point.
     const Vec3 originAbove = hit.spawnOrigin(hit.ng), originBelow = hit.spawnOrigin(-hit.ng);
+    const Vec3 ns = hit.ns, ng = hit.ng;
+    LightSamples& ls = scratch.samples;
+    ShadowRays& rays = scratch.rays;
+    rays.leaving = hit.primitive;
+    // The loops over a batch's lanes keep each lane's arithmetic as the scalar code had it
+    // (math/batch.h), so they run as vector instructions and give the same bits.
     auto flush = [&] {
-        light.sample(hit.p, pending, scratch.u, scratch.v, scratch.samples);
+        light.sample(hit.p, pending, scratch.u, scratch.v, ls);
         for (int i = 0; i < pending; ++i) {
-            const LightSample& ls = scratch.samples[i];
-            scratch.wi[i] = ls.wi;
-            scratch.weight[i] = ls.weight * std::abs(dot(hit.ns, ls.wi));
+            const float cosine = std::abs(ns.x * ls.wi.x[i] + ns.y * ls.wi.y[i] + ns.z * ls.wi.z[i]);
+            scratch.weight.r[i] = ls.weight.r[i] * cosine;
+            scratch.weight.g[i] = ls.weight.g[i] * cosine;
+            scratch.weight.b[i] = ls.weight.b[i] * cosine;
         }
-        for (int l = 0; l < lobes; ++l)
-            bsdf.lobe(l).weightedF(hit.wo, pending, scratch.wi, scratch.weight, scratch.contribution[l]);
+        std::fill_n(scratch.contributes, pending, uint8_t(0));
+        for (int l = 0; l < lobes; ++l) {
+            ColorBatch& c = scratch.contribution[l];
+            bsdf.lobe(l).weightedF(hit.wo, pending, ls.wi, scratch.weight, c);
+            for (int i = 0; i < pending; ++i) scratch.contributes[i] |= !c.isBlack(i);
+        }
+        // Every lane's ray is written, and the next one overwrites it unless it contributes: the
+        // rays of the samples that contribute (the others are behind the surface or the light),
+        // packed without a branch.
         int traced = 0;
         for (int i = 0; i < pending; ++i) {
-            const LightSample& ls = scratch.samples[i];
-            bool contributes = false;
-            for (int l = 0; l < lobes; ++l) contributes = contributes || !scratch.contribution[l][i].isBlack();
-            scratch.slot[i] = -1;
-            if (!contributes) continue;  // behind the surface or the light
-            Ray& ray = scratch.rays[traced];
-            ray.o = dot(ls.wi, hit.ng) < 0 ? originBelow : originAbove;
-            ray.d = ls.pLight - ray.o;  // t = 1 at the light; emitters never block shadow rays
-            ray.tMin = 0;
-            ray.tMax = 1;
-            ray.leaving = hit.primitive;
-            scratch.slot[i] = traced++;
+            const bool below = ls.wi.x[i] * ng.x + ls.wi.y[i] * ng.y + ls.wi.z[i] * ng.z < 0;
+            const Vec3 o = below ? originBelow : originAbove;
+            rays.o.set(traced, o);
+            rays.d.set(traced, ls.pLight[i] - o);  // t = 1 at the light; emitters never block shadow rays
+            scratch.slot[i] = scratch.contributes[i] ? traced : -1;
+            traced += scratch.contributes[i];
         }
+        rays.count = traced;
         if (!trace)
             std::fill_n(scratch.blocked, traced, uint8_t(1));
         else if (traced > 0) {
-            accel.occluded(scratch.rays, traced, scratch.blocked);
+            accel.occluded(rays, scratch.blocked);
             shadowRays += traced;
         }
-        for (int i = 0; i < pending; ++i) {
-            LightStream& stream = *scratch.stream[i];
-            const bool visible = scratch.slot[i] >= 0 && !scratch.blocked[scratch.slot[i]];
-            ++stream.count;
-            if (keepContrast) {
-                const Color seen = visible ? scratch.samples[i].Le : Color();
-                stream.seenMin = min(stream.seenMin, seen);
-                stream.seenMax = max(stream.seenMax, seen);
+        for (int k = 0, i = 0; k < scratch.runs; ++k) {
+            LightStream& stream = *scratch.runStream[k];
+            stream.count += scratch.runLength[k];
+            for (const int end = i + scratch.runLength[k]; i < end; ++i) {
+                const bool visible = scratch.slot[i] >= 0 && !scratch.blocked[scratch.slot[i]];
+                if (keepContrast) {
+                    const Color seen = visible ? ls.Le[i] : Color();
+                    stream.seenMin = min(stream.seenMin, seen);
+                    stream.seenMax = max(stream.seenMax, seen);
+                }
+                if (visible)
+                    for (int l = 0; l < lobes; ++l) stream.visible[l] += scratch.contribution[l][i];
+                if (stream.unoccluded && scratch.slot[i] >= 0)
+                    for (int l = 0; l < lobes; ++l) stream.unoccluded[l] += scratch.contribution[l][i];
+                if (keepWeights)
+                    for (int l = 0; l < lobes; ++l)
+                        stream.weight[l].add(channelSum(scratch.contribution[l][i]), visible);
             }
-            if (visible)
-                for (int l = 0; l < lobes; ++l) stream.visible[l] += scratch.contribution[l][i];
-            if (stream.unoccluded && scratch.slot[i] >= 0)
-                for (int l = 0; l < lobes; ++l) stream.unoccluded[l] += scratch.contribution[l][i];
-            if (keepWeights)
-                for (int l = 0; l < lobes; ++l) stream.weight[l].add(channelSum(scratch.contribution[l][i]), visible);
         }
         pending = 0;
+        scratch.runs = 0;
     };
-    for (const SampleRange& range : ranges)
-        for (int index = range.stream->count; index < range.end; ++index) {
-            DCHECK_LT(pending, ShadowScratch::kBatch);
-            range.stream->points.point(range.stream->firstIndex + uint32_t(index), scratch.u[pending],
-                                       scratch.v[pending]);
-            scratch.stream[pending] = range.stream;
-            if (++pending == ShadowScratch::kBatch) flush();
+    scratch.runs = 0;
+    for (const SampleRange& range : ranges) {
+        LightStream& stream = *range.stream;
+        for (int index = stream.count; index < range.end;) {
+            const int n = std::min(range.end - index, ShadowScratch::kBatch - pending);
+            stream.points.points(stream.firstIndex + uint32_t(index), n, scratch.u + pending, scratch.v + pending);
+            scratch.runStream[scratch.runs] = &stream;
+            scratch.runLength[scratch.runs++] = n;
+            pending += n;
+            index += n;
+            if (pending == ShadowScratch::kBatch) flush();
         }
+    }
     if (pending > 0) flush();
 }
 
@@ -291,9 +309,10 @@ Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit
 template <bool kSplit>
 Color estimateDeltaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Bsdf& bsdf,
                          int& shadowRays, LightSplit* split) {
-    LightSample ls;
+    LightSamples samples;
     const float none = 0;
-    light.sample(hit.p, 1, &none, &none, &ls);
+    light.sample(hit.p, 1, &none, &none, samples);
+    const LightSample ls = samples[0];
     const Color contribution = bsdf.f(hit.wo, ls.wi) * ls.weight * std::abs(dot(hit.ns, ls.wi));
     if constexpr (kSplit) *split = LightSplit();
     if (contribution.isBlack()) return {};

@@ -11,6 +11,7 @@
 
 #include "accel/accel.h"
 #include "core/stats.h"
+#include "geometry/shadow_rays.h"
 #include "materials/bsdf.h"
 #include "math/color.h"
 #include "scene/render_scene.h"
@@ -32,17 +33,22 @@ struct LightHistory {
 };
 
 // Working memory for batched shadow rays, owned by one tile task and reused for every
-// shading point, so the hot path never allocates or clears arrays.
+// shading point, so the hot path never allocates or clears arrays. A batch is kept one array
+// per component (math/batch.h) from the light samples to the Embree packet, so that each step
+// runs over all its lanes at once.
 struct ShadowScratch {
-    static constexpr int kBatch = 32;  // enough for two full 16-wide Embree packets
+    static constexpr int kBatch = kSampleBatch;  // enough for two full 16-wide Embree packets
     float u[kBatch], v[kBatch];
-    LightStream* stream[kBatch];
-    LightSample samples[kBatch];
-    Vec3 wi[kBatch];                              // a sample's direction, contiguous for Lobe::weightedF
-    Color weight[kBatch];                         // |cos θi|·Le/pdf of a sample
-    Color contribution[Bsdf::kMaxLobes][kBatch];  // f·|cos|·Le/pdf per lobe, if the ray is not blocked
-    int slot[kBatch];                       // ray index of a sample, -1 when it needs no ray
-    Ray rays[kBatch];
+    // The batch's samples by stream: runLength[k] consecutive samples of runStream[k], k < runs.
+    LightStream* runStream[kBatch];
+    int runLength[kBatch];
+    int runs = 0;
+    LightSamples samples;
+    ColorBatch weight;                 // |cos θi|·Le/pdf of a sample
+    ColorBatch contribution[Bsdf::kMaxLobes];  // f·|cos|·Le/pdf per lobe, if the ray is not blocked
+    uint8_t contributes[kBatch];                      // whether any lobe's contribution is not black
+    int slot[kBatch];                                 // ray index of a sample, -1 when it needs no ray
+    ShadowRays rays;
     uint8_t blocked[kBatch];
     std::vector<LightHistory> history;  // per light, for the pixel being rendered (reuse on)
 };

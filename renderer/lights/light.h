@@ -3,7 +3,8 @@
 // (u[i], v[i]) ∈ [0,1)², and returns the radiance Le that arrives along wi if nothing blocks
 // it, plus `weight` = Le / pdf(wi) (pdf with respect to solid angle at pRef), so the
 // direct-light estimate of a sample is f(wo, wi) · |cos θi| · weight · visibility. Samples
-// come in batches so per-point set-up (a spherical rectangle) is done once per batch.
+// come in batches, one array per component (LightSamples), so that per-point set-up (a
+// spherical rectangle) is done once per batch and the per-sample arithmetic runs lanes at once.
 // Delta lights (points) ignore (u, v) and need exactly one sample.
 // emittingPolygon() gives, for a light that is a polygon of constant radiance, that polygon
 // as seen from p (no vertices when p is behind its emitting side) and its radiance: what a
@@ -12,6 +13,7 @@
 // in scene/registry.cpp.
 #pragma once
 
+#include "math/batch.h"
 #include "math/color.h"
 #include "math/vec3.h"
 
@@ -31,11 +33,27 @@ struct LightSample {
     Color weight;    // Le / pdf(wi), W·m⁻² per unit cosine; zero when pRef sees the back
 };
 
+// Up to kMax LightSamples, lane i of each array being sample i's.
+struct LightSamples {
+    static constexpr int kMax = kSampleBatch;
+    Vec3Batch pLight, wi;
+    ColorBatch Le, weight;
+
+    LightSample operator[](int i) const { return {pLight[i], wi[i], Le[i], weight[i]}; }
+    void set(int i, const LightSample& s) {
+        pLight.set(i, s.pLight);
+        wi.set(i, s.wi);
+        Le.set(i, s.Le);
+        weight.set(i, s.weight);
+    }
+};
+
 class Light {
   public:
     virtual ~Light() = default;
     virtual bool isDelta() const = 0;
-    virtual void sample(const Vec3& pRef, int count, const float* u, const float* v, LightSample* out) const = 0;
+    // count ≤ LightSamples::kMax.
+    virtual void sample(const Vec3& pRef, int count, const float* u, const float* v, LightSamples& out) const = 0;
     // False when the light is not a constant-radiance polygon.
     virtual bool emittingPolygon(const Vec3& p, EmitterPolygon& out) const { return false; }
     // Radiance leaving the light's surface toward a viewer in direction wo (unit, pointing

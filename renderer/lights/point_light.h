@@ -11,11 +11,11 @@ class PointLight final : public Light {
     PointLight(const Vec3& position, const Color& intensity) : position_(position), intensity_(intensity) {}
 
     bool isDelta() const override { return true; }
-    void sample(const Vec3& pRef, int count, const float*, const float*, LightSample* out) const override {
+    void sample(const Vec3& pRef, int count, const float*, const float*, LightSamples& out) const override {
         const Vec3 d = position_ - pRef;
         const float r2 = lengthSquared(d);
         const Color Li = intensity_ / r2;
-        for (int i = 0; i < count; ++i) out[i] = {position_, d / std::sqrt(r2), Li, Li};
+        for (int i = 0; i < count; ++i) out.set(i, {position_, d / std::sqrt(r2), Li, Li});
     }
     Color emitted(const Vec3&) const override { return {}; }
 

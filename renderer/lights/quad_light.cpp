@@ -12,28 +12,56 @@ QuadLight::QuadLight(const Parallelogram& shape, const Color& radiance, LightSam
     solidAngle_ = sampling == LightSampling::SolidAngle && std::abs(cosEdges) < 1e-6;
 }
 
-// solidAnglePerSample: 1/pdf in solid angle when known (solid-angle sampling), else 0 for
-// area sampling, whose 1/pdf is A·cosθl / r².
-LightSample QuadLight::toSample(const Vec3& pRef, const Vec3& pLight, float solidAnglePerSample) const {
+namespace {
+
+// What sample i needs of the light, copied out of it so that the stores to the samples (floats
+// like the light's own, and the receiving point's) do not make the compiler reload it in every
+// lane.
+struct Emitter {
+    Vec3 n;
+    float area;
+    Color radiance;
+};
+
+// Sample i toward pLight. solidAnglePerSample: 1/pdf in solid angle when known (solid-angle
+// sampling), else 0 for area sampling, whose 1/pdf is A·cosθl / r². Every product is computed
+// and then selected, never computed under a condition: the compiler may then run a loop over
+// lanes as vector instructions (it must not start a floating-point operation the code would
+// not have run).
+inline void store(int i, const Vec3& pRef, const Vec3& pLight, const Emitter& e, float solidAnglePerSample,
+                  LightSamples& out) {
     const Vec3 d = pLight - pRef;
     // One division per sample, not four: this runs for every shadow ray.
     const float inverseDistance = 1 / std::sqrt(lengthSquared(d));
     const Vec3 wi = d * inverseDistance;
-    const float cosLight = -dot(wi, n_);
-    if (!(cosLight > 0)) return {pLight, wi, Color(), Color()};  // the back of the light
-    const float inversePdf =
-        solidAnglePerSample > 0 ? solidAnglePerSample : area_ * cosLight * (inverseDistance * inverseDistance);
-    return {pLight, wi, radiance_, radiance_ * inversePdf};
+    const float cosLight = -dot(wi, e.n);
+    const bool front = cosLight > 0;  // else the back of the light: no light
+    const float areaInversePdf = e.area * cosLight * (inverseDistance * inverseDistance);
+    const float inversePdf = solidAnglePerSample > 0 ? solidAnglePerSample : areaInversePdf;
+    const Color weight = e.radiance * inversePdf;
+    out.pLight.set(i, pLight);
+    out.wi.set(i, wi);
+    out.Le.r[i] = front ? e.radiance.r : 0.0f;
+    out.Le.g[i] = front ? e.radiance.g : 0.0f;
+    out.Le.b[i] = front ? e.radiance.b : 0.0f;
+    out.weight.r[i] = front ? weight.r : 0.0f;
+    out.weight.g[i] = front ? weight.g : 0.0f;
+    out.weight.b[i] = front ? weight.b : 0.0f;
 }
 
-void QuadLight::sample(const Vec3& pRef, int count, const float* u, const float* v, LightSample* out) const {
+}  // namespace
+
+void QuadLight::sample(const Vec3& pRefIn, int count, const float* u, const float* v, LightSamples& out) const {
+    const Emitter emitter{n_, area_, radiance_};
+    const Vec3 pRef = pRefIn;  // a copy, as the light's members are
     SphericalRectangle rectangle;
     if (solidAngle_ && rectangle.init(Vec3d(pRef), Vec3d(shape_.corner), Vec3d(shape_.edgeU), Vec3d(shape_.edgeV))) {
         const float omega = float(rectangle.solidAngle());
-        for (int i = 0; i < count; ++i) out[i] = toSample(pRef, Vec3(rectangle.sample(u[i], v[i])), omega);
+        for (int i = 0; i < count; ++i) store(i, pRef, Vec3(rectangle.sample(u[i], v[i])), emitter, omega, out);
         return;
     }
-    for (int i = 0; i < count; ++i) out[i] = toSample(pRef, shape_.point(u[i], v[i]), 0);
+    const Parallelogram shape = shape_;
+    for (int i = 0; i < count; ++i) store(i, pRef, shape.point(u[i], v[i]), emitter, 0, out);
 }
 
 bool QuadLight::emittingPolygon(const Vec3& p, EmitterPolygon& out) const {

@@ -22,7 +22,7 @@ class QuadLight final : public Light {
     QuadLight(const Parallelogram& shape, const Color& radiance, LightSampling sampling);
 
     bool isDelta() const override { return false; }
-    void sample(const Vec3& pRef, int count, const float* u, const float* v, LightSample* out) const override;
+    void sample(const Vec3& pRef, int count, const float* u, const float* v, LightSamples& out) const override;
     bool emittingPolygon(const Vec3& p, EmitterPolygon& out) const override;
     Color emitted(const Vec3& wo) const override { return dot(wo, n_) > 0 ? radiance_ : Color(); }
 
@@ -30,8 +30,6 @@ class QuadLight final : public Light {
     const Color& radiance() const { return radiance_; }
 
   private:
-    LightSample toSample(const Vec3& pRef, const Vec3& pLight, float solidAnglePerSample) const;
-
     Parallelogram shape_;
     Vec3 n_;
     float area_;

@@ -3,8 +3,9 @@
 // (wo toward the viewer, wi toward the light); the shading normal ns faces wo.
 //  - f(wo, wi): the BSDF value, sr⁻¹, without the cosine; weightedF(wo, count, wi, weight, values)
 //    the same for a batch of directions, each value times its weight (values[i] =
-//    f(wo, wi[i])·weight[i]): one virtual call per lobe and batch of light samples, not one per
-//    shadow sample. A concrete lobe derives from LobeOf<itself> and writes its value once, inline.
+//    f(wo, wi[i])·weight[i]), in arrays per component (math/batch.h): one virtual call per lobe
+//    and batch of light samples, not one per shadow sample, and a loop that vectorises where
+//    the value does. A concrete lobe derives from LobeOf<itself> and writes its value once, inline.
 //  - sample(wo, u1, u2, wi) draws wi from (u1, u2) ∈ [0,1)² with density pdf(wo, wi) per unit
 //    solid angle (for tests and for transport that bounces off lobes; Whitted transport
 //    itself samples only lights).
@@ -19,6 +20,7 @@
 
 #include <cstdint>
 
+#include "math/batch.h"
 #include "math/color.h"
 #include "math/vec3.h"
 
@@ -31,7 +33,9 @@ class Lobe {
     LobeType type() const { return type_; }
 
     virtual Color f(const Vec3& wo, const Vec3& wi) const = 0;
-    virtual void weightedF(const Vec3& wo, int count, const Vec3* wi, const Color* weight, Color* values) const = 0;
+    // count ≤ kSampleBatch.
+    virtual void weightedF(const Vec3& wo, int count, const Vec3Batch& wi, const ColorBatch& weight,
+                           ColorBatch& values) const = 0;
     virtual float pdf(const Vec3& wo, const Vec3& wi) const = 0;
     // False when (u1, u2) maps to no direction above the surface.
     virtual bool sample(const Vec3& wo, float u1, float u2, Vec3& wi) const = 0;
@@ -56,11 +60,17 @@ template <typename L>
 class LobeOf : public Lobe {
   public:
     Color f(const Vec3& wo, const Vec3& wi) const final { return self().value(wo, wi); }
-    void weightedF(const Vec3& wo, int count, const Vec3* wi, const Color* weight, Color* values) const final {
+    void weightedF(const Vec3& wo, int count, const Vec3Batch& wi, const ColorBatch& weight,
+                   ColorBatch& values) const final {
         // Copies the stores to values cannot alias, so the lobe's constants stay in registers.
         const L lobe = self();
         const Vec3 out = wo;
-        for (int i = 0; i < count; ++i) values[i] = lobe.value(out, wi[i]) * weight[i];
+        for (int i = 0; i < count; ++i) {
+            const Color f = lobe.value(out, wi[i]);
+            values.r[i] = f.r * weight.r[i];
+            values.g[i] = f.g * weight.g[i];
+            values.b[i] = f.b * weight.b[i];
+        }
     }
 
   protected:

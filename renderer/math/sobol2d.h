@@ -11,23 +11,15 @@
 
 namespace penumbra {
 
+// The swaps of bytes, bits, pairs, nibbles and halves commute; bytes go first so that GCC does
+// not see the last two steps as a byte swap (bswap, which SSE2 cannot do on vectors) and loops
+// over reverseBits32 vectorise.
 inline uint32_t reverseBits32(uint32_t x) {
+    x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
     x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
     x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
     x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
-    x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
     return (x >> 16) | (x << 16);
-}
-
-// reverseBits32 of each 32-bit half of x, in place: both of a point's coordinates at once. The
-// byte swap reverses the bytes of the whole word (and so swaps the halves), three steps reverse
-// the bits inside each byte, and the rotation puts the halves back — 14 operations for two.
-inline uint64_t reverseBitsOfEachHalf(uint64_t x) {
-    x = __builtin_bswap64(x);
-    x = ((x >> 1) & 0x5555555555555555ull) | ((x & 0x5555555555555555ull) << 1);
-    x = ((x >> 2) & 0x3333333333333333ull) | ((x & 0x3333333333333333ull) << 2);
-    x = ((x >> 4) & 0x0f0f0f0f0f0f0f0full) | ((x & 0x0f0f0f0f0f0f0f0full) << 4);
-    return (x >> 32) | (x << 32);
 }
 
 // Laine–Karras style hash that only lets higher bits depend on lower ones; applied to the
@@ -67,13 +59,19 @@ class ScrambledSobol2D {
     // The seed is mixed once here, not once per point.
     explicit constexpr ScrambledSobol2D(uint64_t seed) : scramble_(mix64(seed)) {}
 
-    void point(uint32_t index, float& u, float& v) const {
-        const uint64_t xy = reverseBitsOfEachHalf(
-            uint64_t(laineKarras(index, uint32_t(scramble_))) |
-            uint64_t(laineKarras(sobolSecondReversed(index), uint32_t(scramble_ >> 32))) << 32);
-        u = float(uint32_t(xy) >> 8) * 0x1p-24f;
-        v = float(uint32_t(xy >> 32) >> 8) * 0x1p-24f;
+    // Points first, first + 1, …, first + count − 1 into u[i], v[i]. Each lane is independent
+    // 32-bit integer arithmetic (shifts, masks, multiplies; no byte swap, which SSE2 lacks), so
+    // the loop runs as vector instructions.
+    void points(uint32_t first, int count, float* u, float* v) const {
+        const uint32_t seedX = uint32_t(scramble_), seedY = uint32_t(scramble_ >> 32);
+        for (int i = 0; i < count; ++i) {
+            const uint32_t index = first + uint32_t(i);
+            // Below 2²⁴, so the signed conversion (which SSE2 has) is exact.
+            u[i] = float(int32_t(reverseBits32(laineKarras(index, seedX)) >> 8)) * 0x1p-24f;
+            v[i] = float(int32_t(reverseBits32(laineKarras(sobolSecondReversed(index), seedY)) >> 8)) * 0x1p-24f;
+        }
     }
+    void point(uint32_t index, float& u, float& v) const { points(index, 1, &u, &v); }
 
   private:
     uint64_t scramble_;

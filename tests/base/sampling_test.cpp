@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <set>
 #include <vector>
 
@@ -50,13 +51,32 @@ TEST(Sobol2D, SecondDimensionEqualsItsDirectionNumbers) {
     }
 }
 
-TEST(Sobol2D, BothHalvesReversedAtOnceEqualEachReversed) {
+TEST(Sobol2D, ReverseBits32MatchesItsDefinition) {
     EXPECT_EQ(reverseBits32(1u), 0x80000000u);
     EXPECT_EQ(reverseBits32(0x0000f00du), 0xb00f0000u);
     for (uint64_t k = 0; k < 100000; ++k) {
-        const uint64_t x = mix64(k);
-        ASSERT_EQ(reverseBitsOfEachHalf(x), uint64_t(reverseBits32(uint32_t(x))) | uint64_t(reverseBits32(uint32_t(x >> 32))) << 32)
-            << x;
+        const uint32_t x = uint32_t(mix64(k));
+        uint32_t reversed = 0;
+        for (int bit = 0; bit < 32; ++bit) reversed |= ((x >> bit) & 1u) << (31 - bit);
+        ASSERT_EQ(reverseBits32(x), reversed) << x;
+    }
+}
+
+// The batch runs as vector instructions (a main loop of whole vectors and a scalar tail); each
+// of its lanes must be the lone point's bits, wherever it starts and however many it takes.
+TEST(Sobol2D, BatchLanesEqualSinglePoints) {
+    for (uint64_t k = 0; k < 2000; ++k) {
+        const ScrambledSobol2D sequence(mix64(k));
+        const uint32_t first = k % 3 == 0 ? uint32_t(k) : uint32_t(mix64(k + 7));  // some wrap past 2³²
+        const int count = 1 + int(mix64(k + 3) % 32);
+        float u[32], v[32];
+        sequence.points(first, count, u, v);
+        for (int i = 0; i < count; ++i) {
+            float ui, vi;
+            sequence.point(first + uint32_t(i), ui, vi);
+            ASSERT_EQ(std::memcmp(&u[i], &ui, sizeof ui), 0) << k << " lane " << i;
+            ASSERT_EQ(std::memcmp(&v[i], &vi, sizeof vi), 0) << k << " lane " << i;
+        }
     }
 }
 

@@ -1,7 +1,7 @@
 // HARD_CASES.md case 25: the same rays through Embree's single-ray and packet entry points
 // give identical answers, for every geometry kind the renderer uses (triangles, quads and the
 // analytic user geometry of scenes/cones.json), in every packet width Accel picks (1, 4, 8, 16),
-// also when the lanes of a packet are spawned at different primitives.
+// also when the batch's rays are spawned at a primitive.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -25,17 +25,16 @@ TEST(Packets, OccludedAgreesWithSingleRays) {
         SampleStream rng(hashWords(25, 1));
         int disagreements = 0, blockedCount = 0, total = 0;
         for (int batch = 0; batch < 600; ++batch) {
-            const int n = 1 + batch % 32;  // every width and remainder
-            Ray rays[32];
-            for (int i = 0; i < n; ++i) {
-                rays[i].o = {rng.next() * 8 - 4, rng.next() * 3, rng.next() * 8 - 4};
-                rays[i].d = Vec3(rng.next() * 8 - 4, rng.next() * 3, rng.next() * 8 - 4) - rays[i].o;
-                rays[i].tMin = 0;
-                rays[i].tMax = 1;
+            ShadowRays rays;
+            rays.count = 1 + batch % ShadowRays::kMax;  // every width and remainder
+            for (int i = 0; i < rays.count; ++i) {
+                const Vec3 o(rng.next() * 8 - 4, rng.next() * 3, rng.next() * 8 - 4);
+                rays.o.set(i, o);
+                rays.d.set(i, Vec3(rng.next() * 8 - 4, rng.next() * 3, rng.next() * 8 - 4) - o);
             }
-            uint8_t blocked[32];
-            accel.occluded(rays, n, blocked);
-            for (int i = 0; i < n; ++i) {
+            uint8_t blocked[ShadowRays::kMax];
+            accel.occluded(rays, blocked);
+            for (int i = 0; i < rays.count; ++i) {
                 const bool single = accel.occluded(rays[i]);
                 disagreements += single != bool(blocked[i]);
                 blockedCount += single;
@@ -59,33 +58,31 @@ void expectEachLaneSkipsItsPrimitive(const std::string& sceneText) {
     SampleStream rng(hashWords(25, 2));
     int wrong = 0;
     for (int batch = 0; batch < 200; ++batch) {
-        const int n = 1 + batch % 32;
-        Ray rays[32];
-        bool leaves[32];
-        for (int i = 0; i < n; ++i) {
-            rays[i].o = {rng.next() * 8 - 4, -1e-3f, rng.next() * 8 - 4};
-            rays[i].d = {0, 1, 0};
-            rays[i].tMax = 1;
-            leaves[i] = rng.next() < 0.5f;
-            if (leaves[i]) rays[i].leaving = {floor.geomID, floor.primID, floor.instID};
+        ShadowRays rays;
+        rays.count = 1 + batch % ShadowRays::kMax;
+        const bool leaves = batch % 3 != 0;
+        if (leaves) rays.leaving = {floor.geomID, floor.primID, floor.instID};
+        for (int i = 0; i < rays.count; ++i) {
+            rays.o.set(i, {rng.next() * 8 - 4, -1e-3f, rng.next() * 8 - 4});
+            rays.d.set(i, {0, 1, 0});
         }
-        uint8_t blocked[32];
-        accel.occluded(rays, n, blocked);
-        for (int i = 0; i < n; ++i) {
-            wrong += bool(blocked[i]) == leaves[i];
-            wrong += accel.occluded(rays[i]) == leaves[i];
+        uint8_t blocked[ShadowRays::kMax];
+        accel.occluded(rays, blocked);
+        for (int i = 0; i < rays.count; ++i) {
+            wrong += bool(blocked[i]) == leaves;
+            wrong += accel.occluded(rays[i]) == leaves;
             HitRecord hit;
-            wrong += accel.intersect(rays[i], hit) == leaves[i];
+            wrong += accel.intersect(rays[i], hit) == leaves;
         }
     }
     EXPECT_EQ(wrong, 0) << sceneText;
 }
 
-// Rays spawned at a surface carry the primitive they leave, and a packet holds rays leaving
-// different primitives (or none): each lane skips its own. Rays from just below a floor quad
-// straight up through it, claiming to leave it or nothing, mixed in every width: those that
-// leave it pass, the others are blocked by it, in packets as singly; the floor placed directly
-// and as a prototype's, by an instance (whose rays into object space keep their lane's id).
+// Rays spawned at a surface carry the primitive they leave (a batch of shadow rays: one for all
+// of them), and every lane skips it. Rays from just below a floor quad straight up through it,
+// claiming to leave it or nothing, in every width: those that leave it pass, the others are
+// blocked by it, in packets as singly; the floor placed directly and as a prototype's, by an
+// instance (whose rays into object space keep the context that names it).
 TEST(Packets, EachLaneSkipsThePrimitiveItLeaves) {
     const std::string floorQuad = R"({"type": "quad", "corner": [-5, 0, -5], "edge_u": [0, 0, 10], "edge_v": [10, 0, 0]})";
     for (const std::string& scene :

@@ -217,8 +217,9 @@ TEST(LightQuad, NeverShadowsItsOwnSamplePoints) {
     for (int i = 0; i < 100000; ++i) {
         const Vec3 p(rng.next() * 8 - 4, 0, rng.next() * 8 - 4);
         const float u = rng.next(), v = rng.next();
-        LightSample ls;
-        s.scene.lights[0]->sample(p, 1, &u, &v, &ls);
+        LightSamples samples;
+        s.scene.lights[0]->sample(p, 1, &u, &v, samples);
+        const LightSample ls = samples[0];
         Ray ray;
         ray.o = p + Vec3(0, 1e-3f, 0);
         ray.d = ls.pLight - ray.o;

@@ -278,10 +278,10 @@ int main(int argc, char** argv) {
                 l.normal = q->shape().normal();
             } else {  // a point light: its position is the target of any sample
                 const float zero = 0;
-                LightSample ls;
-                light->sample(Vec3{}, 1, &zero, &zero, &ls);
+                LightSamples samples;
+                light->sample(Vec3{}, 1, &zero, &zero, samples);
                 l.point = true;
-                l.position = ls.pLight;
+                l.position = samples.pLight[0];
             }
             lights.push_back(l);
         }

@@ -1,0 +1,40 @@
+// Vec3Batch and ColorBatch: kSampleBatch vectors or colours stored one array per component
+// (structure of arrays), the layout of Embree's ray packets. A loop over a batch's lanes that
+// does one lane's scalar arithmetic compiles to vector instructions (SSE2: 4 lanes at once),
+// each lane's result bit for bit the scalar one: the same operations in the same order, and the
+// build enables neither FMA contraction nor reassociation.
+#pragma once
+
+#include "math/color.h"
+#include "math/vec3.h"
+
+namespace penumbra {
+
+// The lanes of the renderer's batches: a shading point's light samples toward one light, up to
+// two 16-wide Embree packets of shadow rays.
+inline constexpr int kSampleBatch = 32;
+
+struct Vec3Batch {
+    alignas(16) float x[kSampleBatch], y[kSampleBatch], z[kSampleBatch];
+
+    Vec3 operator[](int i) const { return {x[i], y[i], z[i]}; }
+    void set(int i, const Vec3& v) {
+        x[i] = v.x;
+        y[i] = v.y;
+        z[i] = v.z;
+    }
+};
+
+struct ColorBatch {
+    alignas(16) float r[kSampleBatch], g[kSampleBatch], b[kSampleBatch];
+
+    Color operator[](int i) const { return {r[i], g[i], b[i]}; }
+    void set(int i, const Color& c) {
+        r[i] = c.r;
+        g[i] = c.g;
+        b[i] = c.b;
+    }
+    bool isBlack(int i) const { return r[i] == 0 && g[i] == 0 && b[i] == 0; }
+};
+
+}  // namespace penumbra
