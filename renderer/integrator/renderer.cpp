@@ -145,7 +145,7 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
         if constexpr (kLayers) split = state.layers->split(here);
         const ShadowSampling& shadow = depth > 0 ? c.afterBounce : c.settings.shadow;
         const uint32_t perStream = uint32_t(shadow.maxSamples / 2);
-        const LightSampleKeys lightKeys = shadow.pixelStratified ? LightSampleKeys{keys.pixel, state.sampleIndex * perStream}
+        const LightSampleKeys lightKeys = shadow.sharesPixelStratification() ? LightSampleKeys{keys.pixel, state.sampleIndex * perStream}
                                                                  : LightSampleKeys{keys.sample, 0};
         const DirectLightingResult direct = estimateDirectLighting<kLayers>(
             c.scene, c.accel, hit, bsdf, shadow, lightKeys, state.scratch, kLayers ? &split : nullptr,

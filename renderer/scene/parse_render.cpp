@@ -99,7 +99,8 @@ const TypeSpec kShadowSamplesSpec{
          .means("`sample`: each camera sample's shadow rays stratify the light on their own; `pixel`: a pixel's "
                 "camera samples share one stratification (sample s takes points s·max/2 … of the pixel's "
                 "Owen-scrambled Sobol′ streams), so its N samples × M rays cover the light as N·M stratified "
-                "points; unbiased either way"),
+                "points; only with a fixed count (`min` = `max`): under the adaptive rule each sample "
+                "stratifies on its own; unbiased either way"),
      Param::integer("specular").within(1, 1 << 16).defaultIs("`min` … `max`").means(
          "a fixed count of shadow rays per quad light at hits reached through a mirror reflection or a "
          "refraction (rounded up to even); such a path's weight is lower, so fewer rays cost less error"),

@@ -34,6 +34,15 @@ struct ShadowSampling {
     // (integrator/renderer.cpp). 31–50 % lower relMSE at 16–64 spp for the same rays on
     // default.json and analytic_wall.json (tools/reports/shadows.md).
     bool pixelStratified = true;
+    // What the renderer does with it: shared only at a fixed count. The adaptive rule's
+    // per-sample decisions (stream B's pilot decides A's count) would correlate with a shared net:
+    // both streams take the same point numbers under different scrambles, so a pixel's extended
+    // samples become a fixed function of A's strata, and the unextended samples' pilots (the
+    // first points of blocks of maxSamples/2) all fall in the same narrow strips of the light.
+    // At a penumbra point that was 13.8× the variance of samples stratified on their own (3.4×
+    // with pilots and extra rays from separate sequences; PixelShadows.AdaptiveCountsStratifyPerSample),
+    // and a plateau of relMSE ≈ 1.4e-3 on default.json (tools/reports/convergence_default.md, 2026-12-16).
+    bool sharesPixelStratification() const { return pixelStratified && minSamples == maxSamples; }
     // Fixed rays per quad light at a hit reached through a specular bounce (even, >= 2); 0: as at
     // the camera's hit (minSamples … maxSamples).
     int specularSamples = 0;

@@ -243,7 +243,7 @@ struct PixelProbe {
         int rays = 0;
         for (size_t s = 0; s < hits.size(); ++s) {
             const uint32_t perStream = uint32_t(sampling.maxSamples / 2);
-            const LightSampleKeys keys = sampling.pixelStratified ? LightSampleKeys{pixelKey, uint32_t(s) * perStream}
+            const LightSampleKeys keys = sampling.sharesPixelStratification() ? LightSampleKeys{pixelKey, uint32_t(s) * perStream}
                                                                   : LightSampleKeys{hashWords(pixelKey, s), 0};
             Bsdf bsdf;
             scene.scene.materials[hits[s].material]->bsdf(hits[s], bsdf);
@@ -335,6 +335,24 @@ TEST(PixelShadows, SharedStratificationLowersPenumbraVariance) {
     const double ratio = (b.standardError * b.standardError) / (a.standardError * a.standardError);
     testing::Test::RecordProperty("variance_ratio", std::to_string(ratio));
     EXPECT_LT(ratio, 0.25);
+}
+
+// The adaptive rule keeps samples stratified on their own even when the pixel stratification is
+// asked for (ShadowSampling::sharesPixelStratification): at the lit side of the penumbra (x =
+// 0.26) sharing the pixel's net gave 13.8× the variance of per-sample streams (3.4× with the
+// pilots and the extra rays from separate sequences), where a fixed count gains 17× (0.059). So
+// both settings must give the same variance here; with 4000 pixels each the ratio's relative
+// standard error is about 3 %, and 1.5 is far from 1 and from 3.4.
+TEST(PixelShadows, AdaptiveCountsStratifyPerSample) {
+    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
+    const Accel accel(s.scene.geometries);
+    const PixelProbe pixel(s, accel, std::vector<double>(16, 0.26));
+    ShadowSampling own = pixelSampling(4, 32, 1);
+    own.pixelStratified = false;
+    const Moments a = pixel.moments(own, 4000), b = pixel.moments(pixelSampling(4, 32, 1), 4000);
+    const double ratio = (b.standardError * b.standardError) / (a.standardError * a.standardError);
+    testing::Test::RecordProperty("variance_ratio", std::to_string(ratio));
+    EXPECT_LT(ratio, 1.5);
 }
 
 // Reuse traces rays only where the pixel's history does not settle it: a lit pixel with reuse
