@@ -64,7 +64,7 @@ const Param* Params::tableRow(std::string_view key) const {
     return nullptr;
 }
 
-const Param& Params::row(const std::string& key) const {
+const Param& Params::row(std::string_view key) const {
     // A key a parser reads but its tables do not list would be undocumented: a bug, not input.
     const bool applies = excluded_.empty() || std::find(excluded_.begin(), excluded_.end(), key) == excluded_.end();
     for (const TypeSpec* const* t = tablesBegin(); t != tablesEnd(); ++t)
@@ -72,10 +72,10 @@ const Param& Params::row(const std::string& key) const {
             CHECK(applies);
             return *p;
         }
-    checkFailed(__FILE__, __LINE__, "the key \"" + key + "\" is read but in no parameter table");
+    checkFailed(__FILE__, __LINE__, "the key \"" + std::string(key) + "\" is read but in no parameter table");
 }
 
-std::optional<JsonValue> Params::value(const std::string& key) { return value(row(key)); }
+std::optional<JsonValue> Params::value(std::string_view key) { return value(row(key)); }
 
 std::optional<JsonValue> Params::value(const Param& p) {
     std::optional<JsonValue> v;
@@ -99,7 +99,7 @@ std::optional<JsonValue> Params::value(const Param& p) {
     return v;
 }
 
-bool Params::has(const std::string& key) { return value(key).has_value(); }
+bool Params::has(std::string_view key) { return value(key).has_value(); }
 
 float Params::number(const JsonValue& v, const Param& p) {
     if (!v.isNumber()) v.fail("expected " + expected(p) + ", got " + v.brief());
@@ -140,7 +140,7 @@ Color Params::color(const JsonValue& v, const Param& p) {
     return c;
 }
 
-float Params::number(const std::string& key) {
+float Params::number(std::string_view key) {
     const Param& p = row(key);
     CHECK(p.kind == ParamKind::Number);
     const std::optional<JsonValue> v = value(p);
@@ -151,7 +151,7 @@ float Params::number(const std::string& key) {
     return number(*v, p);
 }
 
-long long Params::integer(const std::string& key) {
+long long Params::integer(std::string_view key) {
     const Param& p = row(key);
     CHECK(p.kind == ParamKind::Integer);
     const std::optional<JsonValue> v = value(p);
@@ -162,7 +162,7 @@ long long Params::integer(const std::string& key) {
     return integer(*v, p);
 }
 
-uint64_t Params::unsignedInteger(const std::string& key) {
+uint64_t Params::unsignedInteger(std::string_view key) {
     const Param& p = row(key);
     CHECK(p.kind == ParamKind::Integer);
     const std::optional<JsonValue> v = value(p);
@@ -175,7 +175,7 @@ uint64_t Params::unsignedInteger(const std::string& key) {
     return n;
 }
 
-bool Params::boolean(const std::string& key) {
+bool Params::boolean(std::string_view key) {
     const Param& p = row(key);
     CHECK(p.kind == ParamKind::Boolean);
     const std::optional<JsonValue> v = value(p);
@@ -186,7 +186,7 @@ bool Params::boolean(const std::string& key) {
     return v->boolean();
 }
 
-std::string Params::string(const std::string& key) {
+std::string Params::string(std::string_view key) {
     const Param& p = row(key);
     CHECK(p.kind == ParamKind::String);
     const std::optional<JsonValue> v = value(p);
@@ -197,7 +197,7 @@ std::string Params::string(const std::string& key) {
     return v->string();
 }
 
-std::string Params::choice(const std::string& key) {
+std::string Params::choice(std::string_view key) {
     const Param& p = row(key);
     CHECK(p.kind == ParamKind::Choice);
     const std::optional<JsonValue> v = value(p);
@@ -211,7 +211,7 @@ std::string Params::choice(const std::string& key) {
     return s;
 }
 
-Vec3 Params::vector(const std::string& key) {
+Vec3 Params::vector(std::string_view key) {
     const Param& p = row(key);
     CHECK(p.kind == ParamKind::Vector);
     const std::optional<JsonValue> v = value(p);
@@ -222,7 +222,7 @@ Vec3 Params::vector(const std::string& key) {
     return vector(*v);
 }
 
-Color Params::color(const std::string& key) {
+Color Params::color(std::string_view key) {
     const Param& p = row(key);
     CHECK(p.kind == ParamKind::Color);
     const std::optional<JsonValue> v = value(p);

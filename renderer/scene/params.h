@@ -11,6 +11,7 @@
 #include <initializer_list>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "math/color.h"
@@ -29,21 +30,21 @@ class Params {
     Params(const Params&) = delete;  // rows_ may point into the object itself
     Params& operator=(const Params&) = delete;
 
-    bool has(const std::string& key);
+    bool has(std::string_view key);
     // The value of `key` when given; fails at the object when a required key is missing.
-    std::optional<JsonValue> value(const std::string& key);
+    std::optional<JsonValue> value(std::string_view key);
 
-    float number(const std::string& key);
-    long long integer(const std::string& key);
-    uint64_t unsignedInteger(const std::string& key);
-    bool boolean(const std::string& key);
-    std::string string(const std::string& key);
-    std::string choice(const std::string& key);
-    Vec3 vector(const std::string& key);
-    Color color(const std::string& key);
+    float number(std::string_view key);
+    long long integer(std::string_view key);
+    uint64_t unsignedInteger(std::string_view key);
+    bool boolean(std::string_view key);
+    std::string string(std::string_view key);
+    std::string choice(std::string_view key);
+    Vec3 vector(std::string_view key);
+    Color color(std::string_view key);
 
     // The table row of `key` (a parser bug, checked, if no table lists it).
-    const Param& row(const std::string& key) const;
+    const Param& row(std::string_view key) const;
     const JsonValue& self() const { return object_.value(); }
     [[noreturn]] void fail(const std::string& what) const { object_.value().fail(what); }
     // Rejects every key that is not in the tables (or is excluded).

@@ -2,6 +2,7 @@
 #include "scene/registry.h"
 
 #include <algorithm>
+#include <charconv>
 
 #include "materials/matte.h"
 
@@ -91,27 +92,45 @@ Param rowsNameParam() {
 
 namespace {
 
-// Whether `name` has the shape of a default name, "<base>_<digits>".
-bool hasDefaultShape(const std::string& name) {
+// A name of the shape of a default one, "<base>_<k>" (k as std::to_string writes it: no leading
+// zero, at most 64 bits): its base and k.
+bool splitDefaultShape(const std::string& name, std::string& base, uint64_t& k) {
     const size_t underscore = name.rfind('_');
-    return underscore != std::string::npos && underscore > 0 && underscore + 1 < name.size() &&
-           name.find_first_not_of("0123456789", underscore + 1) == std::string::npos;
+    if (underscore == std::string::npos || underscore == 0 || underscore + 1 == name.size()) return false;
+    const char* const digits = name.data() + underscore + 1;
+    const char* const end = name.data() + name.size();
+    if (digits[0] == '0' && end - digits > 1) return false;
+    const auto [stop, problem] = std::from_chars(digits, end, k);
+    if (problem != std::errc() || stop != end) return false;
+    base = name.substr(0, underscore);
+    return true;
 }
+
+std::string defaultName(const std::string& base, uint64_t k) { return base + "_" + std::to_string(k); }
 
 }  // namespace
 
-std::optional<uint32_t> SceneBuilder::defaultHolder(const std::string& name) {
-    if (!defaultsIndexed_) {
-        defaultIndex_.reserve(defaultNames_.size());
-        for (const DefaultName& d : defaultNames_) defaultIndex_.emplace(nameBases_[d.base] + "_" + std::to_string(d.k), d.entry);
-        defaultsIndexed_ = true;
+std::optional<uint32_t> SceneBuilder::defaultHolder(const NameBase& base, uint64_t k) {
+    const std::vector<DefaultRun>& runs = base.runs;
+    const auto after = std::upper_bound(runs.begin(), runs.end(), k, [](uint64_t x, const DefaultRun& r) { return x < r.firstK; });
+    if (after == runs.begin() || k - (after - 1)->firstK >= (after - 1)->count) return std::nullopt;
+    return (after - 1)->firstEntry + uint32_t(k - (after - 1)->firstK);
+}
+
+uint32_t SceneBuilder::nameBase(const std::string& base, Numbering numbering) {
+    const auto [it, added] = nameBaseIndex_.try_emplace({base, numbering}, uint32_t(nameBases_.size()));
+    if (added) {
+        nameBases_.push_back({base, numbering, kNoBase, {}});
+        const Numbering other = numbering == Numbering::Entry ? Numbering::Instance : Numbering::Entry;
+        if (const auto twin = nameBaseIndex_.find({base, other}); twin != nameBaseIndex_.end()) {
+            nameBases_.back().twin = twin->second;
+            nameBases_[twin->second].twin = it->second;
+        }
     }
-    const auto it = defaultIndex_.find(name);
-    if (it == defaultIndex_.end()) return std::nullopt;
     return it->second;
 }
 
-std::string SceneBuilder::objectName(Params& object, const std::string& base, uint64_t k, Numbering numbering) {
+std::optional<std::string> SceneBuilder::objectName(Params& object, const std::string& base, uint64_t k, Numbering numbering) {
     const uint32_t entry = uint32_t(objectEntries_++);
     const std::optional<JsonValue> key = object.value("name");
     const JsonValue& at = key ? *key : object.self();
@@ -130,42 +149,58 @@ std::string SceneBuilder::objectName(Params& object, const std::string& base, ui
                       "\" must be non-empty, without '/', '[' or ']' (they join the names of set rows and instanced objects)");
         const auto [it, added] = givenNames_.emplace(name, entry);
         if (!added) taken(name, it->second);
-        if (hasDefaultShape(name))
-            if (const std::optional<uint32_t> holder = defaultHolder(name)) taken(name, *holder);
+        std::string defaultBase;
+        uint64_t defaultK;
+        if (splitDefaultShape(name, defaultBase, defaultK)) {
+            givenDefaultShaped_ = true;
+            for (const Numbering n : {Numbering::Entry, Numbering::Instance})
+                if (const auto b = nameBaseIndex_.find({defaultBase, n}); b != nameBaseIndex_.end())
+                    if (const std::optional<uint32_t> holder = defaultHolder(nameBases_[b->second], defaultK)) taken(name, *holder);
+        }
         return name;
     }
-    std::string name = base + "_" + std::to_string(k);
-    if (const auto it = givenNames_.find(name); it != givenNames_.end()) taken(name, it->second);
-    auto [baseIt, newBase] = nameBaseIndex_.emplace(base, std::pair{uint32_t(nameBases_.size()), uint8_t(numbering)});
-    if (newBase) nameBases_.push_back(base);
-    if ((baseIt->second.second | uint8_t(numbering)) != baseIt->second.second) {
-        baseIt->second.second |= uint8_t(numbering);
-        defaultHolder(name);  // one base numbered both ways: defaults may now meet, so index them
-    }
-    if (defaultsIndexed_) {
-        const auto [it, added] = defaultIndex_.emplace(name, entry);
-        if (!added) taken(name, it->second);
-    }
-    defaultNames_.push_back({baseIt->second.first, entry, k});
-    return name;
+    if (givenDefaultShaped_)
+        if (const auto it = givenNames_.find(defaultName(base, k)); it != givenNames_.end()) taken(it->first, it->second);
+    if (lastBase_ == kNoBase || nameBases_[lastBase_].numbering != numbering || nameBases_[lastBase_].name != base)
+        lastBase_ = nameBase(base, numbering);
+    NameBase& b = nameBases_[lastBase_];
+    if (b.twin != kNoBase)
+        if (const std::optional<uint32_t> holder = defaultHolder(nameBases_[b.twin], k)) taken(defaultName(base, k), *holder);
+    DefaultRun* last = b.runs.empty() ? nullptr : &b.runs.back();
+    if (last && last->firstK + last->count == k && last->firstEntry + last->count == entry)
+        ++last->count;
+    else
+        b.runs.push_back({k, entry, 1});
+    return std::nullopt;
 }
 
 uint32_t SceneBuilder::object(Params& object) {
-    return objects_.addObject(objectName(object, object.string("type"), objectEntries_, Numbering::Entry));
+    const std::string type = object.string("type");
+    const uint64_t k = objectEntries_;
+    if (std::optional<std::string> name = objectName(object, type, k, Numbering::Entry)) return objects_.addObject(std::move(*name));
+    return objects_.addNumbered(type, k);
 }
 
 uint32_t SceneBuilder::objectRows(Params& object, size_t rows) {
-    return objects_.addRows(objectName(object, object.string("type"), objectEntries_, Numbering::Entry), rows);
+    const std::string type = object.string("type");
+    const uint64_t k = objectEntries_;
+    std::optional<std::string> name = objectName(object, type, k, Numbering::Entry);
+    return objects_.addRows(name ? std::move(*name) : defaultName(type, k), rows);
 }
 
 uint32_t SceneBuilder::instanceObjects(Params& object, const InstanceSet& set) {
-    return objects_.addInstances(objectName(object, set.prototype().name, set.primitiveCount(), Numbering::Instance), 1,
-                                 false, set.prototype().objects);
+    const Prototype& prototype = set.prototype();
+    const uint64_t n = set.primitiveCount();
+    if (std::optional<std::string> name = objectName(object, prototype.name, n, Numbering::Instance))
+        return objects_.addInstances(std::move(*name), 1, false, prototype.objects);
+    return objects_.addNumbered(prototype.name, n, &prototype.objects);
 }
 
 uint32_t SceneBuilder::instanceRowsObjects(Params& object, const InstanceSet& set, size_t rows) {
-    return objects_.addInstances(objectName(object, object.string("type"), objectEntries_, Numbering::Entry), rows, true,
-                                 set.prototype().objects);
+    const std::string type = object.string("type");
+    const uint64_t k = objectEntries_;
+    std::optional<std::string> name = objectName(object, type, k, Numbering::Entry);
+    return objects_.addInstances(name ? std::move(*name) : defaultName(type, k), rows, true, set.prototype().objects);
 }
 
 Param materialParam() {

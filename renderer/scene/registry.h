@@ -104,30 +104,40 @@ class SceneBuilder {
     SceneBuilder& root_;  // owner of the material and prototype lookups (itself at the top level)
     // How a default name "<base>_<k>" numbers its objects: k the entry's index in the list, or
     // the instance's number among its prototype's instances.
-    enum class Numbering : uint8_t { Entry = 1, Instance = 2 };
-    // The object's checked name ("name", else "<base>_<k>"), recorded as taken.
-    std::string objectName(Params& object, const std::string& base, uint64_t k, Numbering numbering);
-    // The entry holding the default name `name`, if one does (builds defaultIndex_ on first use).
-    std::optional<uint32_t> defaultHolder(const std::string& name);
+    enum class Numbering : uint8_t { Entry, Instance };
+    // Checks and records the object's name, and returns it when given ("name"); empty when the
+    // object takes the default "<base>_<k>".
+    std::optional<std::string> objectName(Params& object, const std::string& base, uint64_t k, Numbering numbering);
 
     GeometryList& geometries_;
     ObjectNames& objects_;
     size_t objectEntries_ = 0;  // objects named so far: the <index> of default names
     // Names taken in this list. Given names are few and kept in a map (name → entry). Default
-    // names are many (10⁶ objects written one by one) and kept as (base, k, entry), 12 bytes
-    // each: two of them cannot be equal unless one base string numbers both ways (a prototype
-    // named like an object type), and a given name can equal one only if it has their shape
-    // "<base>_<digits>" — in those cases, and only then, defaultIndex_ is built.
-    struct DefaultName {
-        uint32_t base, entry;
-        uint64_t k;
+    // names are many (10⁶ objects written one by one) and kept per base and numbering as runs of
+    // consecutive k on consecutive entries, so a run of one type costs nothing per object. Two
+    // defaults can be equal only when one base numbers both ways (a prototype named like an
+    // object type), and a given name can equal one only if it has their shape "<base>_<digits>":
+    // only then are the runs searched (by k, in which they are sorted).
+    struct DefaultRun {
+        uint64_t firstK;
+        uint32_t firstEntry, count;
     };
+    static constexpr uint32_t kNoBase = ~0u;
+    struct NameBase {
+        std::string name;
+        Numbering numbering;
+        uint32_t twin;  // the same name's base numbered the other way, or kNoBase
+        std::vector<DefaultRun> runs;
+    };
+    // The entry holding the default name "<base>_<k>" of `base`'s numbering, if one does.
+    static std::optional<uint32_t> defaultHolder(const NameBase& base, uint64_t k);
+    // The index of (base, numbering) in nameBases_, added (and linked to its twin) on first use.
+    uint32_t nameBase(const std::string& base, Numbering numbering);
     std::unordered_map<std::string, uint32_t> givenNames_;
-    std::vector<DefaultName> defaultNames_;
-    std::vector<std::string> nameBases_;
-    std::unordered_map<std::string, std::pair<uint32_t, uint8_t>> nameBaseIndex_;  // base → (index, Numbering bits)
-    std::unordered_map<std::string, uint32_t> defaultIndex_;  // default name → entry, once built
-    bool defaultsIndexed_ = false;
+    bool givenDefaultShaped_ = false;  // whether a given name has the shape of a default one
+    std::vector<NameBase> nameBases_;
+    std::map<std::pair<std::string, Numbering>, uint32_t> nameBaseIndex_;
+    uint32_t lastBase_ = kNoBase;  // the base of the last default name: the next one's, usually
     Prototype* prototype_ = nullptr;
     int defaultMaterial_ = -1;
     std::unordered_map<std::string, uint32_t> materialIndex_;

@@ -1,7 +1,8 @@
 // ObjectRuns gives back every primitive's object on random increasing sequences, within its
 // stated memory (no run shorter than two primitives but the last: ≤ 6 bytes a primitive), and in
 // one run for a bulk set's consecutive rows and for regularly alternating kinds; ObjectNames
-// makes the documented names of objects, set rows and instanced objects.
+// makes the documented names of objects, set rows and instanced objects, and keeps a run of
+// default names ("cone_7", "cone_8", …) as one block.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -50,7 +51,7 @@ TEST(ObjectNames, NamesObjectsRowsAndInstancedObjects) {
     ObjectNames scene;
     EXPECT_EQ(scene.addObject("floor"), 0u);
     EXPECT_EQ(scene.addRows("rocks", 3), 1u);
-    EXPECT_EQ(scene.addInstances("tree_0", 1, false, prototype), 4u);
+    EXPECT_EQ(scene.addNumbered("tree", 0, &prototype), 4u);
     EXPECT_EQ(scene.addRows("empty", 0), 7u);  // an empty set takes no number
     EXPECT_EQ(scene.addInstances("forest", 2, true, prototype), 7u);
     EXPECT_EQ(scene.size(), 13u);
@@ -58,6 +59,34 @@ TEST(ObjectNames, NamesObjectsRowsAndInstancedObjects) {
                                                      "tree_0/leaves[0]", "tree_0/leaves[1]", "forest[0]/trunk",
                                                      "forest[0]/leaves[0]", "forest[0]/leaves[1]", "forest[1]/trunk",
                                                      "forest[1]/leaves[0]", "forest[1]/leaves[1]"}));
+}
+
+TEST(ObjectNames, DefaultNamesNumberedOnAreOneBlock) {
+    ObjectNames prototype;
+    prototype.addObject("trunk");
+    prototype.addObject("crown");
+    ObjectNames scene;
+    for (uint64_t k = 0; k < 100000; ++k) EXPECT_EQ(scene.addNumbered("cone", k), k);
+    EXPECT_EQ(scene.blockCount(), 1u);
+    // A gap in the numbers, another base, another prototype or a given name start a block.
+    scene.addNumbered("cone", 100001);
+    scene.addNumbered("sphere", 100002);
+    scene.addObject("sphere_100003");
+    scene.addNumbered("sphere", 100004);
+    scene.addNumbered("tree", 0, &prototype);
+    scene.addNumbered("tree", 1, &prototype);
+    EXPECT_EQ(scene.addNumbered("tree", 2, &prototype), 100008u);
+    EXPECT_EQ(scene.blockCount(), 6u);
+    EXPECT_EQ(scene.name(0), "cone_0");
+    EXPECT_EQ(scene.name(99999), "cone_99999");
+    EXPECT_EQ(scene.name(100000), "cone_100001");
+    EXPECT_EQ(scene.name(100001), "sphere_100002");
+    EXPECT_EQ(scene.name(100002), "sphere_100003");
+    EXPECT_EQ(scene.name(100003), "sphere_100004");
+    const std::vector<std::string> trees = {"tree_0/trunk", "tree_0/crown", "tree_1/trunk", "tree_1/crown", "tree_2/trunk",
+                                            "tree_2/crown"};
+    for (uint32_t i = 0; i < trees.size(); ++i) EXPECT_EQ(scene.name(100004 + i), trees[i]);
+    EXPECT_EQ(scene.size(), 100010u);
 }
 
 }  // namespace
