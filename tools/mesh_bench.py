@@ -38,6 +38,10 @@ def write_ply(path, positions, faces):
     header = (f"ply\nformat binary_little_endian 1.0\nelement vertex {len(positions)}\n"
               "property float x\nproperty float y\nproperty float z\n"
               f"element face {len(faces)}\nproperty list uchar int vertex_indices\nend_header\n")
+    # A comment pads the header to a multiple of 4 bytes, so that the float rows lie aligned and
+    # Penumbra's reader hands them to Embree where they lie (renderer/scene/ply_reader.h).
+    padding = -(len(header) + len("comment \n")) % 4
+    header = header.replace("element vertex", "comment " + "-" * padding + "\nelement vertex", 1)
     rows = np.empty(len(faces), dtype=[("n", "u1"), ("i", "<i4", 3)])
     rows["n"], rows["i"] = 3, faces
     with open(path, "wb") as f:
@@ -85,7 +89,9 @@ def main():
     args = parser.parse_args()
     os.makedirs(args.dir, exist_ok=True)
     ply, obj = (os.path.join(args.dir, f"grid_{args.triangles}.{ext}") for ext in ("ply", "obj"))
-    if not (os.path.exists(ply) and os.path.exists(obj)):
+    # A file from before the padding (its body unaligned) is written again.
+    aligned = os.path.exists(ply) and (open(ply, "rb").read(4096).find(b"end_header\n") + 11) % 4 == 0
+    if not (aligned and os.path.exists(obj)):
         positions, faces = grid(args.triangles)
         write_ply(ply, positions, faces)
         write_obj(obj, positions, faces)

@@ -32,12 +32,20 @@ void parseMeshObject(Params& object, SceneBuilder& builder) {
     }
     // The readers checked every number; the placement can still push a vertex out of the range in
     // which the renderer's products of edges stay finite (kMaxShapeMagnitude, as for shapes).
+    // Without one the vertices stay as read (in the file's mapping where they lie there).
     const JsonValue& placementKey = transformKey ? *transformKey : fileKey;
-    for (size_t i = 0; i < mesh->positions.size(); ++i) {
-        const Vec3 p = worldFromObject.point(mesh->positions[i]);
+    auto checkVertex = [&](size_t i, const Vec3& p) {
         if (!(isFinite(p) && maxComponent(abs(p)) <= kMaxShapeMagnitude))
             placementKey.fail(checkShapePoint(("vertex " + std::to_string(i)).c_str(), p) + (transformKey ? " after the transform" : ""));
-        mesh->positions[i] = p;
+    };
+    if (transformKey) {
+        std::vector<Vec3>& positions = mesh->positions.owned();
+        for (size_t i = 0; i < positions.size(); ++i) {
+            positions[i] = worldFromObject.point(positions[i]);
+            checkVertex(i, positions[i]);
+        }
+    } else {
+        for (size_t i = 0; i < mesh->positions.size(); ++i) checkVertex(i, mesh->positions[i]);
     }
     for (size_t i = 0; i < mesh->normals.size(); ++i) {
         mesh->normals[i] = normalize(worldFromObject.normal(mesh->normals[i]));

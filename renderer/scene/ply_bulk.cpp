@@ -12,19 +12,22 @@ inline bool finiteBits(uint32_t bits) { return (bits & 0x7F800000u) != 0x7F80000
 
 }  // namespace
 
+bool finiteFloats(const unsigned char* bytes, size_t count) {
+    // One pass over the bits, without a branch per value.
+    bool finite = true;
+    for (size_t i = 0; i < count; ++i) {
+        uint32_t bits;
+        std::memcpy(&bits, bytes + 4 * i, 4);
+        finite &= finiteBits(bits);
+    }
+    return finite;
+}
+
 bool copyFloatVertices(const unsigned char* rows, size_t count, Vec3* positions, Vec3* normals) {
     static_assert(sizeof(Vec3) == 12, "a row's three floats are one Vec3");
     if (!normals) {
         std::memcpy(positions, rows, count * sizeof(Vec3));
-        // One pass over the copy's bits, without a branch per value.
-        const auto* bytes = reinterpret_cast<const unsigned char*>(positions);
-        bool finite = true;
-        for (size_t i = 0; i < 3 * count; ++i) {
-            uint32_t bits;
-            std::memcpy(&bits, bytes + 4 * i, 4);
-            finite &= finiteBits(bits);
-        }
-        return finite;
+        return finiteFloats(reinterpret_cast<const unsigned char*>(positions), 3 * count);
     }
     bool ok = true;
     for (size_t i = 0; i < count; ++i, rows += 24) {

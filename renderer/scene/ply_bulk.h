@@ -15,6 +15,9 @@
 
 namespace penumbra {
 
+// Whether the `count` floats at `bytes` (any alignment) are all finite.
+bool finiteFloats(const unsigned char* bytes, size_t count);
+
 // `normals` null: rows of x y z; else x y z nx ny nz.
 bool copyFloatVertices(const unsigned char* rows, size_t count, Vec3* positions, Vec3* normals);
 

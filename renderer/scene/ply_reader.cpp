@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <type_traits>
@@ -35,7 +36,8 @@ struct MeshLayout {
 // The mesh as the rows are read: corners flat; faceSizes is kept from the first face that is
 // not a triangle on (polygons).
 struct MeshParts {
-    std::vector<Vec3> positions, normals;
+    VertexArray positions;
+    std::vector<Vec3> normals;
     std::vector<uint32_t> corners, faceSizes;
     bool polygons = false;
 };
@@ -130,20 +132,38 @@ bool triangleRows(const PlyElement& element) {
     return q.countType == PlyType::UInt8 && (q.type == PlyType::Int32 || q.type == PlyType::UInt32);
 }
 
+// The positions (returned) and normals, `count` each, to read vertex rows into; with
+// IndexedBuffers' padding, so that prepare() does not copy them again.
+std::vector<Vec3>& vertexRows(MeshParts& parts, size_t count, const MeshLayout& layout) {
+    std::vector<Vec3>& positions = parts.positions.owned();
+    positions.reserve(count + 1);
+    positions.resize(count);
+    if (layout.hasNormals) parts.normals.resize(count);
+    return positions;
+}
+
 // Reads the element's rows a block at a time where its layout and the byte order allow (and
 // every value checks out); false, with nothing read, where the general loop must read them.
+// Rows of float x y z viewed in place (`mapping` given) rather than copied where they lie 4-byte
+// aligned with 12 bytes of the file after them.
 template <typename Body>
 bool readBulk(Body& body, const PlyElement& element, bool isVertex, const MeshLayout& layout, size_t vertexCount,
-              MeshParts& parts) {
+              const std::shared_ptr<const void>& mapping, MeshParts& parts) {
     if constexpr (!std::is_same_v<Body, BinaryPlyBody<false>>) {
         return false;
     } else if (isVertex) {
         if (!floatVertexRows(element, layout)) return false;
-        const size_t bytes = size_t(element.count) * (layout.hasNormals ? 24 : 12);  // room() checked it fits
+        const size_t bytes = vertexCount * (layout.hasNormals ? 24 : 12);  // room() checked it fits
         const unsigned char* rows = body.next(bytes);
-        if (!rows || !copyFloatVertices(rows, size_t(element.count), parts.positions.data(),
-                                        layout.hasNormals ? parts.normals.data() : nullptr))
+        if (!rows) return false;
+        const size_t readable = body.bytesLeft() / sizeof(Vec3);
+        if (mapping && !layout.hasNormals && reinterpret_cast<uintptr_t>(rows) % alignof(Vec3) == 0 && readable > vertexCount) {
+            if (!finiteFloats(rows, 3 * vertexCount)) return false;
+            parts.positions = VertexArray::view(mapping, reinterpret_cast<const Vec3*>(rows), vertexCount, readable);
+        } else if (!copyFloatVertices(rows, vertexCount, vertexRows(parts, vertexCount, layout).data(),
+                                      layout.hasNormals ? parts.normals.data() : nullptr)) {
             return false;
+        }
         body.pass(bytes);
         return true;
     } else {
@@ -162,7 +182,8 @@ bool readBulk(Body& body, const PlyElement& element, bool isVertex, const MeshLa
 }
 
 template <typename Body>
-void readElements(Body& body, const PlyHeader& header, const MeshLayout& layout, MeshParts& parts) {
+void readElements(Body& body, const PlyHeader& header, const MeshLayout& layout, const std::shared_ptr<const void>& mapping,
+                  MeshParts& parts) {
     const size_t vertexCount = size_t(header.elements[layout.vertexElement].count);
     for (size_t e = 0; e < header.elements.size(); ++e) {
         const PlyElement& element = header.elements[e];
@@ -170,12 +191,8 @@ void readElements(Body& body, const PlyHeader& header, const MeshLayout& layout,
         if (element.properties.empty()) continue;  // rows of nothing
         const bool isVertex = e == layout.vertexElement, isFace = e == layout.faceElement;
         const std::vector<Role>* roles = isVertex ? &layout.vertexRoles : isFace ? &layout.faceRoles : nullptr;
-        if (isVertex) {
-            parts.positions.reserve(vertexCount + 1);  // with IndexedBuffers' padding, so that prepare() does not copy them
-            parts.positions.resize(vertexCount);
-            if (layout.hasNormals) parts.normals.resize(vertexCount);
-        }
-        if ((isVertex || isFace) && readBulk(body, element, isVertex, layout, vertexCount, parts)) continue;
+        if ((isVertex || isFace) && readBulk(body, element, isVertex, layout, vertexCount, mapping, parts)) continue;
+        std::vector<Vec3>* positions = isVertex ? &vertexRows(parts, vertexCount, layout) : nullptr;
         if (isFace) parts.corners.reserve(std::min(3 * size_t(element.count), body.bytesLeft()));  // each takes a byte at least
         for (uint64_t i = 0; i < element.count; ++i) {
             body.row(element, i);
@@ -194,7 +211,7 @@ void readElements(Body& body, const PlyHeader& header, const MeshLayout& layout,
                 }
             }
             if (isVertex) {
-                parts.positions[i] = Vec3(c[0], c[1], c[2]);
+                (*positions)[i] = Vec3(c[0], c[1], c[2]);
                 if (layout.hasNormals) {
                     const Vec3 n(c[3], c[4], c[5]);
                     // Shading normalises it in float: its squared length must be a normal float.
@@ -210,19 +227,19 @@ void readElements(Body& body, const PlyHeader& header, const MeshLayout& layout,
 
 }  // namespace
 
-TriangleMesh parsePly(std::string_view bytes, const std::string& name) {
+TriangleMesh parsePly(std::string_view bytes, const std::string& name, std::shared_ptr<const void> mapping) {
     const PlyHeader header = parsePlyHeader(bytes, name);
     const MeshLayout layout = layoutOf(header, bytes, name);
     MeshParts parts;
     if (header.format == PlyFormat::Ascii) {
         AsciiPlyBody body(bytes, header.bodyOffset, name);
-        readElements(body, header, layout, parts);
+        readElements(body, header, layout, mapping, parts);
     } else if ((header.format == PlyFormat::BinaryLittleEndian) == kLittleEndianHost) {
         BinaryPlyBody<false> body(bytes, header.bodyOffset, name);
-        readElements(body, header, layout, parts);
+        readElements(body, header, layout, mapping, parts);
     } else {
         BinaryPlyBody<true> body(bytes, header.bodyOffset, name);
-        readElements(body, header, layout, parts);
+        readElements(body, header, layout, mapping, parts);
     }
     if (parts.corners.empty()) throw Error(name + ": the file has no faces (element \"face\" has no rows)");
 

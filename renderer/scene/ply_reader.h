@@ -10,6 +10,7 @@
 // "name:line:column: face 7: …"; binary: "name: face 7 (byte 1234): …").
 #pragma once
 
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -17,7 +18,10 @@
 
 namespace penumbra {
 
-// `bytes` is the whole file; `name` names it in messages.
-TriangleMesh parsePly(std::string_view bytes, const std::string& name);
+// `bytes` is the whole file; `name` names it in messages. With `mapping`, what keeps `bytes`
+// alive, vertex rows of float x y z alone that lie 4-byte aligned in host byte order (and are
+// followed by 12 bytes more of the file, for Embree's 16-byte loads) are not copied: the mesh's
+// positions view them where they lie (vertex_array.h) and keep `mapping`.
+TriangleMesh parsePly(std::string_view bytes, const std::string& name, std::shared_ptr<const void> mapping = nullptr);
 
 }  // namespace penumbra

@@ -1,7 +1,7 @@
 // Mesh files through loadMesh and the "mesh" object: the format is chosen by content, not by
 // name; paths that are not regular files (a directory, a FIFO, a device, a symlink loop) are
-// refused by name without blocking; a placement that pushes vertices out of range is an error
-// at the transform's key path.
+// refused by name without blocking; binary PLY rows of float x y z that lie aligned are read in
+// place; a placement that pushes vertices out of range is an error at the transform's key path.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -14,6 +14,7 @@
 #include "geometry/triangle_mesh.h"
 #include "scene/loader.h"
 #include "scene/mesh_reader.h"
+#include "scene/ply_reader.h"
 #include "support/ply_writer.h"
 
 namespace penumbra {
@@ -82,6 +83,41 @@ TEST_F(MeshFile, PathsThatAreNotFilesAreRefusedWithoutBlocking) {
     const std::string loop = (dir_ / "a").string();
     EXPECT_EQ(loadError(loop), loop + ": cannot open the mesh: too many levels of symbolic links (a symlink loop?)");
     EXPECT_EQ(loadError(write("empty.obj", "")), write("empty.obj", "") + ": the file has no faces (no \"f\" statement)");
+}
+
+TEST_F(MeshFile, AlignedFloatRowsOfBinaryPlyAreReadInPlace) {
+    // The same file with its header 0–3 bytes longer: exactly one of the four puts the rows of
+    // float x y z 4-byte aligned in the mapping, where the positions view them (no copy); the
+    // others are copied. All give the parser's mesh of the same bytes, and Embree's 16-byte load
+    // of the last vertex stays inside the file (vertexCapacity) either way.
+    const std::string bytes = writePly(triangle());
+    const size_t comment = bytes.find("comment ") + 8;
+    int views = 0;
+    for (int pad = 0; pad < 4; ++pad) {
+        std::string padded = bytes;
+        padded.insert(comment, std::string(size_t(pad), '-'));
+        const size_t body = padded.find("end_header\n") + 11;
+        const std::string path = write("pad" + std::to_string(pad) + ".ply", padded);
+        const TriangleMesh loaded = loadMesh(path);
+        EXPECT_EQ(loaded.positions.isView(), body % 4 == 0) << pad;
+        views += loaded.positions.isView();
+        const TriangleMesh parsed = parsePly(padded, "m.ply");
+        EXPECT_FALSE(parsed.positions.isView());
+        EXPECT_EQ(loaded.positions, parsed.positions) << pad;
+        EXPECT_EQ(loaded.indices, parsed.indices) << pad;
+        EXPECT_GT(loaded.buffers().vertexCapacity, loaded.buffers().vertexCount) << pad;
+        // A "mesh" object keeps the view when nothing places it, and copies what a transform moves.
+        const std::string object = R"({"type": "mesh", "file": ")" + path + R"(")";
+        for (const bool placed : {false, true}) {
+            const LoadedScene s = loadSceneFromText(
+                R"({"objects": [)" + object + (placed ? R"(, "transform": {"translate": [0, 0, 5]}})" : "}") + "]}", "s.json",
+                dir_.string());
+            const auto& m = dynamic_cast<const TriangleMesh&>(*s.scene.geometries[0]);
+            EXPECT_EQ(m.positions.isView(), !placed && body % 4 == 0) << pad;
+            EXPECT_EQ(m.positions[1], placed ? Vec3(1, 0, 5) : Vec3(1, 0, 0)) << pad;
+        }
+    }
+    EXPECT_EQ(views, 1);
 }
 
 TEST_F(MeshFile, MeshObjectReadsPlyAndNamesTheFileKeyOnErrors) {
