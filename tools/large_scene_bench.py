@@ -9,7 +9,9 @@ sets), runs `penumbra SCENE --stats -q -t 2` at 320x180, 1 spp, `--runs` times, 
 with the other forms, and takes medians of: load seconds, BVH build seconds, peak resident
 memory, Embree's bytes and the geometry's own bytes per primitive, render Mrays/s. For the JSON
 form of L and cones-L it also times Python's json.load of the same file in the same rounds.
-Then tools/bench/integrator (integrator_bench) on the bulk L and XL scenes: the integrator's
+A second table orders the bulk forms by primitives seen: build seconds, bytes per primitive and
+Mrays/s as the scene grows (the README's scaling table). Then tools/bench/integrator
+(integrator_bench) on the bulk L and XL scenes: the integrator's
 Mrays/s against bare Embree tracing the same ray workload on the same Embree scene, 2 threads.
 Writes the tables, the machine and the commands to --report (tools/reports/large_scenes.md).
 """
@@ -97,6 +99,17 @@ def main():
             med(s["memory_bytes"]["geometry"] for s in runs) / stored,
             med(s["mrays_per_second"] for s in runs)))
     table = "\n".join(lines)
+    # How build time, memory and speed go with size: the bulk forms (the JSON forms build the
+    # same Embree scenes), by primitives seen — the README's scaling table.
+    scaling = ["| primitives seen | scene | build s | bytes/primitive (Embree + records) | Mrays/s |", "|---:|---|---:|---:|---:|"]
+    for size, form, path in sorted((k for k in scenes if k[1] == "bulk"), key=lambda k: primitives(results[k[:2]][0])[0]):
+        runs = results[(size, form)]
+        seen, stored = primitives(runs[0])
+        embree = med(s["memory_bytes"]["embree"] for s in runs) / stored
+        records = med(s["memory_bytes"]["geometry"] for s in runs) / stored
+        scaling.append(f"| {seen:,} | {size} | {med(s['seconds']['build'] for s in runs):.3f} | "
+                       f"{embree + records:.0f} ({embree:.0f} + {records:.0f}) | {med(s['mrays_per_second'] for s in runs):.2f} |")
+    scaling_table = "\n".join(scaling)
     json_lines = ["| scene | Penumbra load s (median) | Python json.load s (median) | ratio |", "|---|---:|---:|---:|"]
     for size, times in python.items():
         ours = med(s["seconds"]["load"] for s in results[(size, "json")])
@@ -128,6 +141,10 @@ the geometry's own records. "file MB" includes the .npy columns and the terrain 
 includes reading the terrain OBJ.
 
 {table}
+
+## Primitives → build, memory, speed (bulk forms; bytes per stored primitive)
+
+{scaling_table}
 
 ## Plain JSON against Python's json.load (same file, same rounds)
 
