@@ -182,7 +182,7 @@ std::unique_ptr<TriangleMesh> floorMesh(const ScenePlacement& at) {
     const int n = 64;
     const double h = at.floorHalfSize;
     for (int i = 0; i <= n; ++i)
-        for (int j = 0; j <= n; ++j) mesh->positions.push_back(at.world({-h + 2 * h * i / n, 0, -h + 2 * h * j / n}));
+        for (int j = 0; j <= n; ++j) mesh->positions.owned().push_back(at.world({-h + 2 * h * i / n, 0, -h + 2 * h * j / n}));
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
             const uint32_t a = uint32_t(i * (n + 1) + j), b = a + 1, c = a + uint32_t(n + 1), d = c + 1;

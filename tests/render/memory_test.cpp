@@ -75,7 +75,7 @@ TEST(Memory, MeshVerticesAreSharedWithEmbreeNotCopied) {
     for (GeometryList* list : {&shared, &copied}) {
         auto mesh = std::make_unique<TriangleMesh>();
         for (int j = 0; j <= cells; ++j)
-            for (int i = 0; i <= cells; ++i) mesh->positions.push_back({float(i), 0.01f * float((i * j) % 7), float(j)});
+            for (int i = 0; i <= cells; ++i) mesh->positions.owned().push_back({float(i), 0.01f * float((i * j) % 7), float(j)});
         for (int j = 0; j < cells; ++j)
             for (int i = 0; i < cells; ++i) {
                 const uint32_t a = uint32_t(j * (cells + 1) + i);
@@ -84,7 +84,7 @@ TEST(Memory, MeshVerticesAreSharedWithEmbreeNotCopied) {
         if (list == &shared)
             mesh->prepare(ShapeStorage::Auto);  // pads the vertices, so Embree may read them in place
         else
-            mesh->positions.shrink_to_fit();  // no padding: Embree must copy
+            mesh->positions.owned().shrink_to_fit();  // no padding: Embree must copy
         list->push_back(std::move(mesh));
     }
     const size_t vertexBytes = size_t(cells + 1) * (cells + 1) * sizeof(Vec3);

@@ -52,7 +52,7 @@ TEST(SelfIntersection, TrianglesNeverHitThemselves) {
             const Vec3 centre = randomVec(rng) * spread;
             const float size = 1e-3f + rng.next() * 10;
             for (int v = 0; v < 3; ++v) {
-                mesh->positions.push_back(centre + randomVec(rng) * size);
+                mesh->positions.owned().push_back(centre + randomVec(rng) * size);
                 mesh->indices.push_back(uint32_t(3 * t + v));
             }
         }
@@ -119,7 +119,7 @@ TEST(SelfIntersection, TessellatedPlanesNeverHitThemselves) {
                     for (int j = 0; j <= cells; ++j) {
                         const Vec3d p = offset + (e1 * double(i - cells / 2) + e2 * double(j - cells / 2)) * scale;
                         exact = exact && Vec3d(Vec3(p)) == p;
-                        mesh->positions.push_back(Vec3(p));
+                        mesh->positions.owned().push_back(Vec3(p));
                     }
                 if (!exact) continue;  // not flat in float at this offset and scale
                 ++planes;

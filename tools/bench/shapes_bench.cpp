@@ -116,11 +116,12 @@ Tessellation tessellate(Kind kind, const ShapeSpec& s, int triangles) {
 RenderScene tessellatedScene(Kind kind, const std::vector<ShapeSpec>& specs, int triangles, double& relativeError) {
     RenderScene scene;
     auto mesh = std::make_unique<TriangleMesh>();
+    std::vector<Vec3>& positions = mesh->positions.owned();
     relativeError = 0;
     for (const ShapeSpec& s : specs) {
         const Tessellation t = tessellate(kind, s, triangles);
-        const uint32_t first = uint32_t(mesh->positions.size());
-        mesh->positions.insert(mesh->positions.end(), t.positions.begin(), t.positions.end());
+        const uint32_t first = uint32_t(positions.size());
+        positions.insert(positions.end(), t.positions.begin(), t.positions.end());
         for (uint32_t i : t.indices) mesh->indices.push_back(first + i);
         relativeError = std::max(relativeError, t.maxError / s.maxRadius());
     }

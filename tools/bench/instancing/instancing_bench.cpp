@@ -47,7 +47,7 @@ std::unique_ptr<TriangleMesh> grid() {
     auto mesh = std::make_unique<TriangleMesh>();
     for (int j = 0; j <= g; ++j)
         for (int i = 0; i <= g; ++i)
-            mesh->positions.push_back({i / float(g), j / float(g), 0.1f * std::sin(i * 0.7f) * std::cos(j * 0.9f)});
+            mesh->positions.owned().push_back({i / float(g), j / float(g), 0.1f * std::sin(i * 0.7f) * std::cos(j * 0.9f)});
     for (int j = 0; j < g; ++j)
         for (int i = 0; i < g; ++i) {
             const uint32_t a = uint32_t(j * (g + 1) + i);
