@@ -3,9 +3,38 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 namespace penumbra {
+
+namespace {
+
+// The four ASCII digits at `p` as a number, four at a time (the loads are little-endian): false
+// when one of them is not a digit. A byte is '0'…'9' iff adding 0x46 and subtracting 0x30 both
+// leave its high bit clear (fast_float's test); then (v·10 + v>>8) pairs the digits in bytes 0 and 2.
+bool fourDigits(const char* p, uint32_t& value) {
+    uint32_t v;
+    std::memcpy(&v, p, 4);
+    if (((v + 0x46464646u) | (v - 0x30303030u)) & 0x80808080u) return false;
+    v -= 0x30303030u;
+    v = v * 10 + (v >> 8);
+    value = (v & 0xFF) * 100 + ((v >> 16) & 0xFF);
+    return true;
+}
+
+// Appends the digits from `p` on to `mantissa` (modulo 2^64: the caller counts the digits) and
+// returns where they end; four at a time where four lie before `end` (the literal's own bytes).
+const char* appendDigits(const char* p, const char* end, uint64_t& mantissa) {
+    if constexpr (__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__) {
+        uint32_t four;
+        for (; end - p >= 4 && fourDigits(p, four); p += 4) mantissa = mantissa * 10000 + four;
+    }
+    for (unsigned d; p != end && (d = unsigned(*p - '0')) < 10; ++p) mantissa = mantissa * 10 + d;
+    return p;
+}
+
+}  // namespace
 
 // Most literals take Clinger's fast path: a mantissa below 2^53 is exact in a double, as is 10^k
 // for k <= 22, so one multiplication or division rounds correctly. The rest go to
@@ -23,15 +52,14 @@ bool parseJsonNumber(std::string_view literal, JsonNumber& out) {
     // (10^19 < 2^64); more, and it has wrapped, which the count says.
     uint64_t mantissa = 0;
     const char* const digitsBegin = p;
-    unsigned d;
-    for (; p != end && (d = unsigned(*p - '0')) < 10; ++p) mantissa = mantissa * 10 + d;
+    p = appendDigits(p, end, mantissa);
     size_t digits = size_t(p - digitsBegin);
     int exponent = 0;  // of ten, applied to the mantissa
     bool integral = true;
     if (p != end && *p == '.') {
         integral = false;
         const char* const fraction = ++p;
-        for (; p != end && (d = unsigned(*p - '0')) < 10; ++p) mantissa = mantissa * 10 + d;
+        p = appendDigits(p, end, mantissa);
         digits += size_t(p - fraction);
         exponent = -int(p - fraction);
     }
