@@ -160,9 +160,9 @@ bool readBulk(Body& body, const PlyElement& element, bool isVertex, const MeshLa
         if (mapping && !layout.hasNormals && reinterpret_cast<uintptr_t>(rows) % alignof(Vec3) == 0 && readable > vertexCount) {
             if (!finiteFloats(rows, 3 * vertexCount)) return false;
             parts.positions = VertexArray::view(mapping, reinterpret_cast<const Vec3*>(rows), vertexCount, readable);
-        } else if (!copyFloatVertices(rows, vertexCount, vertexRows(parts, vertexCount, layout).data(),
-                                      layout.hasNormals ? parts.normals.data() : nullptr)) {
-            return false;
+        } else {
+            Vec3* positions = vertexRows(parts, vertexCount, layout).data();  // sizes the normals too
+            if (!copyFloatVertices(rows, vertexCount, positions, layout.hasNormals ? parts.normals.data() : nullptr)) return false;
         }
         body.pass(bytes);
         return true;
