@@ -65,6 +65,11 @@ const Param* Params::tableRow(std::string_view key) const {
 }
 
 const Param& Params::row(std::string_view key) const {
+    // A key the object has was looked up when it was constructed: its row is the one the tables
+    // give (for an excluded key none, and the tables below fail). Most reads end here, after a
+    // scan of the object's few members instead of every table.
+    for (size_t i = 0, n = self().memberCount(); i < n; ++i)
+        if (const Param* p = rows_[i]; p && p->key.size() == key.size() && p->key[0] == key[0] && p->key == key) return *p;
     // A key a parser reads but its tables do not list would be undocumented: a bug, not input.
     const bool applies = excluded_.empty() || std::find(excluded_.begin(), excluded_.end(), key) == excluded_.end();
     for (const TypeSpec* const* t = tablesBegin(); t != tablesEnd(); ++t)
