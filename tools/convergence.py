@@ -24,13 +24,29 @@ What it does, for one scene:
    back to scalar_rgb where it does not render, as tools/compare_mitsuba.py decides; the
    report says which ran), the scene is loaded once, one mi.render at the first rung's spp
    warms up the JIT (reported, not counted), then every rung is timed --repeats times.
+   A pbrt-v3 strategy renders the scene as tools/export_pbrt.py converts it (Whitted
+   integrator, stratified sampler with Penumbra's grid, cones as fine meshes), after the --set
+   globals, with the binary of --pbrt or $PENUMBRA_PBRT (skipped, and the report says so,
+   without one; pbrt-v3 is not in Debian, README "Against pbrt-v3"):
+       "name": {"renderer": "pbrt", "ladder": {"spp": [1, 2, 4, ...]}}
+   pbrt-v3 prints no render time with --quiet, so a config with pbrt strategies must say
+   "timing": "process_cpu" (below), which times Penumbra's strategies the same way.
+   The --repeats runs of the Penumbra and pbrt rungs are interleaved: round after round through
+   every rung of every strategy, so that a change of the machine's load hits all alike.
 3. Writes OUT/convergence.csv, OUT/convergence.png (relMSE against seconds, log-log, one curve
    per strategy) and OUT/convergence.md (time to error per strategy, then every render);
    OUT is out/convergence/<scene stem>/ unless --out-dir says otherwise.
 
 Time: the median of the repeats, all runs with the same thread count (-t; Dr.Jit's for Mitsuba).
-Penumbra: `seconds.render` from its --stats JSON (rendering only: no loading, BVH build or
-writing). Mitsuba: wall clock of mi.render(scene, spp=N, seed=--seed) and the conversion of its
+The config's "timing" says how Penumbra and pbrt are timed:
+- "render" (the default): Penumbra's `seconds.render` from its --stats JSON (rendering only: no
+  loading, BVH build or writing);
+- "process_cpu": the CPU time (user + system, of the process and its threads) of the renderer's
+  whole process minus that of the same command rendering one pixel (film.pixel_bounds [0,1,0,1]):
+  what is left is the cost of the pixels (no start-up, parsing, BVH build), measured as work, so
+  that it holds on a loaded machine where wall clocks wait for the CPU. Penumbra then writes
+  uncompressed EXR, pbrt PFM.
+Mitsuba: wall clock of mi.render(scene, spp=N, seed=--seed) and the conversion of its
 result to a numpy array (which waits for the kernel). Rays: penumbra's `rays.total` (n/a for
 Mitsuba). Errors are of the first run (the renderers are deterministic for a seed).
 
@@ -51,6 +67,7 @@ import hashlib
 import json
 import math
 import os
+import resource
 import shlex
 import statistics
 import subprocess
@@ -61,6 +78,7 @@ from pathlib import Path
 import numpy as np
 
 import export_mitsuba
+import export_pbrt
 
 try:
     import flip_evaluator
@@ -116,17 +134,31 @@ def override(key, value):
     return f"{key}={json.dumps(value, separators=(',', ':'))}"
 
 
+TIMINGS = ("render", "process_cpu")
+
+
 def load_config(path):
-    """(reference overrides, {strategy: spec}) from the JSON config; a spec is
-    {"renderer": "penumbra", "rungs": [rung overrides, ...]} or
-    {"renderer": "mitsuba", "variant": name, "spp": [spp, ...]}."""
+    """(reference overrides, {strategy: spec}, timing) from the JSON config; a spec is
+    {"renderer": "penumbra", "rungs": [rung overrides, ...]},
+    {"renderer": "mitsuba", "variant": name, "spp": [spp, ...]} or
+    {"renderer": "pbrt", "spp": [spp, ...]}; timing is one of TIMINGS."""
     config = json.loads(Path(path).read_text())
-    unknown = set(config) - {"reference", "strategies"}
+    unknown = set(config) - {"reference", "strategies", "timing"}
     if unknown or "strategies" not in config:
-        sys.exit(f"{path}: needs \"strategies\" and allows \"reference\"; unknown: {sorted(unknown)}")
+        sys.exit(f"{path}: needs \"strategies\" and allows \"reference\" and \"timing\"; "
+                 f"unknown: {sorted(unknown)}")
+    timing = config.get("timing", "render")
+    if timing not in TIMINGS:
+        sys.exit(f"{path}: \"timing\" must be one of {list(TIMINGS)}, not {timing!r}")
     reference = [override(k, v) for k, v in config.get("reference", {}).items()]
     strategies = {name: strategy(path, name, spec) for name, spec in config["strategies"].items()}
-    return reference, strategies
+    renderers = {spec["renderer"] for spec in strategies.values()}
+    if "pbrt" in renderers and timing != "process_cpu":
+        sys.exit(f"{path}: pbrt-v3 prints no render time: a config with pbrt strategies needs "
+                 f"\"timing\": \"process_cpu\"")
+    if "mitsuba" in renderers and timing != "render":
+        sys.exit(f"{path}: Mitsuba renders in this process: its strategies need \"timing\": \"render\"")
+    return reference, strategies, timing
 
 
 def strategy(path, name, spec):
@@ -135,17 +167,34 @@ def strategy(path, name, spec):
         return {"renderer": "penumbra", "rungs": strategy_rungs(path, name, spec)}
     if renderer == "mitsuba":
         return mitsuba_strategy(path, name, spec)
-    sys.exit(f"{path}: strategy {name}: renderer must be \"penumbra\" or \"mitsuba\", not {renderer!r}")
+    if renderer == "pbrt":
+        return pbrt_strategy(path, name, spec)
+    sys.exit(f"{path}: strategy {name}: renderer must be \"penumbra\", \"mitsuba\" or \"pbrt\", "
+             f"not {renderer!r}")
+
+
+def spp_ladder(spec):
+    """The positive integers of spec's {"ladder": {"spp": [...]}}, or None."""
+    ladder = spec.get("ladder")
+    spp = ladder["spp"] if isinstance(ladder, dict) and list(ladder) == ["spp"] else None
+    ok = isinstance(spp, list) and spp and all(isinstance(n, int) and n > 0 for n in spp)
+    return spp if ok else None
 
 
 def mitsuba_strategy(path, name, spec):
-    ladder = spec.get("ladder")
-    spp = ladder["spp"] if isinstance(ladder, dict) and list(ladder) == ["spp"] else None
-    if (set(spec) != {"renderer", "variant", "ladder"} or not isinstance(spec["variant"], str)
-            or not isinstance(spp, list) or not spp or not all(isinstance(n, int) and n > 0 for n in spp)):
+    spp = spp_ladder(spec)
+    if set(spec) != {"renderer", "variant", "ladder"} or not isinstance(spec["variant"], str) or spp is None:
         sys.exit(f"{path}: strategy {name}: a Mitsuba strategy is {{\"renderer\": \"mitsuba\", "
                  f"\"variant\": NAME, \"ladder\": {{\"spp\": [positive integers]}}}}")
     return {"renderer": "mitsuba", "variant": spec["variant"], "spp": spp}
+
+
+def pbrt_strategy(path, name, spec):
+    spp = spp_ladder(spec)
+    if set(spec) != {"renderer", "ladder"} or spp is None:
+        sys.exit(f"{path}: strategy {name}: a pbrt strategy is {{\"renderer\": \"pbrt\", "
+                 f"\"ladder\": {{\"spp\": [positive integers]}}}}")
+    return {"renderer": "pbrt", "spp": spp}
 
 
 def strategy_rungs(path, name, spec):
@@ -164,17 +213,26 @@ def strategy_rungs(path, name, spec):
 
 # ---- rendering -----------------------------------------------------------------------------
 
+def run_process(cmd, cwd=None):
+    """Runs cmd to completion; its CPU seconds (user + system, all its threads)."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=cwd)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if proc.returncode != 0:
+        sys.exit(f"convergence: render failed ({proc.returncode}): {shlex.join(cmd)}\n{proc.stderr}")
+    return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
 def render(penumbra, scene, exr, overrides, threads):
-    """Renders scene to exr with the overrides; returns penumbra's stats (--stats JSON)."""
+    """Renders scene to exr with the overrides; (penumbra's stats (--stats JSON), the process'
+    CPU seconds)."""
     stats = exr.with_suffix(".stats.json")
     cmd = [str(penumbra), str(scene), "-o", str(exr), "-t", str(threads), "--quiet",
            f"--stats={stats}"]
     for o in overrides:
         cmd += ["--set", o]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    if proc.returncode != 0:
-        sys.exit(f"convergence: render failed ({proc.returncode}): {shlex.join(cmd)}\n{proc.stderr}")
-    return json.loads(stats.read_text())
+    cpu = run_process(cmd)
+    return json.loads(stats.read_text()), cpu
 
 
 def read_rgb(exr):
@@ -201,7 +259,7 @@ def reference(args, outdir, overrides):
             return read_rgb(exr), record
     record_path.unlink(missing_ok=True)  # never a record beside an image it does not describe
     print(f"convergence: rendering the reference ({' '.join(overrides)})", file=sys.stderr)
-    record = {"key": key, "stats": render(args.penumbra, args.scene, exr, overrides, args.threads)}
+    record = {"key": key, "stats": render(args.penumbra, args.scene, exr, overrides, args.threads)[0]}
     record_path.write_text(json.dumps(record, indent=2, sort_keys=True) + "\n")
     return read_rgb(exr), record
 
@@ -211,12 +269,83 @@ def errors(image, ref):
             "flip": flip(image, ref)}
 
 
-def measure(args, exr, overrides, ref):
-    """One rung: renders it --repeats times; a CSV row (less strategy and settings)."""
-    runs = [render(args.penumbra, args.scene, exr, overrides, args.threads)
-            for _ in range(args.repeats)]
-    return {"seconds": statistics.median(r["seconds"]["render"] for r in runs),
-            "rays": runs[0]["rays"]["total"], **errors(read_rgb(exr), ref)}
+# "process_cpu" timing subtracts the same command rendering this one pixel.
+ONE_PIXEL = ["film.crop_window=null", "film.pixel_bounds=[0,1,0,1]"]
+
+
+def pixels_cost(cpu, setup, command):
+    if cpu <= setup:
+        sys.exit(f"convergence: {command}: the one-pixel run took as long as the rung "
+                 f"({setup:.3f} s ≥ {cpu:.3f} s CPU); give the ladder more samples")
+    return cpu - setup
+
+
+def penumbra_rung(args, exr, overrides, timing):
+    """(run, image) of a Penumbra rung: run() renders it once -> (seconds, rays)."""
+    if timing == "process_cpu":
+        overrides = overrides + ['output.compression="none"']
+
+    def run():
+        stats, cpu = render(args.penumbra, args.scene, exr, overrides, args.threads)
+        if timing == "render":
+            return stats["seconds"]["render"], stats["rays"]["total"]
+        _, setup = render(args.penumbra, args.scene, exr.with_name(exr.stem + "-pixel.exr"),
+                          overrides + ONE_PIXEL, args.threads)
+        return pixels_cost(cpu, setup, f"{exr.stem}"), stats["rays"]["total"]
+
+    return run, lambda: read_rgb(exr)
+
+
+def pbrt_rung(args, workdir, scene, stem, spp):
+    """(run, image) of a pbrt-v3 rung: writes its scene and its one-pixel twin into workdir;
+    run() renders both once -> (seconds, None)."""
+    def export(name, scene):
+        text = export_pbrt.pbrt_scene(scene, f"{name}.pfm", spp)
+        (workdir / f"{name}.pbrt").write_text(text)
+        return [str(args.pbrt), "--nthreads", str(args.threads), "--quiet", f"{name}.pbrt"]
+
+    one_pixel = json.loads(json.dumps(scene))
+    for assignment in ONE_PIXEL:
+        apply_override(one_pixel, assignment)
+    full, pixel = export(stem, scene), export(f"{stem}-pixel", one_pixel)
+
+    def run():
+        cpu, setup = run_process(full, cwd=workdir), run_process(pixel, cwd=workdir)
+        return pixels_cost(cpu, setup, f"pbrt {stem}"), None
+
+    return run, lambda: export_pbrt.read_pfm(workdir / f"{stem}.pfm")
+
+
+def pbrt_scene(args, name):
+    """The scene with the --set globals applied, for export_pbrt; its warnings are printed."""
+    scene = export_mitsuba.read_scene(args.scene)
+    for assignment in args.set:
+        apply_override(scene, assignment)
+    try:
+        export_pbrt.pbrt_scene(scene, "check.pfm", 1,
+                               warn=lambda message: print(f"convergence: {name}: {message}", file=sys.stderr))
+    except export_pbrt.ExportError as e:
+        sys.exit(f"convergence: {name}: {args.scene}: {e}")
+    return scene
+
+
+def interleaved(rungs, repeats, ref):
+    """CSV rows of the rungs [(strategy, settings, run, image)], run() called `repeats` times
+    round after round through all rungs (a change of load hits all alike); seconds are the
+    median, rays and errors those of the first run and of the image (renders are deterministic)."""
+    runs = [[] for _ in rungs]
+    for repeat in range(repeats):
+        for (name, settings, run, _), mine in zip(rungs, runs):
+            print(f"convergence: {name} {settings} (run {repeat + 1} of {repeats})", file=sys.stderr)
+            mine.append(run())
+    rows = []
+    for (name, settings, _, image), mine in zip(rungs, runs):
+        x = image()
+        if x.shape != ref.shape:
+            sys.exit(f"convergence: {name}: image {x.shape} unlike the reference's {ref.shape}")
+        rows.append({"strategy": name, "settings": settings, "rays": mine[0][1],
+                     "seconds": statistics.median(seconds for seconds, _ in mine), **errors(x, ref)})
+    return rows
 
 
 def apply_override(scene, assignment):
@@ -330,7 +459,16 @@ def machine():
     return f"{len(os.sched_getaffinity(0))} cores (nproc), {model}"
 
 
-def markdown(args, command, rows, strategies, ref_record, ref_config, mitsuba_runs):
+def seconds_line(args, timing):
+    if timing == "render":
+        return f"Penumbra's `seconds.render`, median of {args.repeats} runs"
+    return (f"CPU time (user + system) of the renderer's whole process minus that of the same "
+            f"command rendering one pixel (`{' '.join(ONE_PIXEL)}`): the pixels' cost without "
+            f"start-up, parsing or BVH build, the same for Penumbra and pbrt-v3; median of "
+            f"{args.repeats} runs, interleaved round after round through all rungs")
+
+
+def markdown(args, command, rows, strategies, ref_record, ref_config, timing, mitsuba_runs, load):
     ref_stats = ref_record["stats"]
     width, height = ref_stats["image"]["width"], ref_stats["image"]["height"]
     lines = [
@@ -342,7 +480,8 @@ def markdown(args, command, rows, strategies, ref_record, ref_config, mitsuba_ru
         f"- reference: `{' '.join(ref_config)}`, seed {args.reference_seed} "
         f"({ref_stats['image']['spp']} spp used, {ref_stats['seconds']['render']:.1f} s); "
         f"ladder seed {args.seed}",
-        f"- seconds: Penumbra's `seconds.render`, median of {args.repeats} runs; errors against the "
+        f"- load average (1, 5, 15 min) before and after the ladders: {load[0]}, {load[1]}",
+        f"- seconds: {seconds_line(args, timing)}; errors against the "
         f"reference over R, G, B: relMSE = mean((x−r)²/(r²+0.01)), SMAPE = "
         f"mean(|x−r|/(|x|+|r|+0.01)), RMSE in W·sr⁻¹·m⁻², mean HDR-FLIP",
     ]
@@ -354,6 +493,16 @@ def markdown(args, command, rows, strategies, ref_record, ref_config, mitsuba_ru
             f"(first mi.render, {strategies[name]['spp'][0]} spp, not counted) {run['warmup']:.2f} s; "
             f"seconds: wall clock of mi.render and the conversion to numpy, median of "
             f"{args.repeats} runs")
+    for name, spec in strategies.items():
+        if spec["renderer"] != "pbrt":
+            continue
+        if args.pbrt is None:
+            lines.append(f"- {name}: skipped, no pbrt-v3 binary (--pbrt or $PENUMBRA_PBRT)")
+            continue
+        lines.append(
+            f"- {name}: pbrt-v3 `{args.pbrt}`, scene from tools/export_pbrt.py (`whitted` integrator, "
+            f"maxdepth = max_depth + 1; `stratified` sampler on Penumbra's nx×ny grid, box filter; cones "
+            f"as 2048-segment meshes), `--nthreads {args.threads} --quiet`, PFM output")
     lines += [
         "",
         "## Seconds to reach relMSE",
@@ -361,7 +510,7 @@ def markdown(args, command, rows, strategies, ref_record, ref_config, mitsuba_ru
         "| strategy | " + " | ".join(f"relMSE {t:g}" for t in args.targets) + " |",
         "|---|" + "---|" * len(args.targets),
     ]
-    for name in strategies:
+    for name in dict.fromkeys(r["strategy"] for r in rows):
         mine = [r for r in rows if r["strategy"] == name]
         lines.append(f"| {name} | " + " | ".join(format_time_to_error(mine, t)
                                                  for t in args.targets) + " |")
@@ -398,6 +547,9 @@ def parse_args(argv):
     p.add_argument("--out-dir", type=Path, help="default: out/convergence/<scene stem>/")
     p.add_argument("--markdown-out", type=Path, help="also write the markdown table here")
     p.add_argument("--penumbra", type=Path, default=build / "penumbra", help="renderer binary")
+    p.add_argument("--pbrt", type=Path, default=os.environ.get("PENUMBRA_PBRT") or None,
+                   help="pbrt-v3 binary for \"renderer\": \"pbrt\" strategies (default: $PENUMBRA_PBRT; "
+                        "without one they are skipped)")
     p.add_argument("--fresh-reference", action="store_true", help="re-render a cached reference")
     args = p.parse_args(argv)
     if args.seed == args.reference_seed:
@@ -410,32 +562,46 @@ def parse_args(argv):
 def main(argv):
     args = parse_args(argv[1:])
     command = shlex.join([os.path.relpath(argv[0])] + argv[1:])
-    ref_config, strategies = load_config(args.config)
+    ref_config, strategies, timing = load_config(args.config)
     outdir = args.out_dir or ROOT / "out" / "convergence" / args.scene.stem
     (outdir / "renders").mkdir(parents=True, exist_ok=True)
+    if args.pbrt is not None and not os.access(args.pbrt, os.X_OK):
+        sys.exit(f"convergence: --pbrt {args.pbrt}: not an executable")
 
     ref_overrides = args.set + ref_config + [f"render.seed={args.reference_seed}"] + TOOL_OVERRIDES
     ref, ref_record = reference(args, outdir, ref_overrides)
 
-    rows, mitsuba_runs = [], {}
+    load_before = " ".join(f"{x:.2f}" for x in os.getloadavg())
+    rows_of, mitsuba_runs, rungs = {}, {}, []
     for name, spec in strategies.items():
         if spec["renderer"] == "mitsuba":
             print(f"convergence: {name} (Mitsuba) spp {spec['spp']}", file=sys.stderr)
-            mitsuba_rows, mitsuba_runs[name] = measure_mitsuba(args, outdir, name, spec, ref)
-            rows += mitsuba_rows
-            continue
-        for i, settings in enumerate(spec["rungs"]):
-            print(f"convergence: {name} {' '.join(settings)}", file=sys.stderr)
-            overrides = args.set + settings + [f"render.seed={args.seed}"] + TOOL_OVERRIDES
-            exr = outdir / "renders" / f"{name}-{i:02d}.exr"
-            rows.append({"strategy": name, "settings": " ".join(settings),
-                         **measure(args, exr, overrides, ref)})
+            rows_of[name], mitsuba_runs[name] = measure_mitsuba(args, outdir, name, spec, ref)
+        elif spec["renderer"] == "pbrt":
+            if args.pbrt is None:
+                print(f"convergence: {name} skipped: no pbrt-v3 binary (--pbrt or $PENUMBRA_PBRT)",
+                      file=sys.stderr)
+                continue
+            workdir = outdir / "pbrt"
+            workdir.mkdir(exist_ok=True)
+            scene = pbrt_scene(args, name)
+            rungs += [(name, f"spp={spp}", *pbrt_rung(args, workdir, scene, f"{name}-{i:02d}", spp))
+                      for i, spp in enumerate(spec["spp"])]
+        else:
+            for i, settings in enumerate(spec["rungs"]):
+                overrides = args.set + settings + [f"render.seed={args.seed}"] + TOOL_OVERRIDES
+                exr = outdir / "renders" / f"{name}-{i:02d}.exr"
+                rungs.append((name, " ".join(settings), *penumbra_rung(args, exr, overrides, timing)))
+    for row in interleaved(rungs, args.repeats, ref):
+        rows_of.setdefault(row["strategy"], []).append(row)
+    rows = [row for name in strategies for row in rows_of.get(name, [])]
+    load = (load_before, " ".join(f"{x:.2f}" for x in os.getloadavg()))
 
     write_csv(outdir / "convergence.csv", rows)
     width, height = ref_record["stats"]["image"]["width"], ref_record["stats"]["image"]["height"]
     write_plot(outdir / "convergence.png", rows, args.targets,
                f"{args.scene.name}, {width}×{height}, {args.threads} threads")
-    table = markdown(args, command, rows, strategies, ref_record, ref_config, mitsuba_runs)
+    table = markdown(args, command, rows, strategies, ref_record, ref_config, timing, mitsuba_runs, load)
     (outdir / "convergence.md").write_text(table)
     if args.markdown_out:
         args.markdown_out.parent.mkdir(parents=True, exist_ok=True)

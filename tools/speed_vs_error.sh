@@ -11,10 +11,14 @@
 #  3. The per-pixel shadow strategies (tools/convergence_shadows.json) on analytic_wall and default,
 #     and the counts after a specular bounce (tools/convergence_specular.json) on whitted, 192×144 →
 #     tools/reports/convergence_{shadows,specular}_<scene>.md (tools/reports/shadows.md reads them).
+#  4. Penumbra against pbrt-v3's Whitted integrator on issue 13's Whitted scene at 400×300
+#     (tools/convergence_pbrt.json: both timed as CPU time of the whole process less a one-pixel
+#     run) → tools/reports/convergence_pbrt_whitted.{md,png}. pbrt-v3 is not in Debian and is not
+#     built here: give its binary as PENUMBRA_PBRT (README, "Against pbrt-v3"); skipped without.
 # Extra arguments go to every convergence.py call (e.g. --repeats 5). About 60 minutes on 2 cores.
-# PARTS picks the parts to run (default "ladders mitsuba shadows"), e.g. PARTS=mitsuba.
+# PARTS picks the parts to run (default "ladders mitsuba shadows pbrt"), e.g. PARTS=mitsuba.
 set -euo pipefail
-PARTS="${PARTS:-ladders mitsuba shadows}"
+PARTS="${PARTS:-ladders mitsuba shadows pbrt}"
 part() { [[ " $PARTS " == *" $1 "* ]]; }
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 mkdir -p "$ROOT/tools/reports"
@@ -51,3 +55,13 @@ if part shadows; then for pair in shadows:analytic_wall shadows:default specular
     --out-dir "$ROOT/out/convergence/${config}_$scene" --markdown-out "$ROOT/tools/reports/convergence_${config}_$scene.md" "$@"
   cp "$ROOT/out/convergence/${config}_$scene/convergence.png" "$ROOT/tools/reports/convergence_${config}_$scene.png"
 done; fi
+if part pbrt; then
+  if [ -x "${PENUMBRA_PBRT:-}" ]; then
+    "$ROOT/tools/convergence.sh" "$ROOT/scenes/whitted.json" --config "$ROOT/tools/convergence_pbrt.json" \
+      --targets 1e-3,1e-4 --threads 2 --repeats 3 --out-dir "$ROOT/out/convergence/pbrt_whitted" \
+      --markdown-out "$ROOT/tools/reports/convergence_pbrt_whitted.md" "$@"
+    cp "$ROOT/out/convergence/pbrt_whitted/convergence.png" "$ROOT/tools/reports/convergence_pbrt_whitted.png"
+  else
+    echo "speed_vs_error: part pbrt skipped: PENUMBRA_PBRT is not a pbrt-v3 binary (README, \"Against pbrt-v3\")" >&2
+  fi
+fi

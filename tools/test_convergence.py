@@ -1,6 +1,7 @@
 """Tests of tools/convergence.py's metrics, time-to-error interpolation, config parsing, scene
-overrides and in-process ladders, on synthetic numpy images and ladders (no renderer); the last
-test renders with penumbra and Mitsuba and is skipped without them. Run: tools/convergence.sh
+overrides, in-process and interleaved ladders, and of tools/export_pbrt.py's mapping and PFM
+reader, on synthetic numpy images, ladders and scenes (no renderer); the last test renders with
+penumbra and Mitsuba and is skipped without them. Run: tools/convergence.sh
 --test, or inside .venv-tools `python3 -m pytest tools/test_convergence.py`."""
 import csv
 import importlib.util
@@ -14,6 +15,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import convergence as cv  # noqa: E402
+import export_pbrt  # noqa: E402
 
 
 def reference_image():
@@ -93,8 +95,9 @@ def test_config_rungs_zip_the_ladder_lists(tmp_path):
     config.write_text('{"reference": {"render.spp": 64},'
                       ' "strategies": {"s": {"set": {"render.shadow_samples.max": 8},'
                       ' "ladder": {"render.spp": [1, 4], "camera.vfov": [30, 40.5]}}}}')
-    reference, strategies = cv.load_config(config)
+    reference, strategies, timing = cv.load_config(config)
     assert reference == ["render.spp=64"]
+    assert timing == "render"
     assert strategies == {"s": {"renderer": "penumbra", "rungs": [
         ["render.shadow_samples.max=8", "render.spp=1", "camera.vfov=30"],
         ["render.shadow_samples.max=8", "render.spp=4", "camera.vfov=40.5"]]}}
@@ -115,7 +118,21 @@ def test_config_mitsuba_strategy(tmp_path):
         "m": {"renderer": "mitsuba", "variant": "llvm_ad_rgb", "spp": [1, 2, 4]}}
 
 
+def test_config_pbrt_strategy_needs_process_timing(tmp_path):
+    strategies = {"p": {"renderer": "penumbra", "ladder": {"render.spp": [1]}},
+                  "b": {"renderer": "pbrt", "ladder": {"spp": [1, 4]}}}
+    config = tmp_path / "c.json"
+    config.write_text(json.dumps({"timing": "process_cpu", "strategies": strategies}))
+    assert cv.load_config(config)[1:] == ({"p": {"renderer": "penumbra", "rungs": [["render.spp=1"]]},
+                                           "b": {"renderer": "pbrt", "spp": [1, 4]}}, "process_cpu")
+    with pytest.raises(SystemExit):  # pbrt prints no render time: "render" timing cannot hold it
+        cv.load_config(write_config(tmp_path, strategies))
+
+
 @pytest.mark.parametrize("spec", [
+    {"renderer": "pbrt", "ladder": {"spp": [0]}},
+    {"renderer": "pbrt", "ladder": {"render.spp": [1]}},
+    {"renderer": "pbrt", "variant": "x", "ladder": {"spp": [1]}},
     {"renderer": "mitsuba", "ladder": {"spp": [1]}},                                      # no variant
     {"renderer": "mitsuba", "variant": "scalar_rgb", "ladder": {"render.spp": [1]}},      # not spp
     {"renderer": "mitsuba", "variant": "scalar_rgb", "ladder": {"spp": []}},
@@ -164,6 +181,94 @@ def test_ladder_rows_reject_an_image_unlike_the_reference():
     ref = reference_image()
     with pytest.raises(SystemExit):
         cv.ladder_rows("m", [1], lambda spp: (ref[:-1], 1.0), 1, ref)
+
+
+def test_interleaved_runs_round_after_round_and_takes_medians():
+    ref = reference_image()
+    calls = []
+
+    def rung(name, times):
+        def run():
+            calls.append(name)
+            return times[calls.count(name) - 1], 7
+        return name, "spp=1", run, lambda: ref * 1.1
+
+    rows = cv.interleaved([rung("a", [3.0, 1.0, 2.0]), rung("b", [9.0, 8.0, 7.0])], 3, ref)
+    assert calls == ["a", "b"] * 3  # a change of load during the runs hits both alike
+    assert [(r["strategy"], r["seconds"], r["rays"]) for r in rows] == [("a", 2.0, 7), ("b", 8.0, 7)]
+    assert rows[0]["relmse"] == pytest.approx(cv.relmse(ref * 1.1, ref))
+
+
+def test_pixels_cost_subtracts_the_one_pixel_run():
+    assert cv.pixels_cost(1.25, 0.25, "x") == 1.0
+    with pytest.raises(SystemExit):
+        cv.pixels_cost(0.2, 0.25, "x")
+
+
+# A portrait 3×5 film, one quad light and one sphere: every number the exporter maps.
+TINY_SCENE = {
+    "film": {"width": 3, "height": 5},
+    "camera": {"position": [0, 1, -4], "look_at": [0, 1, 0], "vfov": 60},
+    "render": {"spp": 10, "max_depth": 2},
+    "materials": {"glass": {"type": "glass", "ior": 1.33}},
+    "lights": [{"type": "quad", "corner": [-1, 3, -1], "edge_u": [2, 0, 0], "edge_v": [0, 0, 1],
+                "radiance": [5, 6, 7]}],
+    "objects": [{"type": "sphere", "center": [0.5, 1, 0.25], "radius": 0.75, "material": "glass"}],
+}
+
+
+def test_export_pbrt_maps_camera_film_sampler_light_and_sphere():
+    lines = export_pbrt.pbrt_scene(json.loads(json.dumps(TINY_SCENE)), "x.pfm").splitlines()
+    # pbrt's fov is the shorter (horizontal) axis' angle: tan(fov/2) = tan(30°)·3/5.
+    fov = 2 * math.degrees(math.atan(math.tan(math.radians(30)) * 3 / 5))
+    assert lines[1:4] == ["Scale -1 1 1", "LookAt 0 1 -4  0 1 0  0 1 0",
+                          f'Camera "perspective" "float fov" [ {fov:.9g} ]']
+    assert 'Film "image" "integer xresolution" [ 3 ] "integer yresolution" [ 5 ] "string filename" "x.pfm"' in lines
+    # 10 spp: Penumbra's grid nx = 3, ny = 4 (12 samples); max_depth 2 bounces: pbrt's maxdepth 3.
+    assert 'Sampler "stratified" "integer xsamples" [ 3 ] "integer ysamples" [ 4 ] "bool jitter" "true"' in lines
+    assert 'Integrator "whitted" "integer maxdepth" [ 3 ]' in lines
+    assert '  AreaLightSource "diffuse" "rgb L" [ 5 6 7 ]' in lines
+    # The light's triangles run corner, +u, +u+v, +v: counter-clockwise about u × v (−y, down).
+    assert '    "point P" [ -1 3 -1 1 3 -1 1 3 0 -1 3 0 ]' in lines
+    assert '    "integer indices" [ 0 1 2 0 2 3 ]' in lines
+    sphere = lines.index('  Translate 0.5 1 0.25')
+    assert lines[sphere - 1] == '  Material "glass" "float index" [ 1.33 ] "rgb Kr" [ 1 1 1 ] "rgb Kt" [ 1 1 1 ]'
+    assert lines[sphere + 1] == '  Shape "sphere" "float radius" [ 0.75 ]'
+
+
+def test_export_pbrt_cone_mesh_lies_on_the_cone():
+    scene = {"objects": [{"type": "cone", "base": [1, 0, 0], "top": [1, 2, 0], "base_radius": 0.5,
+                          "top_radius": 0, "caps": False}]}
+    lines = export_pbrt.pbrt_scene(scene, "x.pfm", cone_segments=64).splitlines()
+    points = next(line for line in lines if '"point P"' in line)
+    p = np.array([float(v) for v in points.split("[")[1].split("]")[0].split()]).reshape(-1, 3)
+    # Every vertex at radius 0.5·(1 − y/2) from the axis x = 1, z = 0.
+    assert np.allclose(np.hypot(p[:, 0] - 1, p[:, 2]), 0.5 * (1 - p[:, 1] / 2), atol=1e-7)
+    assert not any('Shape "cone"' in line for line in lines)
+    analytic = export_pbrt.pbrt_scene(scene, "x.pfm", analytic_cones=True)
+    assert 'Shape "cone" "float radius" [ 0.5 ] "float height" [ 2 ]' in analytic
+
+
+@pytest.mark.parametrize("change, key", [
+    (lambda s: s["materials"].update(glass={"type": "plastic"}), "materials.glass"),
+    (lambda s: s["materials"]["glass"].update(bump={"texture": "t"}), "materials.glass.bump"),
+    (lambda s: s["materials"]["glass"].update(absorption=[0.5, 1, 1]), "materials.glass.absorption"),
+    (lambda s: s["objects"].append({"type": "mesh", "file": "a.obj"}), "objects.1"),
+    (lambda s: s["lights"].append({"type": "spot"}), "lights.1"),
+    (lambda s: s["objects"][0].update(material="missing"), "objects.0.material"),
+])
+def test_export_pbrt_names_the_key_it_cannot_export(change, key):
+    scene = json.loads(json.dumps(TINY_SCENE))
+    change(scene)
+    with pytest.raises(export_pbrt.ExportError, match=key.replace(".", r"\.")):
+        export_pbrt.pbrt_scene(scene, "x.pfm")
+
+
+def test_read_pfm_puts_the_top_row_first(tmp_path):
+    image = np.arange(2 * 3 * 3, dtype="<f4").reshape(2, 3, 3)  # rows top to bottom
+    path = tmp_path / "x.pfm"
+    path.write_bytes(b"PF\n3 2\n-1\n" + image[::-1].tobytes())  # PFM: bottom row first
+    assert np.array_equal(export_pbrt.read_pfm(path), image)
 
 
 def test_mitsuba_strategy_converges_to_the_penumbra_reference(tmp_path):
