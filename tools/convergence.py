@@ -316,7 +316,7 @@ def pbrt_rung(args, workdir, scene, stem, spp):
     return run, lambda: export_pbrt.read_pfm(workdir / f"{stem}.pfm")
 
 
-def pbrt_scene(args, name):
+def pbrt_input(args, name):
     """The scene with the --set globals applied, for export_pbrt; its warnings are printed."""
     scene = export_mitsuba.read_scene(args.scene)
     for assignment in args.set:
@@ -424,7 +424,7 @@ def write_csv(path, rows):
             writer.writerow({**row, **{k: "n/a" for k in ("rays", "flip") if row[k] is None}})
 
 
-def write_plot(path, rows, targets, title):
+def write_plot(path, rows, targets, title, xlabel="render time (s)"):
     import matplotlib  # here, so that the metrics import with numpy alone
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -434,7 +434,7 @@ def write_plot(path, rows, targets, title):
         ax.loglog([r["seconds"] for r in mine], [r["relmse"] for r in mine], "o-", label=name)
     for target in targets:
         ax.axhline(target, color="grey", linestyle="--", linewidth=0.8)
-    ax.set_xlabel("render time (s)")
+    ax.set_xlabel(xlabel)
     ax.set_ylabel("relMSE")
     ax.set_title(title)
     ax.grid(True, which="both", linewidth=0.3)
@@ -584,7 +584,7 @@ def main(argv):
                 continue
             workdir = outdir / "pbrt"
             workdir.mkdir(exist_ok=True)
-            scene = pbrt_scene(args, name)
+            scene = pbrt_input(args, name)
             rungs += [(name, f"spp={spp}", *pbrt_rung(args, workdir, scene, f"{name}-{i:02d}", spp))
                       for i, spp in enumerate(spec["spp"])]
         else:
@@ -600,7 +600,8 @@ def main(argv):
     write_csv(outdir / "convergence.csv", rows)
     width, height = ref_record["stats"]["image"]["width"], ref_record["stats"]["image"]["height"]
     write_plot(outdir / "convergence.png", rows, args.targets,
-               f"{args.scene.name}, {width}×{height}, {args.threads} threads")
+               f"{args.scene.name}, {width}×{height}, {args.threads} threads",
+               "render time (s)" if timing == "render" else "CPU seconds less a one-pixel run")
     table = markdown(args, command, rows, strategies, ref_record, ref_config, timing, mitsuba_runs, load)
     (outdir / "convergence.md").write_text(table)
     if args.markdown_out:
