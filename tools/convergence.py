@@ -291,7 +291,7 @@ def penumbra_rung(args, exr, overrides, timing):
             return stats["seconds"]["render"], stats["rays"]["total"]
         _, setup = render(args.penumbra, args.scene, exr.with_name(exr.stem + "-pixel.exr"),
                           overrides + ONE_PIXEL, args.threads)
-        return pixels_cost(cpu, setup, f"{exr.stem}"), stats["rays"]["total"]
+        return pixels_cost(cpu, setup, exr.stem), stats["rays"]["total"]
 
     return run, lambda: read_rgb(exr)
 
@@ -502,7 +502,7 @@ def markdown(args, command, rows, strategies, ref_record, ref_config, timing, mi
         lines.append(
             f"- {name}: pbrt-v3 `{args.pbrt}`, scene from tools/export_pbrt.py (`whitted` integrator, "
             f"maxdepth = max_depth + 1; `stratified` sampler on Penumbra's nx×ny grid, box filter; cones "
-            f"as 2048-segment meshes), `--nthreads {args.threads} --quiet`, PFM output")
+            f"as {export_pbrt.CONE_SEGMENTS}-segment meshes), `--nthreads {args.threads} --quiet`, PFM output")
     lines += [
         "",
         "## Seconds to reach relMSE",

@@ -33,7 +33,7 @@ Mapping (Penumbra → pbrt-v3):
   sphere, disk  pbrt's sphere; disk in a frame whose z is the normal.   quad: two triangles.
   cylinder    pbrt's open cylinder in a frame at the base (z toward top), plus two disks when
               caps is true.
-  cone        its side as a smooth triangle mesh (tools/export_mitsuba.py's, `cone_segments`
+  cone        its side as a smooth triangle mesh (tools/export_mitsuba.py's, CONE_SEGMENTS
               around, analytic vertex normals), caps as disks. pbrt-v3's analytic cone shadows
               itself near its silhouette and apex (its root error bound is not conservative,
               tools/reports/pbrt_cone.md), which would bias the comparison; --analytic-cones
@@ -55,6 +55,7 @@ import numpy as np
 import export_mitsuba as geometry  # scene reading, frames and the cone's mesh, shared
 
 RENDER_DEFAULTS = {"spp": 16, "max_depth": 8, "throughput_cutoff": 0.001}
+CONE_SEGMENTS = 2048  # around a cone's side mesh, as tools/export_mitsuba.py's
 
 
 class ExportError(ValueError):
@@ -202,7 +203,7 @@ def light(index, desc):
     raise ExportError(f"lights.{index}: light type {kind!r} cannot be exported (quad, point)")
 
 
-def pbrt_scene(scene, image, spp=None, cone_segments=2048, analytic_cones=False, warn=None):
+def pbrt_scene(scene, image, spp=None, cone_segments=CONE_SEGMENTS, analytic_cones=False, warn=None):
     """The pbrt-v3 scene text of a parsed Penumbra scene; pbrt writes `image`. spp defaults to
     render.spp. warn(message) hears the differences that remain (see the module's docstring)."""
     warn = warn or (lambda message: None)
