@@ -11,9 +11,9 @@
 #  3. The per-pixel shadow strategies (tools/convergence_shadows.json) on analytic_wall and default,
 #     and the counts after a specular bounce (tools/convergence_specular.json) on whitted, 192×144 →
 #     tools/reports/convergence_{shadows,specular}_<scene>.md (tools/reports/shadows.md reads them).
-#  4. Penumbra against pbrt-v3's Whitted integrator on issue 13's Whitted scene at 400×300
-#     (tools/convergence_pbrt.json: both timed as CPU time of the whole process less a one-pixel
-#     run) → tools/reports/convergence_pbrt_whitted.{md,png}. pbrt-v3 is not in Debian and is not
+#  4. Penumbra against pbrt-v3's Whitted integrator on issue 13's Whitted scene at 400×300 and on
+#     compare_cylinders.json at 512×384 (tools/convergence_pbrt.json: both timed as CPU time of
+#     the whole process less a one-pixel run) → tools/reports/convergence_pbrt_{whitted,cylinders}.{md,png}. pbrt-v3 is not in Debian and is not
 #     built here: give its binary as PENUMBRA_PBRT (README, "Against pbrt-v3"); skipped without.
 # Extra arguments go to every convergence.py call (e.g. --repeats 5). About 60 minutes on 2 cores.
 # PARTS picks the parts to run (default "ladders mitsuba shadows pbrt"), e.g. PARTS=mitsuba.
@@ -55,12 +55,20 @@ if part shadows; then for pair in shadows:analytic_wall shadows:default specular
     --out-dir "$ROOT/out/convergence/${config}_$scene" --markdown-out "$ROOT/tools/reports/convergence_${config}_$scene.md" "$@"
   cp "$ROOT/out/convergence/${config}_$scene/convergence.png" "$ROOT/tools/reports/convergence_${config}_$scene.png"
 done; fi
+# name, scene, extra overrides: issue 13's Whitted scene at its own 400×300, and a diffuse one
+# at the Mitsuba comparison's 512×384.
+pbrt_compare() {
+  local name="$1" scene="$2"
+  shift 2
+  "$ROOT/tools/convergence.sh" "$ROOT/scenes/$scene" --config "$ROOT/tools/convergence_pbrt.json" \
+    --targets 1e-3,1e-4 --threads 2 --repeats 3 --out-dir "$ROOT/out/convergence/pbrt_$name" \
+    --markdown-out "$ROOT/tools/reports/convergence_pbrt_$name.md" "$@"
+  cp "$ROOT/out/convergence/pbrt_$name/convergence.png" "$ROOT/tools/reports/convergence_pbrt_$name.png"
+}
 if part pbrt; then
   if [ -x "${PENUMBRA_PBRT:-}" ]; then
-    "$ROOT/tools/convergence.sh" "$ROOT/scenes/whitted.json" --config "$ROOT/tools/convergence_pbrt.json" \
-      --targets 1e-3,1e-4 --threads 2 --repeats 3 --out-dir "$ROOT/out/convergence/pbrt_whitted" \
-      --markdown-out "$ROOT/tools/reports/convergence_pbrt_whitted.md" "$@"
-    cp "$ROOT/out/convergence/pbrt_whitted/convergence.png" "$ROOT/tools/reports/convergence_pbrt_whitted.png"
+    pbrt_compare whitted whitted.json "$@"
+    pbrt_compare cylinders compare_cylinders.json --set film.width=512 --set film.height=384 "$@"
   else
     echo "speed_vs_error: part pbrt skipped: PENUMBRA_PBRT is not a pbrt-v3 binary (README, \"Against pbrt-v3\")" >&2
   fi
