@@ -17,8 +17,8 @@ Mapping (Penumbra → pbrt-v3):
               is the angle of the shorter image axis: vfov for landscape, 2·atan(tan(vfov/2)·w/h)
               for portrait. Raster conventions agree (pixel (x, y) covers [x, x+1) × [y, y+1)).
   film        "image" film, box filter of radius 0.5 (Penumbra's one-pixel box); crop_window →
-              "cropwindow" (the same ceil rule); pixel_bounds → the cropwindow half a pixel
-              inside each bound (the same pixels, robust to rounding).
+              "cropwindow" (the same ceil rule); pixel_bounds → the cropwindow half a pixel below
+              each bound (the same pixels, robust to rounding).
   render      spp → "stratified" sampler with Penumbra's grid, nx = ⌊√spp⌋, ny = ⌈spp/nx⌉,
               jittered; max_depth D (specular bounces) → "whitted" integrator, maxdepth D + 1
               (pbrt-v3's Whitted recurses while depth + 1 < maxdepth). pbrt-v3 takes one light
