@@ -320,6 +320,18 @@ TEST(PixelShadows, PixelStrategiesAreUnbiased) {
     }
 }
 
+// Var(b)/Var(a) of the value of 4000 simulated pixels whose 16 samples all shade the floor at x,
+// recorded as the test's variance_ratio.
+double pixelVarianceRatio(double x, const ShadowSampling& a, const ShadowSampling& b) {
+    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
+    const Accel accel(s.scene.geometries);
+    const PixelProbe pixel(s, accel, std::vector<double>(16, x));
+    const Moments ma = pixel.moments(a, 4000), mb = pixel.moments(b, 4000);
+    const double ratio = (mb.standardError * mb.standardError) / (ma.standardError * ma.standardError);
+    testing::Test::RecordProperty("variance_ratio", std::to_string(ratio));
+    return ratio;
+}
+
 // Sharing one stratification of the light over a pixel's 16 samples × 8 rays lowers the
 // variance of a penumbra pixel against 16 stratifications of their own: each stream's 64 points
 // are one (0, 6, 2)-net instead of 16 independent 4-point nets. Here the occluder's edge crosses
@@ -328,13 +340,7 @@ TEST(PixelShadows, PixelStrategiesAreUnbiased) {
 // With 4000 pixels each the variances' ratio has a relative standard error of about 3 %, so the
 // bound of 0.25 is far from both the measurement and no gain (1).
 TEST(PixelShadows, SharedStratificationLowersPenumbraVariance) {
-    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
-    const Accel accel(s.scene.geometries);
-    const PixelProbe pixel(s, accel, std::vector<double>(16, 0.17));
-    const Moments a = pixel.moments(perSample(8, 1, 2), 4000), b = pixel.moments(pixelSampling(8, 8, 1), 4000);
-    const double ratio = (b.standardError * b.standardError) / (a.standardError * a.standardError);
-    testing::Test::RecordProperty("variance_ratio", std::to_string(ratio));
-    EXPECT_LT(ratio, 0.25);
+    EXPECT_LT(pixelVarianceRatio(0.17, perSample(8, 1, 2), pixelSampling(8, 8, 1)), 0.25);
 }
 
 // The adaptive rule keeps samples stratified on their own even when the pixel stratification is
@@ -344,15 +350,9 @@ TEST(PixelShadows, SharedStratificationLowersPenumbraVariance) {
 // both settings must give the same variance here; with 4000 pixels each the ratio's relative
 // standard error is about 3 %, and 1.5 is far from 1 and from 3.4.
 TEST(PixelShadows, AdaptiveCountsStratifyPerSample) {
-    LoadedScene s = loadSceneFromText(kScene, "adaptive.json", ".");
-    const Accel accel(s.scene.geometries);
-    const PixelProbe pixel(s, accel, std::vector<double>(16, 0.26));
     ShadowSampling own = pixelSampling(4, 32, 1);
     own.pixelStratified = false;
-    const Moments a = pixel.moments(own, 4000), b = pixel.moments(pixelSampling(4, 32, 1), 4000);
-    const double ratio = (b.standardError * b.standardError) / (a.standardError * a.standardError);
-    testing::Test::RecordProperty("variance_ratio", std::to_string(ratio));
-    EXPECT_LT(ratio, 1.5);
+    EXPECT_LT(pixelVarianceRatio(0.26, own, pixelSampling(4, 32, 1)), 1.5);
 }
 
 // Reuse traces rays only where the pixel's history does not settle it: a lit pixel with reuse
