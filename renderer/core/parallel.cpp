@@ -7,11 +7,12 @@
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
-#include <tbb/task_scheduler_observer.h>
 #include <tbb/version.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace penumbra {
@@ -52,31 +53,40 @@ std::vector<int> allowedCpuList() {
     return cpus;
 }
 
-// Pins each thread entering the arena to the CPU of its slot and gives it its old mask back on
-// leaving (TBB's workers serve other arenas afterwards).
-class CpuPinning : public tbb::task_scheduler_observer {
-  public:
-    explicit CpuPinning(tbb::task_arena& arena) : tbb::task_scheduler_observer(arena), cpus_(allowedCpuList()) {
-        observe(true);
-    }
-    ~CpuPinning() override { observe(false); }
+void setAffinity(const std::vector<int>& cpus) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    for (int c : cpus) CPU_SET(c, &set);
+    pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+}
 
-    void on_scheduler_entry(bool) override {
-        if (cpus_.empty()) return;
-        cpu_set_t one;
-        CPU_ZERO(&one);
-        CPU_SET(cpus_[size_t(tbb::this_task_arena::current_thread_index()) % cpus_.size()], &one);
-        pthread_setaffinity_np(pthread_self(), sizeof one, &one);
+// Pins each thread of one loop to the CPU of its arena slot the first time it takes an index
+// there. Not a tbb::task_scheduler_observer: tearing an observer down while a worker is still
+// leaving the arena leaks TBB's proxy of it in Debian's oneTBB 2021.8 (LeakSanitizer found it in
+// CI), and nothing else tells a worker it is leaving. So the caller gets its mask back when the
+// loop ends, and a worker stays on its CPU until a later pinned loop moves it: the workers of one
+// arena sit on distinct CPUs (while there are as many CPUs as slots), so TBB work after the loop
+// still spreads over them.
+class CpuPinning {
+  public:
+    CpuPinning() : cpus_(allowedCpuList()), loop_(nextLoop_.fetch_add(1, std::memory_order_relaxed) + 1) {}
+    ~CpuPinning() {
+        if (!cpus_.empty()) setAffinity(cpus_);
     }
-    void on_scheduler_exit(bool) override {
-        cpu_set_t all;
-        CPU_ZERO(&all);
-        for (int c : cpus_) CPU_SET(c, &all);
-        pthread_setaffinity_np(pthread_self(), sizeof all, &all);
+
+    void pinThisThread(int slot) const {
+        thread_local uint64_t pinnedLoop = 0;
+        thread_local int pinnedSlot = -1;
+        if (cpus_.empty() || (pinnedLoop == loop_ && pinnedSlot == slot)) return;
+        setAffinity({cpus_[size_t(slot) % cpus_.size()]});
+        pinnedLoop = loop_;
+        pinnedSlot = slot;
     }
 
   private:
+    static inline std::atomic<uint64_t> nextLoop_{0};
     std::vector<int> cpus_;
+    uint64_t loop_;
 };
 
 template <typename Partition>
@@ -95,16 +105,17 @@ void parallelForWorkers(size_t count, const std::function<void(size_t, int)>& bo
     // An arena of exactly `workers` slots numbers its threads 0 … workers-1, the caller 0.
     const int workers = parallelWorkers();
     tbb::task_arena arena(workers);
-    std::unique_ptr<CpuPinning> pinning;
-    if (options.pinThreads) {
-        arena.initialize();
-        pinning = std::make_unique<CpuPinning>(arena);
-    }
+    std::optional<CpuPinning> pinning;
+    if (options.pinThreads) pinning.emplace();
+    const auto run = [&](size_t i, int worker) {
+        if (pinning) pinning->pinThisThread(worker);
+        body(i, worker);
+    };
     arena.execute([&] {
         switch (options.partitioner) {
-            case Partitioner::Simple: tbbFor(count, body, tbb::simple_partitioner()); break;
-            case Partitioner::Auto: tbbFor(count, body, tbb::auto_partitioner()); break;
-            case Partitioner::Static: tbbFor(count, body, tbb::static_partitioner()); break;
+            case Partitioner::Simple: tbbFor(count, run, tbb::simple_partitioner()); break;
+            case Partitioner::Auto: tbbFor(count, run, tbb::auto_partitioner()); break;
+            case Partitioner::Static: tbbFor(count, run, tbb::static_partitioner()); break;
             case Partitioner::Queue: {
                 std::atomic<size_t> next{0};
                 // One task per worker (simple partitioner, grain 1), each taking indices until none are left.
@@ -112,7 +123,7 @@ void parallelForWorkers(size_t count, const std::function<void(size_t, int)>& bo
                                   [&](const tbb::blocked_range<int>&) {
                                       const int worker = tbb::this_task_arena::current_thread_index();
                                       for (size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < count;)
-                                          body(i, worker);
+                                          run(i, worker);
                                   },
                                   tbb::simple_partitioner());
                 break;

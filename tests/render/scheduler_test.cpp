@@ -5,9 +5,11 @@
 // through a checkpoint file) ends with the image an uninterrupted render makes, bit for bit.
 #include <gtest/gtest.h>
 
+#include <sched.h>
 #include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -191,6 +193,39 @@ struct Job {
         return renderImage(scene.scene, *accel, *camera, scene.render, *film, options);
     }
 };
+
+// --pin-threads: every index runs on the CPU of its worker's slot (sched_getcpu reads where the
+// kernel really ran it), for every partitioner, and the caller has its own mask back afterwards.
+TEST(Scheduler, PinnedWorkersRunOnTheirSlotsCpu) {
+    const auto mask = [] {
+        cpu_set_t set;
+        CPU_ZERO(&set);
+        sched_getaffinity(0, sizeof set, &set);
+        std::vector<int> cpus;
+        for (int c = 0; c < CPU_SETSIZE; ++c)
+            if (CPU_ISSET(c, &set)) cpus.push_back(c);
+        return cpus;
+    };
+    const std::vector<int> allowed = mask();
+    ASSERT_FALSE(allowed.empty());
+    ThreadLimit limit(2);
+    for (Partitioner p : {Partitioner::Simple, Partitioner::Auto, Partitioner::Static, Partitioner::Queue}) {
+        std::atomic<int> misplaced{0}, runs{0};
+        parallelForWorkers(
+            256,
+            [&](size_t, int worker) {
+                // Long enough per index for the other worker to join the loop.
+                volatile double x = 0;
+                for (int k = 0; k < 20000; ++k) x = x + std::sqrt(double(k));
+                if (sched_getcpu() != allowed[size_t(worker) % allowed.size()]) ++misplaced;
+                ++runs;
+            },
+            {p, true});
+        EXPECT_EQ(runs.load(), 256);
+        EXPECT_EQ(misplaced.load(), 0) << "partitioner " << int(p);
+        EXPECT_EQ(mask(), allowed) << "the caller keeps a one-CPU mask after the loop";
+    }
+}
 
 TEST(Scheduler, InterruptLeavesWholeTilesAndResumingIsBitIdentical) {
     const ThreadLimit two(2);
