@@ -187,7 +187,10 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
                                                       SampleStream& stream, float& ox, float& oy) {
     const float jx = stream.next(), jy = stream.next();
     if (c.settings.cameraSampling == CameraSampling::Sobol)
-        sobol2D(uint32_t(s), pixelKey, ox, oy);
+        // Shuffled: the pixel's light points s·M/2 … (the per-pixel stratification) use related
+        // indices, and unshuffled the camera point's stratum would follow the light points' —
+        // from 16 spp on that correlation left 2–3× the jittered grid's relMSE.
+        sobol2D(owenShuffledIndex(uint32_t(s), uint32_t(hashWords(pixelKey, 0x43414d4552ull))), pixelKey, ox, oy);
     else
         c.grid.position(s % c.grid.count(), jx, jy, ox, oy);
 }

@@ -77,6 +77,13 @@ class ScrambledSobol2D {
     uint64_t scramble_;
 };
 
+// Burley's index shuffle: a nested uniform scramble of the index's bits, read from the lowest
+// (bit k of the result depends on bits k and above of `index` only). It permutes every aligned
+// block of 2^k indices onto an aligned block of 2^k, so a prefix of 2^k shuffled points is still
+// an elementary net; what it removes is the fixed tie between the index's low bits and the point's
+// strata that two sequences read with related indices would share.
+inline uint32_t owenShuffledIndex(uint32_t index, uint32_t seed) { return reverseBits32(laineKarras(reverseBits32(index), seed)); }
+
 // Point `index` of the sequence identified by `seed`.
 inline void sobol2D(uint32_t index, uint64_t seed, float& u, float& v) { ScrambledSobol2D(seed).point(index, u, v); }
 

@@ -11,6 +11,7 @@
 // - The image is unbiased: the pixels' differences from the reference have mean 0 (|t| < 5;
 //   independent pixels, normal by the central limit theorem; false alarm ~6e-7).
 // - Same image bit for bit at 1 and 2 threads.
+// - Its Sobol′ camera samples do no worse than the jittered grid at 64 spp (1.2× allowed).
 // - Bad values and what it cannot be combined with are scene errors at the key.
 #include <gtest/gtest.h>
 
@@ -105,6 +106,21 @@ TEST(TargetError, ReachesTheTargetThroughSpecularBounces) {
     // 0.30×, so part of it is the reference's own error): pixels that see the light in the mirror
     // are heavy-tailed, and the metric's denominator, the pixel's own mean, grows with their spread.
     for (double target : {1e-2, 1e-3}) expectReaches(kSpecular, ref, target, 4.0);
+}
+
+// The target mode's Owen-scrambled Sobol′ camera samples against the jittered grid at 64 spp:
+// the camera index is shuffled per pixel, so its points do not follow the light points', whose
+// indices s·M/2 … are related to it; unshuffled, the correlation left 2.4–2.7× the grid's
+// relMSE at 64 spp (tools/reports/target_error.md), shuffled 0.7–0.8× on analytic_wall and cones.
+TEST(TargetError, SobolCameraSamplesDoNoWorseThanTheGrid) {
+    const Rendered ref = reference(kShadows);
+    const auto relMse = [&](const char* sampling) {
+        return compare(*renderText(kShadows, {"render.spp=64", std::string("render.camera_sampling=\"") + sampling + "\""}).film,
+                       *ref.film)
+            .relMse;
+    };
+    const double sobol = relMse("sobol"), grid = relMse("stratified");
+    EXPECT_LE(sobol, 1.2 * grid) << "sobol " << sobol << ", grid " << grid;
 }
 
 TEST(TargetError, SameImageAtAnyThreadCount) {
