@@ -16,7 +16,7 @@
 #     the whole process less a one-pixel run) → tools/reports/convergence_pbrt_{whitted,cylinders}.{md,png}. pbrt-v3 is not in Debian and is not
 #     built here: give its binary as PENUMBRA_PBRT (README, "Against pbrt-v3"); skipped without.
 # Extra arguments go to every convergence.py call (e.g. --repeats 5). About 60 minutes on 2 cores.
-# PARTS picks the parts to run (default "ladders mitsuba shadows pbrt"), e.g. PARTS=mitsuba.
+# PARTS picks the parts to run (default "ladders mitsuba shadows pbrt"; "camera" only when named), e.g. PARTS=mitsuba.
 set -euo pipefail
 PARTS="${PARTS:-ladders mitsuba shadows pbrt}"
 part() { [[ " $PARTS " == *" $1 "* ]]; }
@@ -48,6 +48,14 @@ if part mitsuba; then
   mitsuba_compare default_quad_light default.json \
     --set 'lights=[{"type": "quad", "corner": [-0.9, 3.6, -1.2], "edge_u": [1.8, 0, 0], "edge_v": [0, 0, 1.2], "radiance": [14, 13, 12]}]' "$@"
 fi
+# Camera samples: Sobol′ (the default) against the jittered grid, relMSE at equal spp on six
+# scenes at 128×96 → tools/reports/convergence_camera_<scene>.md; tools/camera_sampling_table.py
+# prints the ratios (tools/reports/camera_sampling.md).
+if part camera; then for scene in compare_cylinders default cones analytic_wall whitted seed; do
+  "$ROOT/tools/convergence.sh" "$ROOT/scenes/$scene.json" --config "$ROOT/tools/convergence_camera.json" \
+    --set film.width=128 --set film.height=96 --targets 1e-3,1e-4 --threads 2 --repeats 1 \
+    --out-dir "$ROOT/out/convergence/camera_$scene" --markdown-out "$ROOT/tools/reports/convergence_camera_$scene.md" "$@"
+done; fi
 if part shadows; then for pair in shadows:analytic_wall shadows:default specular:whitted; do
   config="${pair%%:*}" scene="${pair#*:}"
   "$ROOT/tools/convergence.sh" "$ROOT/scenes/$scene.json" --config "$ROOT/tools/convergence_$config.json" \

@@ -55,8 +55,11 @@ const TypeSpec kRenderSpec{
                 "visibility the shadow rays measure for it; noise-free where fully lit or in umbra, consistent (bias "
                 "measured in `tests/render/adaptive_test.cpp`)"),
      Param::choice("camera_sampling", {"stratified", "sobol"})
-         .byDefault("stratified")
-         .means("camera-sample pattern inside the pixel: jittered strata, or Owen-scrambled Sobol′ points"),
+         .byDefault("sobol")
+         .means("camera-sample pattern inside the pixel: jittered strata of a grid laid out for `spp`, or "
+                "Owen-scrambled Sobol′ points (their index shuffled per pixel), every prefix of which is stratified; "
+                "Sobol′ needs 0.5–0.9× the grid's relMSE from 2 to 64 spp and never more beyond noise "
+                "(tools/reports/camera_sampling.md)"),
      Param::object("adaptive", "render.adaptive").defaultIs("off").means("adaptive anti-aliasing, below"),
      Param::number("target_error").positive().atMost(1).defaultIs("none: render `spp` samples").means(
          "render until the image's relMSE, mean over pixels and R, G, B of (x − r)²/(r² + 0.01) against the "

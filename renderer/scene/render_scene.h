@@ -78,7 +78,7 @@ struct RenderSettings {
     Partitioner partitioner = Partitioner::Simple;
     ShadowSampling shadow;
     LightSampling lightSampling = LightSampling::Area;
-    CameraSampling cameraSampling = CameraSampling::Stratified;
+    CameraSampling cameraSampling = CameraSampling::Sobol;
     AdaptiveSampling adaptive;
     ShapeStorage shapeStorage = ShapeStorage::Auto;
     // spp_split: this render takes part splitPart of splitParts of each pixel's samples.

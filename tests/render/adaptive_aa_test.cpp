@@ -78,9 +78,10 @@ TEST(ErrorAov, MatchesTheSpreadOverSeeds) {
 
 TEST(SobolCameraSamples, ConvergeToTheStratifiedImage) {
     const std::vector<std::string> base = {"film.width=40", "film.height=30", "render.spp=64"};
-    std::vector<std::string> sobol = base;
+    std::vector<std::string> grid = base, sobol = base;
+    grid.push_back(R"(render.camera_sampling="stratified")");
     sobol.push_back(R"(render.camera_sampling="sobol")");
-    const Rendered a = renderText(defaultScene(), base), b = renderText(defaultScene(), sobol);
+    const Rendered a = renderText(defaultScene(), grid), b = renderText(defaultScene(), sobol);
     double diff = 0, total = 0;
     for (size_t i = 0; i < a.film->rgbBuffer().size(); ++i) {
         diff += std::abs(a.film->rgbBuffer()[i].g - b.film->rgbBuffer()[i].g);

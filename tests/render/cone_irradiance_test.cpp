@@ -9,9 +9,12 @@
 // darkens a pixel by the blocked fraction — tens of per cent where pbrt-v3 goes wrong.
 // The answer: Penumbra is right (its hits are rebuilt on the exact surface in double with bounded
 // error, and shadow rays leave past that bound); the test keeps it so. Tolerance per fully covered
-// pixel: 1e-3 relative, plus a quarter of the closed form's range over the pixel (a 4×4
-// stratified camera sample and the 8×8 midpoint rule each err by at most about one stratum's
-// range); the pixels where pbrt-v3 fails are off by 10–60 %.
+// pixel: 1e-3 relative, plus a quarter of the closed form's range over the pixel (16 camera
+// samples, one in each cell of a 4×4 grid — the Sobol′ net is stratified so, as the jittered grid
+// is — and the 8×8 midpoint rule each err by at most about one cell's range); the pixels where
+// pbrt-v3 fails are off by 10–60 %. A pixel counts as covered when its four corners are on the
+// cone: the cone's outline is convex, so then all of the pixel is (the midpoints alone missed
+// slivers along the rim, where a camera sample can fall).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -86,6 +89,11 @@ TEST(ConeIrradiance, LitSideMatchesLambertsFormulaUpToSilhouetteAndApex) {
                     lo = std::min(lo, radiance);
                     hi = std::max(hi, radiance);
                 }
+            for (int corner = 0; corner < 4 && allOnCone; ++corner) {
+                const Ray ray = camera.generateRay(float(x + corner % 2), float(y + corner / 2));
+                Vec3d p, n;
+                allOnCone = hitCone(Vec3d(ray.o), normalize(Vec3d(ray.d)), p, n);
+            }
             if (!allOnCone) continue;
             const double expected = sum / (m * m);
             if (expected < 1e-3) continue;  // the light below the horizon everywhere in the pixel
