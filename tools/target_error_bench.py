@@ -50,7 +50,7 @@ def main(argv):
     for target in args.targets:
         with tempfile.TemporaryDirectory() as tmp:
             exr = Path(tmp) / "x.exr"
-            stats = convergence.render(args.penumbra, args.scene, exr,
+            stats, _ = convergence.render(args.penumbra, args.scene, exr,
                                        args.set + [f"render.target_error={target}", f"render.seed={args.seed}"]
                                        + convergence.TOOL_OVERRIDES, args.threads)
             image = convergence.read_rgb(exr)
