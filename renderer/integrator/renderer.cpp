@@ -178,22 +178,35 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
     return L;
 }
 
-// Position of camera sample s inside the pixel: jittered strata of the grid (a new
-// stratification every grid.count() samples), or Owen-scrambled Sobol' points keyed by the
-// pixel — both pure functions of (pixel, s, seed).
-// Inlined by force: with two instantiations of renderPixel calling it, GCC stops inlining it on
-// its own, which cost the beauty-only render 0.8 % more instructions (callgrind).
-[[gnu::always_inline]] inline void cameraSampleOffset(const TileContext& c, uint64_t pixelKey, int s,
-                                                      SampleStream& stream, float& ox, float& oy) {
-    const float jx = stream.next(), jy = stream.next();
-    if (c.settings.cameraSampling == CameraSampling::Sobol)
-        // Shuffled: the pixel's light points s·M/2 … (the per-pixel stratification) use related
-        // indices, and unshuffled the camera point's stratum would follow the light points' —
-        // from 16 spp on that correlation left 2–3× the jittered grid's relMSE.
-        sobol2D(owenShuffledIndex(uint32_t(s), uint32_t(hashWords(pixelKey, 0x43414d4552ull))), pixelKey, ox, oy);
-    else
-        c.grid.position(s % c.grid.count(), jx, jy, ox, oy);
-}
+// A pixel's camera-sample pattern: jittered strata of the grid (a new stratification every
+// grid.count() samples), or Owen-scrambled Sobol' points keyed by the pixel (or by a half of its
+// samples), their index shuffled: the pixel's light points s·M/2 … (the per-pixel
+// stratification) use related indices, and unshuffled the camera point's stratum would follow
+// the light points' — from 16 spp on that correlation left 2–3× the jittered grid's relMSE.
+// Both are pure functions of (key, s, seed); the Sobol' scramble and shuffle seeds are mixed once
+// per pixel here rather than once per sample.
+class CameraPattern {
+  public:
+    CameraPattern(const TileContext& c, uint64_t key)
+        : grid_(c.grid), sobol_(c.settings.cameraSampling == CameraSampling::Sobol), points_(key),
+          shuffleSeed_(uint32_t(hashWords(key, 0x43414d4552ull))) {}
+
+    // Offset of sample s inside the pixel; the stream's next two numbers are the grid's jitter
+    // (drawn either way, so that the stream's later numbers do not depend on the pattern).
+    void offset(int s, SampleStream& stream, float& ox, float& oy) const {
+        const float jx = stream.next(), jy = stream.next();
+        if (sobol_)
+            points_.point(owenShuffledIndex(uint32_t(s), shuffleSeed_), ox, oy);
+        else
+            grid_.position(s % grid_.count(), jx, jy, ox, oy);
+    }
+
+  private:
+    const StratumGrid& grid_;
+    bool sobol_;
+    ScrambledSobol2D points_;
+    uint32_t shuffleSeed_;
+};
 
 // Adds a camera sample's radiance to the pixel's sum, unless the sample, its luminance or the
 // sum with it is not finite (a light of 3e38 times a BSDF overflows; 0 × inf is NaN): then the
@@ -221,6 +234,7 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
     // the pixel's key), so that the halves' numbers are independent and every prefix of a half
     // is stratified as a render of that many samples is.
     const uint64_t halfKeys[2] = {pixelKey, c.halves ? hashWords(pixelKey, 0x48414c46ull) : 0};
+    const CameraPattern cameraPatterns[2] = {{c, halfKeys[0]}, {c, halfKeys[1]}};
     FilmPixel px;
     px.depth = std::numeric_limits<float>::infinity();
     int hits = 0, s = begin;
@@ -241,7 +255,7 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
             SampleStream stream(hashWords(key, uint64_t(index)));
             state.sampleIndex = uint32_t(index);
             float ox, oy;
-            cameraSampleOffset(c, key, index, stream, ox, oy);
+            cameraPatterns[half].offset(index, stream, ox, oy);
             const Ray ray = c.camera.generateRay(float(x) + ox, float(y) + oy);
             ++rays.camera;
             FirstHit first;
