@@ -58,7 +58,7 @@ const TypeSpec kRenderSpec{
          .byDefault("sobol")
          .means("camera-sample pattern inside the pixel: jittered strata of a grid laid out for `spp`, or "
                 "Owen-scrambled Sobol′ points (their index shuffled per pixel), every prefix of which is stratified; "
-                "Sobol′ needs 0.5–0.9× the grid's relMSE from 2 to 64 spp and never more beyond noise "
+                "Sobol′ needed 0.66–0.92× the grid's spp to relMSE 1e-3 and 1e-4 on six scenes "
                 "(tools/reports/camera_sampling.md)"),
      Param::object("adaptive", "render.adaptive").defaultIs("off").means("adaptive anti-aliasing, below"),
      Param::number("target_error").positive().atMost(1).defaultIs("none: render `spp` samples").means(
