@@ -394,15 +394,28 @@ void occludedPacket(RTCScene scene, SpawnContext& context, const ShadowRays& ray
     alignas(64) int valid[N];
     alignas(64) Packet packet;
     const float tnear = embreeTnear(0);
+    // All N lanes as straight copies (a fixed count: vector instructions; ShadowRays keeps every
+    // lane initialised), then the lanes past `count` repeat its last ray.
+    DCHECK_LE(base + N, ShadowRays::kMax);
     for (int i = 0; i < N; ++i) {
-        const int j = base + std::min(i, count - 1);
+        packet.org_x[i] = rays.o.x[base + i];
+        packet.org_y[i] = rays.o.y[base + i];
+        packet.org_z[i] = rays.o.z[base + i];
+        packet.dir_x[i] = rays.d.x[base + i];
+        packet.dir_y[i] = rays.d.y[base + i];
+        packet.dir_z[i] = rays.d.z[base + i];
+    }
+    for (int i = count; i < N; ++i) {
+        const int last = base + count - 1;
+        packet.org_x[i] = rays.o.x[last];
+        packet.org_y[i] = rays.o.y[last];
+        packet.org_z[i] = rays.o.z[last];
+        packet.dir_x[i] = rays.d.x[last];
+        packet.dir_y[i] = rays.d.y[last];
+        packet.dir_z[i] = rays.d.z[last];
+    }
+    for (int i = 0; i < N; ++i) {
         valid[i] = i < count ? -1 : 0;
-        packet.org_x[i] = rays.o.x[j];
-        packet.org_y[i] = rays.o.y[j];
-        packet.org_z[i] = rays.o.z[j];
-        packet.dir_x[i] = rays.d.x[j];
-        packet.dir_y[i] = rays.d.y[j];
-        packet.dir_z[i] = rays.d.z[j];
         packet.tnear[i] = tnear;
         packet.tfar[i] = 1;
         packet.time[i] = 0;

@@ -12,7 +12,9 @@ namespace penumbra {
 
 struct ShadowRays {
     static constexpr int kMax = kSampleBatch;
-    Vec3Batch o, d;
+    // Every lane holds a value, also past `count` (zero until first written): Accel copies
+    // whole packets of lanes, a fixed number of straight copies.
+    Vec3Batch o{}, d{};
     int count = 0;
     PrimitiveRef leaving;
 

@@ -61,6 +61,22 @@ struct SampleRange {
 
 float channelSum(const Color& c) { return c.r + c.g + c.b; }
 
+// Shadow ray i from the origin on wi[i]'s side of ng to pLight[i] (t = 1 at the light; emitters
+// never block shadow rays), for lanes [0, count). The batches are distinct (__restrict), so the
+// loop runs as vector instructions.
+void aimShadowRays(int count, const Vec3Batch& __restrict wi, const Vec3Batch& __restrict pLight, const Vec3 ng,
+                   const Vec3 above, const Vec3 below, Vec3Batch& __restrict o, Vec3Batch& __restrict d) {
+    for (int i = 0; i < count; ++i) {
+        const bool isBelow = wi.x[i] * ng.x + wi.y[i] * ng.y + wi.z[i] * ng.z < 0;
+        o.x[i] = isBelow ? below.x : above.x;
+        o.y[i] = isBelow ? below.y : above.y;
+        o.z[i] = isBelow ? below.z : above.z;
+        d.x[i] = pLight.x[i] - o.x[i];
+        d.y[i] = pLight.y[i] - o.y[i];
+        d.z[i] = pLight.z[i] - o.z[i];
+    }
+}
+
 // Adds the samples of every range: light points for a whole batch at once, then their shadow
 // rays together, so one Embree packet call serves both streams of a light. The contrast is kept
 // only for the adaptive rule and the lobe weights only for the ratio estimator: per shadow ray,
@@ -84,56 +100,77 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
     // The loops over a batch's lanes keep each lane's arithmetic as the scalar code had it
     // (math/batch.h), so they run as vector instructions and give the same bits.
     auto flush = [&] {
-        light.sample(hit.p, pending, scratch.u, scratch.v, ls);
-        for (int i = 0; i < pending; ++i) {
+        const int n = pending;  // a copy: stores to int arrays could otherwise change it, to the compiler
+        light.sample(hit.p, n, scratch.u, scratch.v, ls);
+        for (int i = 0; i < n; ++i) {
             const float cosine = std::abs(ns.x * ls.wi.x[i] + ns.y * ls.wi.y[i] + ns.z * ls.wi.z[i]);
             scratch.weight.r[i] = ls.weight.r[i] * cosine;
             scratch.weight.g[i] = ls.weight.g[i] * cosine;
             scratch.weight.b[i] = ls.weight.b[i] * cosine;
         }
-        std::fill_n(scratch.contributes, pending, uint8_t(0));
+        std::fill_n(scratch.contributes, n, 0);
         for (int l = 0; l < lobes; ++l) {
             ColorBatch& c = scratch.contribution[l];
-            bsdf.lobe(l).weightedF(hit.wo, pending, ls.wi, scratch.weight, c);
-            for (int i = 0; i < pending; ++i) scratch.contributes[i] |= !c.isBlack(i);
+            bsdf.lobe(l).weightedF(hit.wo, n, ls.wi, scratch.weight, c);
+            // | rather than ||: no branch per lane, so the loop vectorises.
+            for (int i = 0; i < n; ++i)
+                scratch.contributes[i] |= int32_t((c.r[i] != 0) | (c.g[i] != 0) | (c.b[i] != 0));
         }
-        // Every lane's ray is written, and the next one overwrites it unless it contributes: the
-        // rays of the samples that contribute (the others are behind the surface or the light),
-        // packed without a branch.
+        // Every lane's ray in place; a sample that does not contribute (behind the surface or
+        // the light) needs none, and then the rays of those that do are moved down over it, in
+        // order — rarely: most shading points see the light's front.
+        aimShadowRays(n, ls.wi, ls.pLight, ng, originAbove, originBelow, rays.o, rays.d);
         int traced = 0;
-        for (int i = 0; i < pending; ++i) {
-            const bool below = ls.wi.x[i] * ng.x + ls.wi.y[i] * ng.y + ls.wi.z[i] * ng.z < 0;
-            const Vec3 o = below ? originBelow : originAbove;
-            rays.o.set(traced, o);
-            rays.d.set(traced, ls.pLight[i] - o);  // t = 1 at the light; emitters never block shadow rays
-            scratch.slot[i] = scratch.contributes[i] ? traced : -1;
-            traced += scratch.contributes[i];
-        }
+        for (int i = 0; i < n; ++i) traced += scratch.contributes[i];
+        if (traced < n)
+            for (int i = 0, k = 0; i < n; ++i)
+                if (scratch.contributes[i]) {
+                    rays.o.set(k, rays.o[i]);
+                    rays.d.set(k, rays.d[i]);
+                    ++k;
+                }
         rays.count = traced;
-        if (!trace)
-            std::fill_n(scratch.blocked, traced, uint8_t(1));
-        else if (traced > 0) {
+        // hidden[i]: 1 when sample i has no ray or its ray is blocked.
+        const uint8_t* hidden = scratch.blocked;
+        if (!trace || traced == 0) {
+            std::fill_n(scratch.hidden, n, uint8_t(1));
+            hidden = scratch.hidden;
+        } else {
             accel.occluded(rays, scratch.blocked);
             shadowRays += traced;
+            if (traced < n) {
+                for (int i = 0, k = 0; i < n; ++i) scratch.hidden[i] = scratch.contributes[i] ? scratch.blocked[k++] : 1;
+                hidden = scratch.hidden;
+            }
         }
-        for (int k = 0, i = 0; k < scratch.runs; ++k) {
+        // Each stream's sums, lobe by lobe, in sample order (each lobe's sum takes its terms in
+        // the order it always did). A sample adds black where it does not count, which changes
+        // no bit: a sum that starts at +0 is never −0 (rounding to nearest, only −0 + −0 is), and
+        // x + 0 = x for every other x. So the loops need no branch per sample.
+        for (int k = 0, begin = 0; k < scratch.runs; begin += scratch.runLength[k++]) {
             LightStream& stream = *scratch.runStream[k];
+            const int end = begin + scratch.runLength[k];
             stream.count += scratch.runLength[k];
-            for (const int end = i + scratch.runLength[k]; i < end; ++i) {
-                const bool visible = scratch.slot[i] >= 0 && !scratch.blocked[scratch.slot[i]];
-                if (keepContrast) {
-                    const Color seen = visible ? ls.Le[i] : Color();
+            for (int l = 0; l < lobes; ++l) {
+                const ColorBatch& c = scratch.contribution[l];
+                Color visible = stream.visible[l];
+                for (int i = begin; i < end; ++i) visible += hidden[i] ? Color() : c[i];
+                stream.visible[l] = visible;
+                // A sample without a ray contributes black to every lobe.
+                if (stream.unoccluded) {
+                    Color all = stream.unoccluded[l];
+                    for (int i = begin; i < end; ++i) all += c[i];
+                    stream.unoccluded[l] = all;
+                }
+                if (keepWeights)
+                    for (int i = begin; i < end; ++i) stream.weight[l].add(channelSum(c[i]), !hidden[i]);
+            }
+            if (keepContrast)
+                for (int i = begin; i < end; ++i) {
+                    const Color seen = hidden[i] ? Color() : ls.Le[i];
                     stream.seenMin = min(stream.seenMin, seen);
                     stream.seenMax = max(stream.seenMax, seen);
                 }
-                if (visible)
-                    for (int l = 0; l < lobes; ++l) stream.visible[l] += scratch.contribution[l][i];
-                if (stream.unoccluded && scratch.slot[i] >= 0)
-                    for (int l = 0; l < lobes; ++l) stream.unoccluded[l] += scratch.contribution[l][i];
-                if (keepWeights)
-                    for (int l = 0; l < lobes; ++l)
-                        stream.weight[l].add(channelSum(scratch.contribution[l][i]), visible);
-            }
         }
         pending = 0;
         scratch.runs = 0;
@@ -203,17 +240,20 @@ Color combine(const LightStream& a, const LightStream& b, const Light& light, co
             unoccluded[l] = (a.unoccluded[l] * a.inverseCount() + b.unoccluded[l] * b.inverseCount()) * 0.5f;
     Color baseline[Bsdf::kMaxLobes];
     if (reuse && reuse->visibleBaseline) std::copy_n(unoccluded, lobes, baseline);
-    EmitterPolygon polygon;
-    if (ratio && light.emittingPolygon(hit.p, polygon)) {
-        const double allLobes = visibleFraction(a, b, 0, lobes);
-        for (int l = 0; l < lobes; ++l) {
-            double fraction = visibleFraction(a, b, l, l + 1);
-            if (fraction < 0) fraction = allLobes;
-            double integral;
-            const Lobe& lobe = bsdf.lobe(l);
-            if (fraction >= 0 && lobe.polygonIntegral(hit.p, polygon.vertices, polygon.count, integral)) {
-                estimate[l] = lobe.scale() * (polygon.radiance * float(integral)) * float(fraction);
-                if (unshadowed) unoccluded[l] = lobe.scale() * (polygon.radiance * float(integral));
+    // Only the ratio estimator needs the polygon (eight vertices to clear per shading point).
+    if (ratio) {
+        EmitterPolygon polygon;
+        if (light.emittingPolygon(hit.p, polygon)) {
+            const double allLobes = visibleFraction(a, b, 0, lobes);
+            for (int l = 0; l < lobes; ++l) {
+                double fraction = visibleFraction(a, b, l, l + 1);
+                if (fraction < 0) fraction = allLobes;
+                double integral;
+                const Lobe& lobe = bsdf.lobe(l);
+                if (fraction >= 0 && lobe.polygonIntegral(hit.p, polygon.vertices, polygon.count, integral)) {
+                    estimate[l] = lobe.scale() * (polygon.radiance * float(integral)) * float(fraction);
+                    if (unshadowed) unoccluded[l] = lobe.scale() * (polygon.radiance * float(integral));
+                }
             }
         }
     }

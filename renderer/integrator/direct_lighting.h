@@ -46,10 +46,10 @@ struct ShadowScratch {
     LightSamples samples;
     ColorBatch weight;                 // |cos θi|·Le/pdf of a sample
     ColorBatch contribution[Bsdf::kMaxLobes];  // f·|cos|·Le/pdf per lobe, if the ray is not blocked
-    uint8_t contributes[kBatch];                      // whether any lobe's contribution is not black
-    int slot[kBatch];                                 // ray index of a sample, -1 when it needs no ray
+    int32_t contributes[kBatch];  // 1 when any lobe's contribution is not black (then the sample has a ray), else 0
     ShadowRays rays;
-    uint8_t blocked[kBatch];
+    uint8_t blocked[kBatch];      // by ray: 1 when blocked
+    uint8_t hidden[kBatch];       // by sample, where not every sample has a ray: 1 when it has none or it is blocked
     std::vector<LightHistory> history;  // per light, for the pixel being rendered (reuse on)
 };
 
