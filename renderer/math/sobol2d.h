@@ -61,16 +61,8 @@ class ScrambledSobol2D {
 
     // Points first, first + 1, …, first + count − 1 into u[i], v[i]. Each lane is independent
     // 32-bit integer arithmetic (shifts, masks, multiplies; no byte swap, which SSE2 lacks), so
-    // the loop runs as vector instructions.
-    void points(uint32_t first, int count, float* u, float* v) const {
-        const uint32_t seedX = uint32_t(scramble_), seedY = uint32_t(scramble_ >> 32);
-        for (int i = 0; i < count; ++i) {
-            const uint32_t index = first + uint32_t(i);
-            // Below 2²⁴, so the signed conversion (which SSE2 has) is exact.
-            u[i] = float(int32_t(reverseBits32(laineKarras(index, seedX)) >> 8)) * 0x1p-24f;
-            v[i] = float(int32_t(reverseBits32(laineKarras(sobolSecondReversed(index), seedY)) >> 8)) * 0x1p-24f;
-        }
-    }
+    // the loop runs as vector instructions (sobol2d.cpp: SSE4.1's where the CPU has it).
+    void points(uint32_t first, int count, float* u, float* v) const;
     void point(uint32_t index, float& u, float& v) const { points(index, 1, &u, &v); }
 
   private:
