@@ -9,13 +9,7 @@ namespace penumbra {
 // give the same bits.
 [[gnu::target_clones("sse4.1", "default")]] void ScrambledSobol2D::points(uint32_t first, int count, float* u,
                                                                        float* v) const {
-    const uint32_t seedX = uint32_t(scramble_), seedY = uint32_t(scramble_ >> 32);
-    for (int i = 0; i < count; ++i) {
-        const uint32_t index = first + uint32_t(i);
-        // Below 2²⁴, so the signed conversion (which SSE2 has) is exact.
-        u[i] = float(int32_t(reverseBits32(laineKarras(index, seedX)) >> 8)) * 0x1p-24f;
-        v[i] = float(int32_t(reverseBits32(laineKarras(sobolSecondReversed(index), seedY)) >> 8)) * 0x1p-24f;
-    }
+    for (int i = 0; i < count; ++i) pointOf(scramble_, first + uint32_t(i), u[i], v[i]);
 }
 
 }  // namespace penumbra

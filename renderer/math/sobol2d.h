@@ -63,9 +63,18 @@ class ScrambledSobol2D {
     // 32-bit integer arithmetic (shifts, masks, multiplies; no byte swap, which SSE2 lacks), so
     // the loop runs as vector instructions (sobol2d.cpp: SSE4.1's where the CPU has it).
     void points(uint32_t first, int count, float* u, float* v) const;
-    void point(uint32_t index, float& u, float& v) const { points(index, 1, &u, &v); }
+    // One point, inline (a camera sample's): scalar code either way.
+    void point(uint32_t index, float& u, float& v) const { pointOf(scramble_, index, u, v); }
 
   private:
+    // The arithmetic of one lane, for both of the above.
+    static void pointOf(uint64_t scramble, uint32_t index, float& u, float& v) {
+        const uint32_t seedX = uint32_t(scramble), seedY = uint32_t(scramble >> 32);
+        // Below 2²⁴, so the signed conversion (which SSE2 has) is exact.
+        u = float(int32_t(reverseBits32(laineKarras(index, seedX)) >> 8)) * 0x1p-24f;
+        v = float(int32_t(reverseBits32(laineKarras(sobolSecondReversed(index), seedY)) >> 8)) * 0x1p-24f;
+    }
+
     uint64_t scramble_;
 };
 
