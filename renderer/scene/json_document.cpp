@@ -262,6 +262,51 @@ template <typename Builder>
     throw SceneError(position(file, text, r.Offset()), what);
 }
 
+// The copy of `text` that the reader parses in situ (the text itself stays as it is, for the
+// lines and columns of messages and for elements read again; the copy saves the parse more than
+// twice its cost), made while checking that the text has no NUL
+// byte (RapidJSON takes one for the end: whatever followed it would be ignored unread; JSON text
+// never contains one, inside strings it is written \u0000) and is UTF-8. Those three passes run
+// chunk by chunk on the workers: a chunk is read from memory once and then from the cache, and
+// the page faults of the fresh copy and of the mapped file are shared out, where one thread
+// took a fifth of the whole load of a large file before the parse began (perf, cones-L). A
+// chunk ends just before an ASCII byte, which no multi-byte sequence contains, so each chunk's
+// check finds what one pass over the whole text would; the first finding in the text wins, a
+// NUL before any invalid sequence.
+std::unique_ptr<char[]> checkedInsituCopy(std::string_view text, const std::string& file) {
+    // RapidJSON's SSE2 scans read the aligned 16 bytes around the terminating NUL: zeros past it
+    // keep those reads inside the buffer.
+    constexpr size_t kScanPadding = 32;
+    constexpr size_t kChunk = size_t(1) << 18;  // within a core's L2
+    constexpr size_t npos = std::string_view::npos;
+    std::unique_ptr<char[]> insitu(new char[text.size() + kScanPadding]);
+    std::memset(insitu.get() + text.size(), 0, kScanPadding);
+    auto chunkBegin = [&](size_t c) {
+        size_t i = std::min(c * kChunk, text.size());
+        if (c > 0)
+            while (i < text.size() && static_cast<unsigned char>(text[i]) >= 0x80) ++i;
+        return i;
+    };
+    const size_t chunks = (text.size() + kChunk - 1) / kChunk;
+    std::vector<size_t> nul(chunks, npos), invalid(chunks, npos);
+    parallelFor(chunks, [&](size_t c) {
+        const size_t begin = chunkBegin(c);
+        const std::string_view part = text.substr(begin, chunkBegin(c + 1) - begin);
+        if (const void* p = std::memchr(part.data(), 0, part.size()))
+            nul[c] = begin + size_t(static_cast<const char*>(p) - part.data());
+        if (const size_t bad = firstInvalidUtf8(part); bad != npos) invalid[c] = begin + bad;
+        std::memcpy(insitu.get() + begin, part.data(), part.size());
+    });
+    auto first = [](const std::vector<size_t>& found) {
+        return found.empty() ? npos : *std::min_element(found.begin(), found.end());
+    };
+    if (const size_t at = first(nul); at != npos)
+        throw SceneError(position(file, text, at), "a NUL byte, which JSON text cannot contain (is this a scene file?)");
+    if (const size_t at = first(invalid); at != npos)
+        throw SceneError(position(file, text, at), "not UTF-8 text (an invalid byte sequence here)");
+    return insitu;
+}
+
 // One value parsed on its own into `tree`: an override's value, or an element of "objects" read
 // again from where it starts. Returns the offset just past it.
 size_t parseValue(std::string_view text, size_t begin, const std::string& file, JsonTree& tree) {
@@ -748,23 +793,8 @@ void readSceneJson(std::string_view text, const std::string& file, const std::ve
     // Some editors begin UTF-8 files with a byte-order mark; it is no part of the JSON (RFC 8259
     // §8.1 lets a parser ignore it), and lines and columns count from after it, as editors show.
     if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-    // RapidJSON takes a NUL for the end of the text: without this, whatever follows one would be
-    // ignored unread. JSON text never contains one (inside strings it is written \u0000).
-    if (const size_t nul = text.find('\0'); nul != std::string_view::npos)
-        throw SceneError(position(file, text, nul), "a NUL byte, which JSON text cannot contain (is this a scene file?)");
-    if (const size_t bad = firstInvalidUtf8(text); bad != std::string_view::npos)
-        throw SceneError(position(file, text, bad), "not UTF-8 text (an invalid byte sequence here)");
+    const std::unique_ptr<char[]> insitu = checkedInsituCopy(text, file);
     const auto parsed = parseOverrides(overrides, file);
-    // The text stays as it is for messages (lines and columns) and for elements read again. The
-    // copy costs the page faults of fresh memory (about 0.15 s for 167 MB on this VM, sys time;
-    // huge pages took longer, a second thread copying half gained nothing measurable) and saves
-    // more than twice that in the parse.
-    // RapidJSON's SSE2 scans read the aligned 16 bytes around the terminating NUL: zeros past it
-    // keep those reads inside the buffer.
-    constexpr size_t kScanPadding = 32;
-    const std::unique_ptr<char[]> insitu(new char[text.size() + kScanPadding]);
-    std::memcpy(insitu.get(), text.data(), text.size());
-    std::memset(insitu.get() + text.size(), 0, kScanPadding);
     SceneReader reader(text, insitu.get(), file, parsed, buffered, handler);
     reader.read();
 }

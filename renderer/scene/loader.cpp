@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <fstream>
+#include <future>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/file.h"
+#include "core/parallel.h"
 #include "math/hash.h"
 #include "scene/json_document.h"
 #include "scene/json_node.h"
@@ -180,8 +182,12 @@ LoadedScene loadSceneFromText(std::string_view text, const std::string& file, co
     } catch (const ReadBuffered&) {
         scene = read(true);  // a key follows "objects": read again, building the elements after the file
     }
+    // The hash reads the whole text once more (0.75 instructions a byte, callgrind): on a
+    // thread of its own while the geometries prepare, which run on this one.
+    std::future<uint64_t> hash = std::async(activeThreadLimit() >= 2 ? std::launch::async : std::launch::deferred,
+                                            [&] { return sceneHashOf(text, overrides); });
     for (const std::unique_ptr<Geometry>& g : scene.scene.geometries) g->prepare(scene.render.shapeStorage);
-    scene.sceneHash = sceneHashOf(text, overrides);
+    scene.sceneHash = hash.get();
     return scene;
 }
 

@@ -98,9 +98,8 @@ std::string Param::valueDescription() const {
 }
 
 const Param* TypeSpec::find(std::string_view key) const {
-    // Keys are short: a first-character test spares most calls to memcmp.
     for (const Param& p : params)
-        if (p.key.size() == key.size() && !key.empty() && p.key[0] == key[0] && p.key == key) return &p;
+        if (sameKey(p.key, key)) return &p;
     return nullptr;
 }
 

@@ -190,6 +190,15 @@ struct TypeSpec {
     const Param* find(std::string_view key) const;
 };
 
+// Whether two keys are equal. Keys are short: compared here, without a call to memcmp (a tenth
+// of the builder thread's instructions on a large file of cones, callgrind).
+inline bool sameKey(std::string_view a, std::string_view b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+        if (a[i] != b[i]) return false;
+    return true;
+}
+
 // The keys of several groups in one list, in order (shared keys: an axis, a parallelogram).
 inline std::vector<Param> join(std::initializer_list<std::vector<Param>> groups) {
     std::vector<Param> all;

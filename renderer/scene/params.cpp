@@ -65,11 +65,21 @@ const Param* Params::tableRow(std::string_view key) const {
 }
 
 const Param& Params::row(std::string_view key) const {
+    size_t member;
+    return row(key, member);
+}
+
+const Param& Params::row(std::string_view key, size_t& member) const {
     // A key the object has was looked up when it was constructed: its row is the one the tables
     // give (for an excluded key none, and the tables below fail). Most reads end here, after a
-    // scan of the object's few members instead of every table.
+    // scan of the object's few members instead of every table, and the member found is the
+    // value read: no second scan for it.
     for (size_t i = 0, n = self().memberCount(); i < n; ++i)
-        if (const Param* p = rows_[i]; p && p->key.size() == key.size() && p->key[0] == key[0] && p->key == key) return *p;
+        if (const Param* p = rows_[i]; p && sameKey(p->key, key)) {
+            member = i;
+            return *p;
+        }
+    member = kNoMember;
     // A key a parser reads but its tables do not list would be undocumented: a bug, not input.
     const bool applies = excluded_.empty() || std::find(excluded_.begin(), excluded_.end(), key) == excluded_.end();
     for (const TypeSpec* const* t = tablesBegin(); t != tablesEnd(); ++t)
@@ -80,15 +90,15 @@ const Param& Params::row(std::string_view key) const {
     checkFailed(__FILE__, __LINE__, "the key \"" + std::string(key) + "\" is read but in no parameter table");
 }
 
-std::optional<JsonValue> Params::value(std::string_view key) { return value(row(key)); }
+std::optional<JsonValue> Params::value(std::string_view key) {
+    size_t member;
+    const Param& p = row(key, member);
+    return value(p, member);
+}
 
-std::optional<JsonValue> Params::value(const Param& p) {
+std::optional<JsonValue> Params::value(const Param& p, size_t member) {
     std::optional<JsonValue> v;
-    for (size_t i = 0, n = self().memberCount(); i < n; ++i)
-        if (rows_[i] == &p) {
-            v = self().memberAt(i);
-            break;
-        }
+    if (member != kNoMember) v = self().memberAt(member);
     if (v && v->isNull()) v.reset();
     if (!v && p.isRequired) {
         // A typo of the key is likelier than leaving it out: blame a key the tables do not know
@@ -146,9 +156,10 @@ Color Params::color(const JsonValue& v, const Param& p) {
 }
 
 float Params::number(std::string_view key) {
-    const Param& p = row(key);
+    size_t member;
+    const Param& p = row(key, member);
     CHECK(p.kind == ParamKind::Number);
-    const std::optional<JsonValue> v = value(p);
+    const std::optional<JsonValue> v = value(p, member);
     if (!v) {
         CHECK(p.hasDefault);
         return float(p.defaultNumber);
@@ -157,9 +168,10 @@ float Params::number(std::string_view key) {
 }
 
 long long Params::integer(std::string_view key) {
-    const Param& p = row(key);
+    size_t member;
+    const Param& p = row(key, member);
     CHECK(p.kind == ParamKind::Integer);
-    const std::optional<JsonValue> v = value(p);
+    const std::optional<JsonValue> v = value(p, member);
     if (!v) {
         CHECK(p.hasDefault);
         return (long long)p.defaultNumber;
@@ -168,9 +180,10 @@ long long Params::integer(std::string_view key) {
 }
 
 uint64_t Params::unsignedInteger(std::string_view key) {
-    const Param& p = row(key);
+    size_t member;
+    const Param& p = row(key, member);
     CHECK(p.kind == ParamKind::Integer);
-    const std::optional<JsonValue> v = value(p);
+    const std::optional<JsonValue> v = value(p, member);
     if (!v) {
         CHECK(p.hasDefault);
         return uint64_t(p.defaultNumber);
@@ -181,9 +194,10 @@ uint64_t Params::unsignedInteger(std::string_view key) {
 }
 
 bool Params::boolean(std::string_view key) {
-    const Param& p = row(key);
+    size_t member;
+    const Param& p = row(key, member);
     CHECK(p.kind == ParamKind::Boolean);
-    const std::optional<JsonValue> v = value(p);
+    const std::optional<JsonValue> v = value(p, member);
     if (!v) {
         CHECK(p.hasDefault);
         return p.defaultFlag;
@@ -192,9 +206,10 @@ bool Params::boolean(std::string_view key) {
 }
 
 std::string Params::string(std::string_view key) {
-    const Param& p = row(key);
+    size_t member;
+    const Param& p = row(key, member);
     CHECK(p.kind == ParamKind::String);
-    const std::optional<JsonValue> v = value(p);
+    const std::optional<JsonValue> v = value(p, member);
     if (!v) {
         CHECK(p.hasDefault);
         return p.defaultText;
@@ -203,9 +218,10 @@ std::string Params::string(std::string_view key) {
 }
 
 std::string Params::choice(std::string_view key) {
-    const Param& p = row(key);
+    size_t member;
+    const Param& p = row(key, member);
     CHECK(p.kind == ParamKind::Choice);
-    const std::optional<JsonValue> v = value(p);
+    const std::optional<JsonValue> v = value(p, member);
     if (!v) {
         CHECK(p.hasDefault);
         return p.defaultText;
@@ -217,9 +233,10 @@ std::string Params::choice(std::string_view key) {
 }
 
 Vec3 Params::vector(std::string_view key) {
-    const Param& p = row(key);
+    size_t member;
+    const Param& p = row(key, member);
     CHECK(p.kind == ParamKind::Vector);
-    const std::optional<JsonValue> v = value(p);
+    const std::optional<JsonValue> v = value(p, member);
     if (!v) {
         CHECK(p.hasDefault);
         return p.defaultVector;
@@ -228,9 +245,10 @@ Vec3 Params::vector(std::string_view key) {
 }
 
 Color Params::color(std::string_view key) {
-    const Param& p = row(key);
+    size_t member;
+    const Param& p = row(key, member);
     CHECK(p.kind == ParamKind::Color);
-    const std::optional<JsonValue> v = value(p);
+    const std::optional<JsonValue> v = value(p, member);
     if (!v) {
         CHECK(p.hasDefault);
         return Color(p.defaultVector.x, p.defaultVector.y, p.defaultVector.z);

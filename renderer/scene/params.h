@@ -57,7 +57,11 @@ class Params {
     static Color color(const JsonValue& v, const Param& p);
 
   private:
-    std::optional<JsonValue> value(const Param& p);
+    static constexpr size_t kNoMember = ~size_t(0);
+    // row(key), and the index of the member that has the key (kNoMember when none has).
+    const Param& row(std::string_view key, size_t& member) const;
+    // The value of `member` (kNoMember: absent), whose row is `p`.
+    std::optional<JsonValue> value(const Param& p, size_t member);
     const Param* tableRow(std::string_view key) const;  // null when no table (or an exclusion) has it
 
     JsonObject object_;

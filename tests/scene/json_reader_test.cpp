@@ -121,6 +121,31 @@ TEST(JsonReader, ByteOrderMarkAndNulBytes) {
               "j.json:1:39: /objects/0/file: the string contains a NUL character (\\u0000), which no name or path can hold");
 }
 
+// The NUL and UTF-8 checks run chunk by chunk on the workers: a text of many chunks, with
+// sequences of every length lying across every chunk boundary (9 bytes a round against
+// power-of-two chunks), is as valid as in one piece; the first finding in the text is reported,
+// a NUL before any invalid sequence, also a stray continuation byte in the middle of a run of
+// multi-byte characters longer than a chunk.
+TEST(JsonReader, LargeTextsAreCheckedAsOnePiece) {
+    std::string run;  // é € 𝄞: 2, 3 and 4 bytes
+    while (run.size() < (size_t(3) << 20)) run += "\xc3\xa9\xe2\x82\xac\xf0\x9d\x84\x9e";
+    const std::string film = "\"film\": {\"width\": 32}}";
+    for (int threads : {1, 2}) {
+        const ThreadLimit limit(threads);
+        EXPECT_EQ(loadSceneFromText("{// " + run + "\n" + film, "b.json", ".").film.width, 32);
+        EXPECT_EQ(loadError("{// " + run + "\n// \xff\n// " + run + "\xff\n" + film),
+                  "j.json:2:4: not UTF-8 text (an invalid byte sequence here)");
+        EXPECT_EQ(loadError("{// " + run + "\n// \xff\n// " + run + std::string(1, '\0') + "\n" + film),
+                  "j.json:3:" + std::to_string(4 + run.size() / 3) +
+                      ": a NUL byte, which JSON text cannot contain (is this a scene file?)");
+        std::string stray = run;
+        const size_t round = 150000;
+        stray[9 * round] = '\x80';
+        EXPECT_EQ(loadError("{// " + stray + "\n" + film),
+                  "j.json:1:" + std::to_string(5 + 3 * round) + ": not UTF-8 text (an invalid byte sequence here)");
+    }
+}
+
 // --set paths: every segment between dots must be a key; a value that is not UTF-8 names the key.
 TEST(JsonReader, OverridePathsAreChecked) {
     for (const char* bad : {"render.spp.=1", ".render.spp=1", "render..spp=1"})
