@@ -31,6 +31,7 @@
 #include "core/parallel.h"
 #include "core/utf8.h"
 #include "scene/json_node.h"
+#include "scene/json_number.h"
 
 namespace penumbra {
 
@@ -68,6 +69,7 @@ class TreeBuilder {
         tree.clear();
         depth_ = 0;
     }
+    JsonTree& tree() const { return *tree_; }
     const std::string& problem() const { return problem_; }
     size_t problemOffset() const { return problemOffset_; }
     size_t here() const { return base_ + tell(stream_); }
@@ -120,8 +122,9 @@ class TreeBuilder {
         }
         return n;
     }
-    bool open(JsonNode::Kind kind) {
-        value(kind, here() - 1);
+    bool open(JsonNode::Kind kind) { return openAt(kind, here() - 1); }
+    bool openAt(JsonNode::Kind kind, size_t offset) {
+        value(kind, offset);
         if (depth_ >= kMaxJsonDepth) return failAt(tooDeep(), here() - 1);
         if (open_.size() <= size_t(depth_)) {
             open_.resize(depth_ + 1);
@@ -176,6 +179,34 @@ class TreeBuilder {
         keyLength_ = n;
         return true;
     }
+    // The members of the object open at the top of this tree, from `p` just past its '{', in
+    // situ and without RapidJSON: the plain JSON large files are made of (no comment, escape,
+    // exponent or long number; nesting and everything else as RapidJSON reads it), as the
+    // events would have built it. Returns where the object's '}' is, left for the reader to
+    // consume; null, with the tree half built, at anything else, valid or not: the caller then
+    // starts the tree again and RapidJSON reads the object, with its errors. RapidJSON's reader
+    // and our events cost 4.8k instructions per cone of tools/generate_scene.py's cones, this 1.5k
+    // (callgrind); the text ends in a NUL, which every scan stops at.
+    const char* scanMembers(const char* p) {
+        static_assert(kInsitu, "the scan reads the in-situ text");
+        p = skipSpace(p);
+        if (*p == '}') return p;
+        for (;;) {
+            if (*p != '"') return nullptr;
+            const char* const name = p + 1;
+            const char* const nameEnd = stringEnd(name);
+            if (!nameEnd || !key(name, rapidjson::SizeType(nameEnd - name))) return nullptr;
+            p = skipSpace(nameEnd + 1);
+            if (*p != ':') return nullptr;
+            p = scanValue(skipSpace(p + 1));
+            if (!p) return nullptr;
+            p = skipSpace(p);
+            if (*p == '}') return p;
+            if (*p != ',') return nullptr;
+            p = skipSpace(p + 1);
+        }
+    }
+
     bool fail(const std::string& problem) { return failAt(problem, here()); }
     bool failAt(const std::string& problem, size_t offset) {
         problem_ = problem;
@@ -218,6 +249,99 @@ class TreeBuilder {
     bool Double(double) { return true; }
 
   private:
+    static const char* skipSpace(const char* p) {
+        while (*p == ' ' || *p == '\n' || *p == '\r' || *p == '\t') ++p;
+        return p;
+    }
+    // The closing quote of the string whose text begins at `p`; null at an escape (RapidJSON
+    // decodes those) or a control character (an error).
+    static const char* stringEnd(const char* p) {
+        for (;; ++p) {
+            const unsigned char c = static_cast<unsigned char>(*p);
+            if (c == '"') return p;
+            if (c == '\\' || c < 0x20) return nullptr;
+        }
+    }
+    static bool isDigit(char c) { return c >= '0' && c <= '9'; }
+    size_t offsetOf(const char* p) const { return base_ + size_t(p - stream_.head_); }
+    // The value at `p` into the tree; just past it, or null (see scanMembers).
+    const char* scanValue(const char* p) {
+        switch (*p) {
+            case '{': {
+                if (!openAt(JsonNode::Kind::Object, offsetOf(p))) return nullptr;
+                const char* const end = scanMembers(p + 1);
+                if (!end) return nullptr;
+                close();
+                return end + 1;
+            }
+            case '[': {
+                if (!openAt(JsonNode::Kind::Array, offsetOf(p))) return nullptr;
+                p = skipSpace(p + 1);
+                if (*p != ']')
+                    for (;;) {
+                        p = scanValue(p);
+                        if (!p) return nullptr;
+                        p = skipSpace(p);
+                        if (*p == ']') break;
+                        if (*p != ',') return nullptr;
+                        p = skipSpace(p + 1);
+                    }
+                close();
+                return p + 1;
+            }
+            case '"': {
+                const char* const end = stringEnd(p + 1);
+                if (!end) return nullptr;
+                JsonNode& node = value(JsonNode::Kind::String, offsetOf(p));
+                node.text = p + 1;
+                node.textLength = uint32_t(end - (p + 1));
+                return end + 1;
+            }
+            case 't':
+            case 'f':
+            case 'n': {
+                for (const char* literal : {"true", "false", "null"}) {
+                    const size_t n = std::strlen(literal);
+                    if (std::strncmp(p, literal, n) != 0) continue;
+                    if (*p == 'n')
+                        value(JsonNode::Kind::Null, offsetOf(p));
+                    else
+                        value(JsonNode::Kind::Boolean, offsetOf(p)).flag = *p == 't';
+                    return p + n;
+                }
+                return nullptr;
+            }
+            default: {  // -?(0|[1-9][0-9]*)(.[0-9]+)?, short: it cannot be out of a double's range
+                const char* q = p + (*p == '-');
+                if (*q == '0')
+                    ++q;
+                else if (isDigit(*q))
+                    while (isDigit(*q)) ++q;
+                else
+                    return nullptr;
+                const bool fraction = *q == '.';
+                if (fraction) {
+                    if (!isDigit(*++q)) return nullptr;
+                    while (isDigit(*q)) ++q;
+                }
+                constexpr ptrdiff_t kLongest = 40;
+                if (*q == 'e' || *q == 'E' || q - p > kLongest) return nullptr;
+                JsonNode& node = value(JsonNode::Kind::Number, offsetOf(p));
+                node.text = p;
+                node.textLength = uint32_t(q - p);
+                // Converted here, off the builder's thread (json_node.h); a whole number stays a
+                // literal, for the integer a parser may want of it.
+                if (fraction) {
+                    JsonNumber n;
+                    if (!parseJsonNumber({p, size_t(q - p)}, n)) return nullptr;
+                    node.number = n.value;
+                    node.flag = true;
+                }
+                return q;
+            }
+        }
+    }
+
     // Where the text the reader handed over stays: in situ, where it is; else a copy.
     const char* keep(const char* s, rapidjson::SizeType n) {
         if constexpr (kInsitu) return s;
@@ -672,12 +796,25 @@ class SceneReader {
         if (inObjects_ && depth_ == 2) startElement(false);
         ++depth_;
         Builder* b = target();
+        if (b && b == &element_ && depth_ == 3 && kind == JsonNode::Kind::Object) return scanElement();
         if (b) return check(*b, b->open(kind));
         // Values no builder keeps (an element the buffered read builds later, keys after
         // "objects" in a read that will be repeated) still recurse in the reader: bound them too.
         if (depth_ > kMaxJsonDepth + 2)
             return fail(top_, "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
         return true;
+    }
+    // An element of "objects" that is an object: its members scanned (TreeBuilder::scanMembers)
+    // and the reader moved on to its '}', or, where the scan gives up, read by RapidJSON.
+    bool scanElement() {
+        JsonTree& tree = element_.tree();
+        if (!check(element_, element_.open(JsonNode::Kind::Object))) return false;
+        if (const char* end = element_.scanMembers(stream_.src_)) {
+            stream_.src_ = const_cast<char*>(end);
+            return true;
+        }
+        element_.start(tree);
+        return check(element_, element_.open(JsonNode::Kind::Object));
     }
     bool close() {
         Builder* b = target();

@@ -6,8 +6,10 @@
 // line and column), and where it came from (the file, or a --set override). Keys, strings and
 // number literals are views: into the reader's in-situ copy of the file, into an override, or
 // into the tree's own JsonChars where nothing else keeps them; all outlive the read. A number
-// keeps its literal, converted when a parser asks for it (json_number.h: exactly as strtod), so
-// the reader's thread does not convert it. Internal to scene/: parsers see JsonValue (json_reader.h).
+// keeps its literal, converted when a parser asks for it (json_number.h: exactly as strtod) —
+// but for one with a fraction in an element of "objects" that the reader scanned itself, which
+// the reader's thread converts: it has the time, where the builder's is the longer
+// (json_document.cpp). Internal to scene/: parsers see JsonValue (json_reader.h).
 #pragma once
 
 #include <algorithm>
@@ -26,7 +28,7 @@ struct JsonNode {
     static constexpr uint32_t kNone = ~0u;
 
     Kind kind = Kind::Null;
-    bool flag = false;   // Boolean
+    bool flag = false;   // Boolean: its value; Number: `number` holds the value (the literal has a fraction)
     uint32_t source = 0; // 0: the file; k: the tree's origins[k - 1] (an override)
     const char* key = nullptr;   // this node's key in its parent Object
     const char* text = nullptr;  // a String's text, a Number's literal
@@ -35,6 +37,7 @@ struct JsonNode {
     uint32_t index = 0;                      // position in the parent
     uint32_t firstChild = 0, childCount = 0; // in the tree's children (Array elements, Object members)
     size_t offset = 0;                       // byte offset in the file where the value starts
+    double number = 0;                       // see flag
 };
 
 // Copies of the strings that have no other lasting place (a reader not in situ hands them over

@@ -140,6 +140,10 @@ std::string JsonValue::brief() const {
 
 JsonNumber JsonValue::numberValue() const {
     JsonNumber n;
+    if (node().flag) {  // converted by the reader: a literal with a fraction, so no integer
+        n.value = node().number;
+        return n;
+    }
     if (!parseJsonNumber(tree_->string(node()), n)) fail("number out of range (not a finite double): " + brief());
     return n;
 }
