@@ -388,15 +388,15 @@ template <typename Builder>
 
 // The copy of `text` that the reader parses in situ (the text itself stays as it is, for the
 // lines and columns of messages and for elements read again; the copy saves the parse more than
-// twice its cost), made while checking that the text has no NUL
-// byte (RapidJSON takes one for the end: whatever followed it would be ignored unread; JSON text
-// never contains one, inside strings it is written \u0000) and is UTF-8. Those three passes run
-// chunk by chunk on the workers: a chunk is read from memory once and then from the cache, and
-// the page faults of the fresh copy and of the mapped file are shared out, where one thread
-// took a fifth of the whole load of a large file before the parse began (perf, cones-L). A
-// chunk ends just before an ASCII byte, which no multi-byte sequence contains, so each chunk's
-// check finds what one pass over the whole text would; the first finding in the text wins, a
-// NUL before any invalid sequence.
+// twice its cost), made while checking that the text has no NUL byte (RapidJSON takes one for
+// the end: whatever followed it would be ignored unread; JSON text never contains one, inside
+// strings it is written \u0000) and is UTF-8. The three passes run chunk by chunk, split among
+// the workers the thread limit allows: a chunk is read from memory once and then from the
+// cache, and the page faults of the copy and of the mapped file are shared out, where one thread
+// spent a fifth of the load of cones-L on them before the parse began (perf). A chunk ends just
+// before an ASCII byte, which no multi-byte sequence contains, so each chunk's check finds what
+// one pass over the whole text would; the first finding in the text wins, a NUL before any
+// invalid sequence.
 std::unique_ptr<char[]> checkedInsituCopy(std::string_view text, const std::string& file) {
     // RapidJSON's SSE2 scans read the aligned 16 bytes around the terminating NUL: zeros past it
     // keep those reads inside the buffer.
@@ -413,14 +413,24 @@ std::unique_ptr<char[]> checkedInsituCopy(std::string_view text, const std::stri
     };
     const size_t chunks = (text.size() + kChunk - 1) / kChunk;
     std::vector<size_t> nul(chunks, npos), invalid(chunks, npos);
-    parallelFor(chunks, [&](size_t c) {
+    auto check = [&](size_t c) {
         const size_t begin = chunkBegin(c);
         const std::string_view part = text.substr(begin, chunkBegin(c + 1) - begin);
         if (const void* p = std::memchr(part.data(), 0, part.size()))
             nul[c] = begin + size_t(static_cast<const char*>(p) - part.data());
         if (const size_t bad = firstInvalidUtf8(part); bad != npos) invalid[c] = begin + bad;
         std::memcpy(insitu.get() + begin, part.data(), part.size());
-    });
+    };
+    // One run of chunks per worker, on threads of our own (joined, so ThreadSanitizer sees the
+    // copy complete before the parse reads it; TBB's hand-over it cannot see).
+    const size_t workers = std::min(chunks, size_t(parallelWorkers()));
+    auto checkRun = [&](size_t w) {
+        for (size_t c = w * chunks / workers; c < (w + 1) * chunks / workers; ++c) check(c);
+    };
+    std::vector<std::thread> threads;
+    for (size_t w = 1; w < workers; ++w) threads.emplace_back(checkRun, w);
+    if (workers > 0) checkRun(0);
+    for (std::thread& t : threads) t.join();
     auto first = [](const std::vector<size_t>& found) {
         return found.empty() ? npos : *std::min_element(found.begin(), found.end());
     };

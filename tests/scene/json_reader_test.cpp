@@ -146,6 +146,39 @@ TEST(JsonReader, LargeTextsAreCheckedAsOnePiece) {
     }
 }
 
+// The reader scans plain elements of "objects" itself and leaves the rest to RapidJSON
+// (json_document.cpp): both give the same objects and the same errors at the same places.
+// A comment at the end of an element sends it to RapidJSON without moving anything before it.
+TEST(JsonReader, ScannedElementsReadAsRapidJsonReadsThem) {
+    const std::string sphere = R"({"type": "sphere", "center": [0.1, -2.5, 3],)" "\n\t\r "
+                               R"("radius": 0.30000000000000004, "material": "red", "name": "b\u00e4ll")";
+    for (const std::string& end : {std::string("}"), std::string("/* RapidJSON */}")}) {
+        const LoadedScene s = loadSceneFromText(std::string("{") + kMaterials + ", \"objects\": [" + sphere + end + "]}", "s.json", ".");
+        ASSERT_EQ(spheres(s).size(), 1u);
+        EXPECT_EQ(spheres(s)[0].local.centre.x, double(0.1f));
+        EXPECT_EQ(spheres(s)[0].local.centre.y, -2.5);
+        EXPECT_EQ(spheres(s)[0].radius, double(0.30000000000000004f));
+        const std::string bad = R"({"objects": [{"type": "sphere", "center": [0, 0, 0], "radius": -0.5, "x": {"y": [false, null, {}]})";
+        EXPECT_EQ(loadError(bad + end + "]}"), "j.json:1:64: /objects/0/radius: expected a number > 0, got -0.5");
+    }
+    // What the scan leaves to RapidJSON: an escape, an exponent, a long literal; and every error.
+    const std::string head = R"({"objects": [{"type": "sphere", "center": [0, 0, 0], )";
+    for (const char* radius : {R"("r\u0061dius": 2)", R"("radius": 2e0)", R"("radius": 2.0000000000000000000000000000000000000000000000)"}) {
+        const LoadedScene s = loadSceneFromText(head + radius + "}]}", "s.json", ".");
+        ASSERT_EQ(spheres(s).size(), 1u) << radius;
+        EXPECT_EQ(spheres(s)[0].radius, 2.0f) << radius;
+    }
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "sphere",}]})"), "j.json:1:32: syntax error: Missing a name for object member");
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "sphere", "radius": 01}]})"),
+              "j.json:1:44: syntax error: Missing a comma or '}' after an object member");
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "sphere", "radius": 1.}]})"), "j.json:1:45: syntax error: Miss fraction part in number");
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "sphere", "radius": tru}]})"), "j.json:1:46: syntax error: Invalid value");
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "sphere", "radius": [1,]}]})"), "j.json:1:46: syntax error: Invalid value");
+    EXPECT_EQ(loadError("{\"objects\": [{\"type\": \"sph\tere\"}]}"), "j.json:1:27: syntax error: Invalid escape character in string");
+    EXPECT_EQ(loadError(head + R"("radius": 1e400}]})"), "j.json:1:64: number out of range (not a finite double)");
+    EXPECT_EQ(loadError(head + R"("radius": 1})"), "j.json:1:66: syntax error: Missing a comma or ']' after an array element");
+}
+
 // --set paths: every segment between dots must be a key; a value that is not UTF-8 names the key.
 TEST(JsonReader, OverridePathsAreChecked) {
     for (const char* bad : {"render.spp.=1", ".render.spp=1", "render..spp=1"})
