@@ -130,10 +130,12 @@ class TreeBuilder {
             open_.resize(depth_ + 1);
             lists_.resize(depth_ + 1);
             keySets_.resize(depth_ + 1);
+            keyFilters_.resize(depth_ + 1);
         }
         open_[depth_] = uint32_t(tree_->nodes.size() - 1);
         lists_[depth_].clear();
         keySets_[depth_].clear();
+        keyFilters_[depth_] = 0;
         ++depth_;
         return true;
     }
@@ -160,15 +162,22 @@ class TreeBuilder {
         const std::string_view k(s, n);
         const std::vector<uint32_t>& siblings = lists_[depth_ - 1];
         std::unordered_set<std::string>& seen = keySets_[depth_ - 1];
-        // A scan of the siblings while they are few; past that a set, so that an object of 10^5
-        // keys (materials) is not 10^10 compares.
+        // A scan of the siblings while they are few, only when one of them may have the key: a
+        // bit per key of its length and end characters says which cannot (a cone's six keys set
+        // six bits, and its scans cost the reader 0.4k instructions). Past that a set, so that
+        // an object of 10^5 keys (materials) is not 10^10 compares.
+        uint64_t& filter = keyFilters_[depth_ - 1];
+        const uint64_t bit = uint64_t(1) << ((n * 5 + (n > 0 ? unsigned(s[0]) + 3 * unsigned(s[n - 1]) : 0)) & 63);
+        const bool maybeSeen = (filter & bit) != 0;
+        filter |= bit;
         constexpr size_t kScanLimit = 32;
         if (siblings.size() == kScanLimit)
             for (const uint32_t sibling : siblings) seen.emplace(tree_->key(tree_->nodes[sibling]));
         const bool duplicate = siblings.size() >= kScanLimit
                                    ? !seen.emplace(k).second
-                                   : std::any_of(siblings.begin(), siblings.end(),
-                                                 [&](uint32_t sibling) { return tree_->key(tree_->nodes[sibling]) == k; });
+                                   : maybeSeen && std::any_of(siblings.begin(), siblings.end(), [&](uint32_t sibling) {
+                                         return tree_->key(tree_->nodes[sibling]) == k;
+                                     });
         if (duplicate) {
             const uint32_t first = *std::find_if(siblings.begin(), siblings.end(),
                                                  [&](uint32_t sibling) { return tree_->key(tree_->nodes[sibling]) == k; });
@@ -367,6 +376,7 @@ class TreeBuilder {
     std::vector<uint32_t> open_;               // the open containers, outermost first
     std::vector<std::vector<uint32_t>> lists_;  // their children so far
     std::vector<std::unordered_set<std::string>> keySets_;  // an object's keys, once it has many (key())
+    std::vector<uint64_t> keyFilters_;                      // the bits of an object's keys so far (key())
     const char* key_ = nullptr;                 // the pending key
     uint32_t keyLength_ = 0;
     std::string problem_;
