@@ -321,29 +321,36 @@ class TreeBuilder {
                 return nullptr;
             }
             default: {  // -?(0|[1-9][0-9]*)(.[0-9]+)?, short: it cannot be out of a double's range
-                const char* q = p + (*p == '-');
+                const bool negative = *p == '-';
+                const char* q = p + negative;
+                uint64_t mantissa = 0;  // of every digit, as parseJsonNumber counts them
+                const char* const digits = q;
                 if (*q == '0')
                     ++q;
                 else if (isDigit(*q))
-                    while (isDigit(*q)) ++q;
+                    for (; isDigit(*q); ++q) mantissa = mantissa * 10 + unsigned(*q - '0');
                 else
                     return nullptr;
                 const bool fraction = *q == '.';
+                const char* fractionBegin = q + 1;
                 if (fraction) {
                     if (!isDigit(*++q)) return nullptr;
-                    while (isDigit(*q)) ++q;
+                    for (; isDigit(*q); ++q) mantissa = mantissa * 10 + unsigned(*q - '0');
                 }
                 constexpr ptrdiff_t kLongest = 40;
                 if (*q == 'e' || *q == 'E' || q - p > kLongest) return nullptr;
                 JsonNode& node = value(JsonNode::Kind::Number, offsetOf(p));
                 node.text = p;
                 node.textLength = uint32_t(q - p);
-                // Converted here, off the builder's thread (json_node.h); a whole number stays a
-                // literal, for the integer a parser may want of it.
+                // Converted here, off the builder's thread (json_node.h), from the digits just
+                // read where the fast path allows; a whole number stays a literal, for the
+                // integer a parser may want of it.
                 if (fraction) {
-                    JsonNumber n;
-                    if (!parseJsonNumber({p, size_t(q - p)}, n)) return nullptr;
-                    node.number = n.value;
+                    if (!exactDecimal(mantissa, size_t(q - digits) - 1, -int(q - fractionBegin), negative, node.number)) {
+                        JsonNumber n;
+                        if (!parseJsonNumber({p, size_t(q - p)}, n)) return nullptr;
+                        node.number = n.value;
+                    }
                     node.flag = true;
                 }
                 return q;

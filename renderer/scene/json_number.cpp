@@ -36,13 +36,10 @@ const char* appendDigits(const char* p, const char* end, uint64_t& mantissa) {
 
 }  // namespace
 
-// Most literals take Clinger's fast path: a mantissa below 2^53 is exact in a double, as is 10^k
-// for k <= 22, so one multiplication or division rounds correctly. The rest go to
-// std::from_chars, correctly rounded as well, and strtod where that is out of range (to tell an
-// overflow, refused, from an underflow to 0 or a denormal, kept).
+// Most literals take Clinger's fast path (exactDecimal). The rest go to std::from_chars,
+// correctly rounded as well, and strtod where that is out of range (to tell an overflow,
+// refused, from an underflow to 0 or a denormal, kept).
 bool parseJsonNumber(std::string_view literal, JsonNumber& out) {
-    static constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                                              1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
     const char* const begin = literal.data();
     const char* const end = begin + literal.size();
     const char* p = begin;
@@ -72,11 +69,8 @@ bool parseJsonNumber(std::string_view literal, JsonNumber& out) {
         for (; p != end; ++p) e = e < 100000 ? e * 10 + (*p - '0') : e;
         exponent += negativeExponent ? -e : e;
     }
-    if (digits <= 19 && mantissa <= (uint64_t(1) << 53) && exponent >= -22 && exponent <= 22) {
-        const double m = double(mantissa);
-        out.value = exponent < 0 ? m / kPowersOfTen[-exponent] : m * kPowersOfTen[exponent];
-        if (negative) out.value = -out.value;
-    } else if (std::from_chars(begin, end, out.value).ec != std::errc()) {
+    if (!exactDecimal(mantissa, digits, exponent, negative, out.value) &&
+        std::from_chars(begin, end, out.value).ec != std::errc()) {
         out.value = std::strtod(std::string(literal).c_str(), nullptr);
         if (!std::isfinite(out.value)) return false;
     }

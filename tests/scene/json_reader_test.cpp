@@ -4,7 +4,10 @@
 // numbers out of range — each at its line and column. Numbers convert exactly as strtod does.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <random>
 #include <string>
 
 #include "core/error.h"
@@ -161,6 +164,34 @@ TEST(JsonReader, ScannedElementsReadAsRapidJsonReadsThem) {
         const std::string bad = R"({"objects": [{"type": "sphere", "center": [0, 0, 0], "radius": -0.5, "x": {"y": [false, null, {}]})";
         EXPECT_EQ(loadError(bad + end + "]}"), "j.json:1:64: /objects/0/radius: expected a number > 0, got -0.5");
     }
+    // Its numbers are the ones RapidJSON's literals convert to (json_number.h), over literals of
+    // 1 to 25 digits, with leading zeros in either part, signs and negative zero.
+    std::mt19937_64 random(7);
+    std::string plain, viaRapidJson;
+    for (int i = 0; i < 3000; ++i) {
+        std::string center;
+        for (int k = 0; k < 3; ++k) {
+            std::string digits = std::to_string(random() % 1000000007) + std::to_string(random()) + std::to_string(random());
+            const size_t whole = random() % 4, fraction = 1 + random() % 21;
+            std::string literal = (random() % 3 == 0 ? "-" : "") + (whole == 0 ? "0" : digits.substr(0, whole)) + "." +
+                                  std::string(random() % 3 == 0 ? random() % 8 : 0, '0') + digits.substr(whole, fraction);
+            if (i == 0 && k == 0) literal = "-0.0";
+            center += (k ? ", " : "") + literal;
+        }
+        const std::string element = R"({"type": "sphere", "center": [)" + center + R"(], "radius": 1)";
+        plain += (i ? ", " : "") + element + "}";
+        viaRapidJson += (i ? ", " : "") + element + "/**/}";
+    }
+    const std::vector<Sphere> scanned = spheres(loadSceneFromText("{\"objects\": [" + plain + "]}", "s.json", "."));
+    const std::vector<Sphere> parsed = spheres(loadSceneFromText("{\"objects\": [" + viaRapidJson + "]}", "s.json", "."));
+    ASSERT_EQ(scanned.size(), 3000u);
+    ASSERT_EQ(parsed.size(), 3000u);
+    for (size_t i = 0; i < 3000; ++i)
+        for (size_t k = 0; k < 3; ++k) {
+            const double a = scanned[i].local.centre[k], b = parsed[i].local.centre[k];
+            ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "sphere " << i << " coordinate " << k;
+        }
+    EXPECT_TRUE(std::signbit(scanned[0].local.centre.x));
     // What the scan leaves to RapidJSON: an escape, an exponent, a long literal; and every error.
     const std::string head = R"({"objects": [{"type": "sphere", "center": [0, 0, 0], )";
     for (const char* radius : {R"("r\u0061dius": 2)", R"("radius": 2e0)", R"("radius": 2.0000000000000000000000000000000000000000000000)"}) {
