@@ -1,9 +1,12 @@
 // The scene file's JSON through RapidJSON's SAX reader (the one file that includes it); the trees
-// are our own (json_node.h). Numbers arrive as their literal text and are converted on use with
-// std::from_chars (correctly rounded, as strtod: RapidJSON's own conversion is not), so a file
+// are our own (json_node.h). Numbers arrive as their literal text and are converted on use
+// (json_number.h: correctly rounded, as strtod: RapidJSON's own conversion is not), so a file
 // gives the same doubles on every machine. The file is read in situ, from a copy of its text that
-// the reader may write to: it then hands over strings and number literals where they lie instead
-// of copying each onto its stack first (callgrind: a third of the parse thread's instructions).
+// the reader may write to (json_text.h): it then hands over strings and number literals where
+// they lie instead of copying each onto its stack first (callgrind: a third of the parse
+// thread's instructions). An element of "objects" in plain JSON, as large files are written, is
+// scanned by TreeBuilder::scanMembers instead, in the same stream, into the same tree; RapidJSON
+// reads any other, and reports every error.
 #include "scene/json_document.h"
 
 #define RAPIDJSON_SSE2
@@ -12,26 +15,20 @@
 #include <rapidjson/reader.h>
 #include <rapidjson/stream.h>
 
-#include <atomic>
 #include <charconv>
-#include <cmath>
-#include <condition_variable>
 #include <cstdlib>
 #include <cstring>
-#include <deque>
-#include <functional>
 #include <memory>
-#include <mutex>
 #include <algorithm>
-#include <thread>
 #include <type_traits>
 #include <unordered_set>
 
 #include "core/error.h"
-#include "core/parallel.h"
 #include "core/utf8.h"
+#include "scene/element_pipeline.h"
 #include "scene/json_node.h"
 #include "scene/json_number.h"
+#include "scene/json_text.h"
 
 namespace penumbra {
 
@@ -42,11 +39,6 @@ namespace {
 // so no file, however deep, can overflow the stack. UTF-8 is checked before, for the whole text
 // (core/utf8.h), faster than the reader's per-character check.
 constexpr unsigned kFlags = rapidjson::kParseCommentsFlag | rapidjson::kParseNumbersAsStringsFlag;
-
-// "file:line:column" of byte `offset` of `text`.
-std::string position(const std::string& file, std::string_view text, size_t offset) {
-    return excerpt(file, 100) + ":" + lineAndColumn(text, offset);
-}
 
 // Where a stream is, in bytes from its start.
 size_t tell(const rapidjson::MemoryStream& s) { return s.Tell(); }
@@ -394,68 +386,13 @@ template <typename Builder>
 [[noreturn]] void throwSyntaxError(const std::string& file, std::string_view text, const rapidjson::ParseResult& r,
                                    const Builder& builder) {
     if (r.Code() == rapidjson::kParseErrorTermination)
-        throw SceneError(position(file, text, builder.problemOffset()), builder.problem());
+        throw SceneError(filePosition(file, text, builder.problemOffset()), builder.problem());
     // RapidJSON checks a number's exponent itself, even when it hands numbers over as text.
     if (r.Code() == rapidjson::kParseErrorNumberTooBig)
-        throw SceneError(position(file, text, r.Offset()), "number out of range (not a finite double)");
+        throw SceneError(filePosition(file, text, r.Offset()), "number out of range (not a finite double)");
     std::string what = std::string("syntax error: ") + rapidjson::GetParseError_En(r.Code());
     if (!what.empty() && what.back() == '.') what.pop_back();
-    throw SceneError(position(file, text, r.Offset()), what);
-}
-
-// The copy of `text` that the reader parses in situ (the text itself stays as it is, for the
-// lines and columns of messages and for elements read again; the copy saves the parse more than
-// twice its cost), made while checking that the text has no NUL byte (RapidJSON takes one for
-// the end: whatever followed it would be ignored unread; JSON text never contains one, inside
-// strings it is written \u0000) and is UTF-8. The three passes run chunk by chunk, split among
-// the workers the thread limit allows: a chunk is read from memory once and then from the
-// cache, and the page faults of the copy and of the mapped file are shared out, where one thread
-// spent a fifth of the load of cones-L on them before the parse began (perf). A chunk ends just
-// before an ASCII byte, which no multi-byte sequence contains, so each chunk's check finds what
-// one pass over the whole text would; the first finding in the text wins, a NUL before any
-// invalid sequence.
-std::unique_ptr<char[]> checkedInsituCopy(std::string_view text, const std::string& file) {
-    // RapidJSON's SSE2 scans read the aligned 16 bytes around the terminating NUL: zeros past it
-    // keep those reads inside the buffer.
-    constexpr size_t kScanPadding = 32;
-    constexpr size_t kChunk = size_t(1) << 18;  // within a core's L2
-    constexpr size_t npos = std::string_view::npos;
-    std::unique_ptr<char[]> insitu(new char[text.size() + kScanPadding]);
-    std::memset(insitu.get() + text.size(), 0, kScanPadding);
-    auto chunkBegin = [&](size_t c) {
-        size_t i = std::min(c * kChunk, text.size());
-        if (c > 0)
-            while (i < text.size() && static_cast<unsigned char>(text[i]) >= 0x80) ++i;
-        return i;
-    };
-    const size_t chunks = (text.size() + kChunk - 1) / kChunk;
-    std::vector<size_t> nul(chunks, npos), invalid(chunks, npos);
-    auto check = [&](size_t c) {
-        const size_t begin = chunkBegin(c);
-        const std::string_view part = text.substr(begin, chunkBegin(c + 1) - begin);
-        if (const void* p = std::memchr(part.data(), 0, part.size()))
-            nul[c] = begin + size_t(static_cast<const char*>(p) - part.data());
-        if (const size_t bad = firstInvalidUtf8(part); bad != npos) invalid[c] = begin + bad;
-        std::memcpy(insitu.get() + begin, part.data(), part.size());
-    };
-    // One run of chunks per worker, on threads of our own (joined, so ThreadSanitizer sees the
-    // copy complete before the parse reads it; TBB's hand-over it cannot see).
-    const size_t workers = std::min(chunks, size_t(parallelWorkers()));
-    auto checkRun = [&](size_t w) {
-        for (size_t c = w * chunks / workers; c < (w + 1) * chunks / workers; ++c) check(c);
-    };
-    std::vector<std::thread> threads;
-    for (size_t w = 1; w < workers; ++w) threads.emplace_back(checkRun, w);
-    if (workers > 0) checkRun(0);
-    for (std::thread& t : threads) t.join();
-    auto first = [](const std::vector<size_t>& found) {
-        return found.empty() ? npos : *std::min_element(found.begin(), found.end());
-    };
-    if (const size_t at = first(nul); at != npos)
-        throw SceneError(position(file, text, at), "a NUL byte, which JSON text cannot contain (is this a scene file?)");
-    if (const size_t at = first(invalid); at != npos)
-        throw SceneError(position(file, text, at), "not UTF-8 text (an invalid byte sequence here)");
-    return insitu;
+    throw SceneError(filePosition(file, text, r.Offset()), what);
 }
 
 // One value parsed on its own into `tree`: an override's value, or an element of "objects" read
@@ -592,125 +529,6 @@ void applyOverride(JsonTree& tree, uint32_t start, const Override& o, size_t fro
     }
     graft(tree, n, o.value, "--set " + o.assignment);
 }
-
-// Hands the elements of "objects" to the handler in order while the reader goes on parsing: on a
-// second thread when the thread limit allows one, in batches of kBatch trees in a ring of
-// kBatches, so the two threads meet once per batch (and the trees keep their memory); else at
-// once, on the reader's thread. Either way the handler runs on one thread only. The consumer's
-// first SceneError is deferred (a key after "objects" may yet make the read buffered); once one
-// happened no further element is delivered.
-class ElementPipeline {
-  public:
-    using Deliver = std::function<void(JsonTree& tree, size_t index)>;
-
-    ElementPipeline(Deliver deliver, const std::string& file, std::string_view text)
-        : deliver_(std::move(deliver)), threaded_(activeThreadLimit() >= 2) {
-        batches_.resize(threaded_ ? kBatches : 1);
-        for (Batch& b : batches_) {
-            b.trees.resize(threaded_ ? kBatch : 1);
-            b.indices.resize(b.trees.size());
-            for (JsonTree& t : b.trees) {
-                t.file = &file;
-                t.fileText = text;
-                t.rootPath = "/objects";
-            }
-        }
-        for (size_t i = 1; i < batches_.size(); ++i) free_.push_back(i);
-    }
-    ~ElementPipeline() { stop(); }
-
-    bool failed() const { return failed_.load(std::memory_order_relaxed); }
-
-    // The tree for element `index`, to be filled and then commit()ed.
-    JsonTree& next(size_t index) {
-        Batch& b = batches_[current_];
-        b.indices[b.count] = index;
-        JsonTree& tree = b.trees[b.count];
-        tree.rootIndex = index;
-        return tree;
-    }
-    void commit() {
-        Batch& b = batches_[current_];
-        if (!threaded_) {
-            run(b.trees[0], b.indices[0]);
-            return;
-        }
-        if (++b.count == kBatch) publish();
-    }
-    // After the parse: every element delivered; rethrows what is not a SceneError.
-    void finish() {
-        if (threaded_ && batches_[current_].count > 0) publish();
-        stop();
-        if (fatal_) std::rethrow_exception(fatal_);
-    }
-    std::exception_ptr deferred() const { return deferred_; }
-
-  private:
-    static constexpr size_t kBatch = 256, kBatches = 4;
-    struct Batch {
-        std::vector<JsonTree> trees;
-        std::vector<size_t> indices;
-        size_t count = 0;
-    };
-
-    void run(JsonTree& tree, size_t index) {
-        if (failed()) return;
-        try {
-            deliver_(tree, index);
-        } catch (const SceneError&) {
-            deferred_ = std::current_exception();
-            failed_ = true;
-        } catch (...) {
-            fatal_ = std::current_exception();
-            failed_ = true;
-        }
-    }
-    void publish() {
-        std::unique_lock<std::mutex> lock(mutex_);
-        ready_.push_back(current_);
-        if (!consumer_.joinable()) consumer_ = std::thread([this] { consume(); });
-        changed_.notify_all();
-        changed_.wait(lock, [&] { return !free_.empty(); });
-        current_ = free_.front();
-        free_.pop_front();
-    }
-    void consume() {
-        std::unique_lock<std::mutex> lock(mutex_);
-        for (;;) {
-            changed_.wait(lock, [&] { return !ready_.empty() || done_; });
-            if (ready_.empty()) return;
-            const size_t i = ready_.front();
-            ready_.pop_front();
-            lock.unlock();
-            Batch& b = batches_[i];
-            for (size_t k = 0; k < b.count; ++k) run(b.trees[k], b.indices[k]);
-            b.count = 0;
-            lock.lock();
-            free_.push_back(i);
-            changed_.notify_all();
-        }
-    }
-    void stop() {
-        if (!consumer_.joinable()) return;  // publish() starts the consumer: nothing is waiting
-        {
-            const std::lock_guard<std::mutex> lock(mutex_);
-            done_ = true;
-        }
-        changed_.notify_all();
-        consumer_.join();
-    }
-    Deliver deliver_;
-    bool threaded_;
-    std::vector<Batch> batches_;
-    size_t current_ = 0;
-    std::deque<size_t> ready_, free_;
-    std::mutex mutex_;
-    std::condition_variable changed_;
-    std::thread consumer_;
-    bool done_ = false;
-    std::atomic<bool> failed_{false};
-    std::exception_ptr deferred_, fatal_;
-};
 
 // The top-level reader, the reader's handler: routes events to the builder of the top object
 // or to that of the current element of its "objects" array, which is built on its own and
