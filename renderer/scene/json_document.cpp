@@ -156,8 +156,8 @@ class TreeBuilder {
         std::unordered_set<std::string>& seen = keySets_[depth_ - 1];
         // A scan of the siblings while they are few, only when one of them may have the key: a
         // bit per key of its length and end characters says which cannot (a cone's six keys set
-        // six bits, and its scans cost the reader 0.4k instructions). Past that a set, so that
-        // an object of 10^5 keys (materials) is not 10^10 compares.
+        // six bits; the scans spared were 0.17k of the reader's instructions per cone). Past that
+        // a set, so that an object of 10^5 keys (materials) is not 10^10 compares.
         uint64_t& filter = keyFilters_[depth_ - 1];
         const uint64_t bit = uint64_t(1) << ((n * 5 + (n > 0 ? unsigned(s[0]) + 3 * unsigned(s[n - 1]) : 0)) & 63);
         const bool maybeSeen = (filter & bit) != 0;
@@ -185,9 +185,9 @@ class TreeBuilder {
     // exponent or long number; nesting and everything else as RapidJSON reads it), as the
     // events would have built it. Returns where the object's '}' is, left for the reader to
     // consume; null, with the tree half built, at anything else, valid or not: the caller then
-    // starts the tree again and RapidJSON reads the object, with its errors. RapidJSON's reader
-    // and our events cost 4.8k instructions per cone of tools/generate_scene.py's cones, this 1.5k
-    // (callgrind); the text ends in a NUL, which every scan stops at.
+    // starts the tree again and RapidJSON reads the object, with its errors. The text ends in a
+    // NUL, which every scan stops at. Callgrind, cones-L: the parse thread took 6.8k instructions
+    // per cone, 62 % of them RapidJSON's; with the scan 5.1k, converting the fractions included.
     const char* scanMembers(const char* p) {
         static_assert(kInsitu, "the scan reads the in-situ text");
         p = skipSpace(p);
@@ -324,7 +324,7 @@ class TreeBuilder {
                 else
                     return nullptr;
                 const bool fraction = *q == '.';
-                const char* fractionBegin = q + 1;
+                const char* const fractionBegin = q + 1;
                 if (fraction) {
                     if (!isDigit(*++q)) return nullptr;
                     for (; isDigit(*q); ++q) mantissa = mantissa * 10 + unsigned(*q - '0');

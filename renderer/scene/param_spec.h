@@ -190,8 +190,8 @@ struct TypeSpec {
     const Param* find(std::string_view key) const;
 };
 
-// Whether two keys are equal. Keys are short: compared here, without a call to memcmp (a tenth
-// of the builder thread's instructions on a large file of cones, callgrind).
+// Whether two keys are equal. Keys are short: compared here, without a call to memcmp (whose
+// calls were 7 % of the builder thread's instructions on cones-L, callgrind).
 inline bool sameKey(std::string_view a, std::string_view b) {
     if (a.size() != b.size()) return false;
     for (size_t i = 0; i < a.size(); ++i)
