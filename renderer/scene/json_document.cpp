@@ -1,9 +1,12 @@
 // The scene file's JSON through RapidJSON's SAX reader (the one file that includes it); the trees
-// are our own (json_node.h). Numbers arrive as their literal text and are converted on use with
-// std::from_chars (correctly rounded, as strtod: RapidJSON's own conversion is not), so a file
+// are our own (json_node.h). Numbers arrive as their literal text and are converted on use
+// (json_number.h: correctly rounded, as strtod: RapidJSON's own conversion is not), so a file
 // gives the same doubles on every machine. The file is read in situ, from a copy of its text that
-// the reader may write to: it then hands over strings and number literals where they lie instead
-// of copying each onto its stack first (callgrind: a third of the parse thread's instructions).
+// the reader may write to (json_text.h): it then hands over strings and number literals where
+// they lie instead of copying each onto its stack first (callgrind: a third of the parse
+// thread's instructions). An element of "objects" in plain JSON, as large files are written, is
+// scanned by TreeBuilder::scanMembers instead, in the same stream, into the same tree; RapidJSON
+// reads any other, and reports every error.
 #include "scene/json_document.h"
 
 #define RAPIDJSON_SSE2
@@ -12,25 +15,20 @@
 #include <rapidjson/reader.h>
 #include <rapidjson/stream.h>
 
-#include <atomic>
 #include <charconv>
-#include <cmath>
-#include <condition_variable>
 #include <cstdlib>
 #include <cstring>
-#include <deque>
-#include <functional>
 #include <memory>
-#include <mutex>
 #include <algorithm>
-#include <thread>
 #include <type_traits>
 #include <unordered_set>
 
 #include "core/error.h"
-#include "core/parallel.h"
 #include "core/utf8.h"
+#include "scene/element_pipeline.h"
 #include "scene/json_node.h"
+#include "scene/json_number.h"
+#include "scene/json_text.h"
 
 namespace penumbra {
 
@@ -41,11 +39,6 @@ namespace {
 // so no file, however deep, can overflow the stack. UTF-8 is checked before, for the whole text
 // (core/utf8.h), faster than the reader's per-character check.
 constexpr unsigned kFlags = rapidjson::kParseCommentsFlag | rapidjson::kParseNumbersAsStringsFlag;
-
-// "file:line:column" of byte `offset` of `text`.
-std::string position(const std::string& file, std::string_view text, size_t offset) {
-    return excerpt(file, 100) + ":" + lineAndColumn(text, offset);
-}
 
 // Where a stream is, in bytes from its start.
 size_t tell(const rapidjson::MemoryStream& s) { return s.Tell(); }
@@ -68,6 +61,7 @@ class TreeBuilder {
         tree.clear();
         depth_ = 0;
     }
+    JsonTree& tree() const { return *tree_; }
     const std::string& problem() const { return problem_; }
     size_t problemOffset() const { return problemOffset_; }
     size_t here() const { return base_ + tell(stream_); }
@@ -120,17 +114,20 @@ class TreeBuilder {
         }
         return n;
     }
-    bool open(JsonNode::Kind kind) {
-        value(kind, here() - 1);
+    bool open(JsonNode::Kind kind) { return openAt(kind, here() - 1); }
+    bool openAt(JsonNode::Kind kind, size_t offset) {
+        value(kind, offset);
         if (depth_ >= kMaxJsonDepth) return failAt(tooDeep(), here() - 1);
         if (open_.size() <= size_t(depth_)) {
             open_.resize(depth_ + 1);
             lists_.resize(depth_ + 1);
             keySets_.resize(depth_ + 1);
+            keyFilters_.resize(depth_ + 1);
         }
         open_[depth_] = uint32_t(tree_->nodes.size() - 1);
         lists_[depth_].clear();
         keySets_[depth_].clear();
+        keyFilters_[depth_] = 0;
         ++depth_;
         return true;
     }
@@ -157,15 +154,22 @@ class TreeBuilder {
         const std::string_view k(s, n);
         const std::vector<uint32_t>& siblings = lists_[depth_ - 1];
         std::unordered_set<std::string>& seen = keySets_[depth_ - 1];
-        // A scan of the siblings while they are few; past that a set, so that an object of 10^5
-        // keys (materials) is not 10^10 compares.
+        // A scan of the siblings while they are few, only when one of them may have the key: a
+        // bit per key of its length and end characters says which cannot (a cone's six keys set
+        // six bits; the scans spared were 0.17k of the reader's instructions per cone). Past that
+        // a set, so that an object of 10^5 keys (materials) is not 10^10 compares.
+        uint64_t& filter = keyFilters_[depth_ - 1];
+        const uint64_t bit = uint64_t(1) << ((n * 5 + (n > 0 ? unsigned(s[0]) + 3 * unsigned(s[n - 1]) : 0)) & 63);
+        const bool maybeSeen = (filter & bit) != 0;
+        filter |= bit;
         constexpr size_t kScanLimit = 32;
         if (siblings.size() == kScanLimit)
             for (const uint32_t sibling : siblings) seen.emplace(tree_->key(tree_->nodes[sibling]));
         const bool duplicate = siblings.size() >= kScanLimit
                                    ? !seen.emplace(k).second
-                                   : std::any_of(siblings.begin(), siblings.end(),
-                                                 [&](uint32_t sibling) { return tree_->key(tree_->nodes[sibling]) == k; });
+                                   : maybeSeen && std::any_of(siblings.begin(), siblings.end(), [&](uint32_t sibling) {
+                                         return tree_->key(tree_->nodes[sibling]) == k;
+                                     });
         if (duplicate) {
             const uint32_t first = *std::find_if(siblings.begin(), siblings.end(),
                                                  [&](uint32_t sibling) { return tree_->key(tree_->nodes[sibling]) == k; });
@@ -176,6 +180,34 @@ class TreeBuilder {
         keyLength_ = n;
         return true;
     }
+    // The members of the object open at the top of this tree, from `p` just past its '{', in
+    // situ and without RapidJSON: the plain JSON large files are made of (no comment, escape,
+    // exponent or long number; nesting and everything else as RapidJSON reads it), as the
+    // events would have built it. Returns where the object's '}' is, left for the reader to
+    // consume; null, with the tree half built, at anything else, valid or not: the caller then
+    // starts the tree again and RapidJSON reads the object, with its errors. The text ends in a
+    // NUL, which every scan stops at. Callgrind, cones-L: the parse thread took 6.8k instructions
+    // per cone, 62 % of them RapidJSON's; with the scan 5.1k, converting the fractions included.
+    const char* scanMembers(const char* p) {
+        static_assert(kInsitu, "the scan reads the in-situ text");
+        p = skipSpace(p);
+        if (*p == '}') return p;
+        for (;;) {
+            if (*p != '"') return nullptr;
+            const char* const name = p + 1;
+            const char* const nameEnd = stringEnd(name);
+            if (!nameEnd || !key(name, rapidjson::SizeType(nameEnd - name))) return nullptr;
+            p = skipSpace(nameEnd + 1);
+            if (*p != ':') return nullptr;
+            p = scanValue(skipSpace(p + 1));
+            if (!p) return nullptr;
+            p = skipSpace(p);
+            if (*p == '}') return p;
+            if (*p != ',') return nullptr;
+            p = skipSpace(p + 1);
+        }
+    }
+
     bool fail(const std::string& problem) { return failAt(problem, here()); }
     bool failAt(const std::string& problem, size_t offset) {
         problem_ = problem;
@@ -218,6 +250,106 @@ class TreeBuilder {
     bool Double(double) { return true; }
 
   private:
+    static const char* skipSpace(const char* p) {
+        while (*p == ' ' || *p == '\n' || *p == '\r' || *p == '\t') ++p;
+        return p;
+    }
+    // The closing quote of the string whose text begins at `p`; null at an escape (RapidJSON
+    // decodes those) or a control character (an error).
+    static const char* stringEnd(const char* p) {
+        for (;; ++p) {
+            const unsigned char c = static_cast<unsigned char>(*p);
+            if (c == '"') return p;
+            if (c == '\\' || c < 0x20) return nullptr;
+        }
+    }
+    static bool isDigit(char c) { return c >= '0' && c <= '9'; }
+    size_t offsetOf(const char* p) const { return base_ + size_t(p - stream_.head_); }
+    // The value at `p` into the tree; just past it, or null (see scanMembers).
+    const char* scanValue(const char* p) {
+        switch (*p) {
+            case '{': {
+                if (!openAt(JsonNode::Kind::Object, offsetOf(p))) return nullptr;
+                const char* const end = scanMembers(p + 1);
+                if (!end) return nullptr;
+                close();
+                return end + 1;
+            }
+            case '[': {
+                if (!openAt(JsonNode::Kind::Array, offsetOf(p))) return nullptr;
+                p = skipSpace(p + 1);
+                if (*p != ']')
+                    for (;;) {
+                        p = scanValue(p);
+                        if (!p) return nullptr;
+                        p = skipSpace(p);
+                        if (*p == ']') break;
+                        if (*p != ',') return nullptr;
+                        p = skipSpace(p + 1);
+                    }
+                close();
+                return p + 1;
+            }
+            case '"': {
+                const char* const end = stringEnd(p + 1);
+                if (!end) return nullptr;
+                JsonNode& node = value(JsonNode::Kind::String, offsetOf(p));
+                node.text = p + 1;
+                node.textLength = uint32_t(end - (p + 1));
+                return end + 1;
+            }
+            case 't':
+            case 'f':
+            case 'n': {
+                for (const char* literal : {"true", "false", "null"}) {
+                    const size_t n = std::strlen(literal);
+                    if (std::strncmp(p, literal, n) != 0) continue;
+                    if (*p == 'n')
+                        value(JsonNode::Kind::Null, offsetOf(p));
+                    else
+                        value(JsonNode::Kind::Boolean, offsetOf(p)).flag = *p == 't';
+                    return p + n;
+                }
+                return nullptr;
+            }
+            default: {  // -?(0|[1-9][0-9]*)(.[0-9]+)?, short: it cannot be out of a double's range
+                const bool negative = *p == '-';
+                const char* q = p + negative;
+                uint64_t mantissa = 0;  // of every digit, as parseJsonNumber counts them
+                const char* const digits = q;
+                if (*q == '0')
+                    ++q;
+                else if (isDigit(*q))
+                    for (; isDigit(*q); ++q) mantissa = mantissa * 10 + unsigned(*q - '0');
+                else
+                    return nullptr;
+                const bool fraction = *q == '.';
+                const char* const fractionBegin = q + 1;
+                if (fraction) {
+                    if (!isDigit(*++q)) return nullptr;
+                    for (; isDigit(*q); ++q) mantissa = mantissa * 10 + unsigned(*q - '0');
+                }
+                constexpr ptrdiff_t kLongest = 40;
+                if (*q == 'e' || *q == 'E' || q - p > kLongest) return nullptr;
+                JsonNode& node = value(JsonNode::Kind::Number, offsetOf(p));
+                node.text = p;
+                node.textLength = uint32_t(q - p);
+                // Converted here, off the builder's thread (json_node.h), from the digits just
+                // read where the fast path allows; a whole number stays a literal, for the
+                // integer a parser may want of it.
+                if (fraction) {
+                    if (!exactDecimal(mantissa, size_t(q - digits) - 1, -int(q - fractionBegin), negative, node.number)) {
+                        JsonNumber n;
+                        if (!parseJsonNumber({p, size_t(q - p)}, n)) return nullptr;
+                        node.number = n.value;
+                    }
+                    node.flag = true;
+                }
+                return q;
+            }
+        }
+    }
+
     // Where the text the reader handed over stays: in situ, where it is; else a copy.
     const char* keep(const char* s, rapidjson::SizeType n) {
         if constexpr (kInsitu) return s;
@@ -243,6 +375,7 @@ class TreeBuilder {
     std::vector<uint32_t> open_;               // the open containers, outermost first
     std::vector<std::vector<uint32_t>> lists_;  // their children so far
     std::vector<std::unordered_set<std::string>> keySets_;  // an object's keys, once it has many (key())
+    std::vector<uint64_t> keyFilters_;                      // the bits of an object's keys so far (key())
     const char* key_ = nullptr;                 // the pending key
     uint32_t keyLength_ = 0;
     std::string problem_;
@@ -253,13 +386,13 @@ template <typename Builder>
 [[noreturn]] void throwSyntaxError(const std::string& file, std::string_view text, const rapidjson::ParseResult& r,
                                    const Builder& builder) {
     if (r.Code() == rapidjson::kParseErrorTermination)
-        throw SceneError(position(file, text, builder.problemOffset()), builder.problem());
+        throw SceneError(filePosition(file, text, builder.problemOffset()), builder.problem());
     // RapidJSON checks a number's exponent itself, even when it hands numbers over as text.
     if (r.Code() == rapidjson::kParseErrorNumberTooBig)
-        throw SceneError(position(file, text, r.Offset()), "number out of range (not a finite double)");
+        throw SceneError(filePosition(file, text, r.Offset()), "number out of range (not a finite double)");
     std::string what = std::string("syntax error: ") + rapidjson::GetParseError_En(r.Code());
     if (!what.empty() && what.back() == '.') what.pop_back();
-    throw SceneError(position(file, text, r.Offset()), what);
+    throw SceneError(filePosition(file, text, r.Offset()), what);
 }
 
 // One value parsed on its own into `tree`: an override's value, or an element of "objects" read
@@ -397,125 +530,6 @@ void applyOverride(JsonTree& tree, uint32_t start, const Override& o, size_t fro
     graft(tree, n, o.value, "--set " + o.assignment);
 }
 
-// Hands the elements of "objects" to the handler in order while the reader goes on parsing: on a
-// second thread when the thread limit allows one, in batches of kBatch trees in a ring of
-// kBatches, so the two threads meet once per batch (and the trees keep their memory); else at
-// once, on the reader's thread. Either way the handler runs on one thread only. The consumer's
-// first SceneError is deferred (a key after "objects" may yet make the read buffered); once one
-// happened no further element is delivered.
-class ElementPipeline {
-  public:
-    using Deliver = std::function<void(JsonTree& tree, size_t index)>;
-
-    ElementPipeline(Deliver deliver, const std::string& file, std::string_view text)
-        : deliver_(std::move(deliver)), threaded_(activeThreadLimit() >= 2) {
-        batches_.resize(threaded_ ? kBatches : 1);
-        for (Batch& b : batches_) {
-            b.trees.resize(threaded_ ? kBatch : 1);
-            b.indices.resize(b.trees.size());
-            for (JsonTree& t : b.trees) {
-                t.file = &file;
-                t.fileText = text;
-                t.rootPath = "/objects";
-            }
-        }
-        for (size_t i = 1; i < batches_.size(); ++i) free_.push_back(i);
-    }
-    ~ElementPipeline() { stop(); }
-
-    bool failed() const { return failed_.load(std::memory_order_relaxed); }
-
-    // The tree for element `index`, to be filled and then commit()ed.
-    JsonTree& next(size_t index) {
-        Batch& b = batches_[current_];
-        b.indices[b.count] = index;
-        JsonTree& tree = b.trees[b.count];
-        tree.rootIndex = index;
-        return tree;
-    }
-    void commit() {
-        Batch& b = batches_[current_];
-        if (!threaded_) {
-            run(b.trees[0], b.indices[0]);
-            return;
-        }
-        if (++b.count == kBatch) publish();
-    }
-    // After the parse: every element delivered; rethrows what is not a SceneError.
-    void finish() {
-        if (threaded_ && batches_[current_].count > 0) publish();
-        stop();
-        if (fatal_) std::rethrow_exception(fatal_);
-    }
-    std::exception_ptr deferred() const { return deferred_; }
-
-  private:
-    static constexpr size_t kBatch = 256, kBatches = 4;
-    struct Batch {
-        std::vector<JsonTree> trees;
-        std::vector<size_t> indices;
-        size_t count = 0;
-    };
-
-    void run(JsonTree& tree, size_t index) {
-        if (failed()) return;
-        try {
-            deliver_(tree, index);
-        } catch (const SceneError&) {
-            deferred_ = std::current_exception();
-            failed_ = true;
-        } catch (...) {
-            fatal_ = std::current_exception();
-            failed_ = true;
-        }
-    }
-    void publish() {
-        std::unique_lock<std::mutex> lock(mutex_);
-        ready_.push_back(current_);
-        if (!consumer_.joinable()) consumer_ = std::thread([this] { consume(); });
-        changed_.notify_all();
-        changed_.wait(lock, [&] { return !free_.empty(); });
-        current_ = free_.front();
-        free_.pop_front();
-    }
-    void consume() {
-        std::unique_lock<std::mutex> lock(mutex_);
-        for (;;) {
-            changed_.wait(lock, [&] { return !ready_.empty() || done_; });
-            if (ready_.empty()) return;
-            const size_t i = ready_.front();
-            ready_.pop_front();
-            lock.unlock();
-            Batch& b = batches_[i];
-            for (size_t k = 0; k < b.count; ++k) run(b.trees[k], b.indices[k]);
-            b.count = 0;
-            lock.lock();
-            free_.push_back(i);
-            changed_.notify_all();
-        }
-    }
-    void stop() {
-        if (!consumer_.joinable()) return;  // publish() starts the consumer: nothing is waiting
-        {
-            const std::lock_guard<std::mutex> lock(mutex_);
-            done_ = true;
-        }
-        changed_.notify_all();
-        consumer_.join();
-    }
-    Deliver deliver_;
-    bool threaded_;
-    std::vector<Batch> batches_;
-    size_t current_ = 0;
-    std::deque<size_t> ready_, free_;
-    std::mutex mutex_;
-    std::condition_variable changed_;
-    std::thread consumer_;
-    bool done_ = false;
-    std::atomic<bool> failed_{false};
-    std::exception_ptr deferred_, fatal_;
-};
-
 // The top-level reader, the reader's handler: routes events to the builder of the top object
 // or to that of the current element of its "objects" array, which is built on its own and
 // handed over (streamed), or remembered by where it starts in the text (buffered).
@@ -627,12 +641,25 @@ class SceneReader {
         if (inObjects_ && depth_ == 2) startElement(false);
         ++depth_;
         Builder* b = target();
+        if (b && b == &element_ && depth_ == 3 && kind == JsonNode::Kind::Object) return scanElement();
         if (b) return check(*b, b->open(kind));
         // Values no builder keeps (an element the buffered read builds later, keys after
         // "objects" in a read that will be repeated) still recurse in the reader: bound them too.
         if (depth_ > kMaxJsonDepth + 2)
             return fail(top_, "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
         return true;
+    }
+    // An element of "objects" that is an object: its members scanned (TreeBuilder::scanMembers)
+    // and the reader moved on to its '}', or, where the scan gives up, read by RapidJSON.
+    bool scanElement() {
+        JsonTree& tree = element_.tree();
+        if (!check(element_, element_.open(JsonNode::Kind::Object))) return false;
+        if (const char* end = element_.scanMembers(stream_.src_)) {
+            stream_.src_ = const_cast<char*>(end);
+            return true;
+        }
+        element_.start(tree);
+        return check(element_, element_.open(JsonNode::Kind::Object));
     }
     bool close() {
         Builder* b = target();
@@ -748,23 +775,8 @@ void readSceneJson(std::string_view text, const std::string& file, const std::ve
     // Some editors begin UTF-8 files with a byte-order mark; it is no part of the JSON (RFC 8259
     // §8.1 lets a parser ignore it), and lines and columns count from after it, as editors show.
     if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-    // RapidJSON takes a NUL for the end of the text: without this, whatever follows one would be
-    // ignored unread. JSON text never contains one (inside strings it is written \u0000).
-    if (const size_t nul = text.find('\0'); nul != std::string_view::npos)
-        throw SceneError(position(file, text, nul), "a NUL byte, which JSON text cannot contain (is this a scene file?)");
-    if (const size_t bad = firstInvalidUtf8(text); bad != std::string_view::npos)
-        throw SceneError(position(file, text, bad), "not UTF-8 text (an invalid byte sequence here)");
+    const std::unique_ptr<char[]> insitu = checkedInsituCopy(text, file);
     const auto parsed = parseOverrides(overrides, file);
-    // The text stays as it is for messages (lines and columns) and for elements read again. The
-    // copy costs the page faults of fresh memory (about 0.15 s for 167 MB on this VM, sys time;
-    // huge pages took longer, a second thread copying half gained nothing measurable) and saves
-    // more than twice that in the parse.
-    // RapidJSON's SSE2 scans read the aligned 16 bytes around the terminating NUL: zeros past it
-    // keep those reads inside the buffer.
-    constexpr size_t kScanPadding = 32;
-    const std::unique_ptr<char[]> insitu(new char[text.size() + kScanPadding]);
-    std::memcpy(insitu.get(), text.data(), text.size());
-    std::memset(insitu.get() + text.size(), 0, kScanPadding);
     SceneReader reader(text, insitu.get(), file, parsed, buffered, handler);
     reader.read();
 }

@@ -4,7 +4,10 @@
 // numbers out of range — each at its line and column. Numbers convert exactly as strtod does.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <random>
 #include <string>
 
 #include "core/error.h"
@@ -119,6 +122,92 @@ TEST(JsonReader, ByteOrderMarkAndNulBytes) {
               "j.json:1:21: /output/path: the string contains a NUL character (\\u0000), which no name or path can hold");
     EXPECT_EQ(loadError(R"({"objects": [{"type": "mesh", "file": "cube.obj\u0000junk"}]})"),
               "j.json:1:39: /objects/0/file: the string contains a NUL character (\\u0000), which no name or path can hold");
+}
+
+// The NUL and UTF-8 checks run chunk by chunk on the workers: a text of many chunks, with
+// sequences of every length lying across every chunk boundary (9 bytes a round against
+// power-of-two chunks), is as valid as in one piece; the first finding in the text is reported,
+// a NUL before any invalid sequence, also a stray continuation byte in the middle of a run of
+// multi-byte characters longer than a chunk.
+TEST(JsonReader, LargeTextsAreCheckedAsOnePiece) {
+    std::string run;  // é € 𝄞: 2, 3 and 4 bytes
+    while (run.size() < (size_t(3) << 20)) run += "\xc3\xa9\xe2\x82\xac\xf0\x9d\x84\x9e";
+    const std::string film = "\"film\": {\"width\": 32}}";
+    for (int threads : {1, 2}) {
+        const ThreadLimit limit(threads);
+        EXPECT_EQ(loadSceneFromText("{// " + run + "\n" + film, "b.json", ".").film.width, 32);
+        EXPECT_EQ(loadError("{// " + run + "\n// \xff\n// " + run + "\xff\n" + film),
+                  "j.json:2:4: not UTF-8 text (an invalid byte sequence here)");
+        EXPECT_EQ(loadError("{// " + run + "\n// \xff\n// " + run + std::string(1, '\0') + "\n" + film),
+                  "j.json:3:" + std::to_string(4 + run.size() / 3) +
+                      ": a NUL byte, which JSON text cannot contain (is this a scene file?)");
+        std::string stray = run;
+        const size_t round = 150000;
+        stray[9 * round] = '\x80';
+        EXPECT_EQ(loadError("{// " + stray + "\n" + film),
+                  "j.json:1:" + std::to_string(5 + 3 * round) + ": not UTF-8 text (an invalid byte sequence here)");
+    }
+}
+
+// The reader scans plain elements of "objects" itself and leaves the rest to RapidJSON
+// (json_document.cpp): both give the same objects and the same errors at the same places.
+// A comment at the end of an element sends it to RapidJSON without moving anything before it.
+TEST(JsonReader, ScannedElementsReadAsRapidJsonReadsThem) {
+    const std::string sphere = R"({"type": "sphere", "center": [0.1, -2.5, 3],)" "\n\t\r "
+                               R"("radius": 0.30000000000000004, "material": "red", "name": "b\u00e4ll")";
+    for (const std::string& end : {std::string("}"), std::string("/* RapidJSON */}")}) {
+        const LoadedScene s = loadSceneFromText(std::string("{") + kMaterials + ", \"objects\": [" + sphere + end + "]}", "s.json", ".");
+        ASSERT_EQ(spheres(s).size(), 1u);
+        EXPECT_EQ(spheres(s)[0].local.centre.x, double(0.1f));
+        EXPECT_EQ(spheres(s)[0].local.centre.y, -2.5);
+        EXPECT_EQ(spheres(s)[0].radius, double(0.30000000000000004f));
+        const std::string bad = R"({"objects": [{"type": "sphere", "center": [0, 0, 0], "radius": -0.5, "x": {"y": [false, null, {}]})";
+        EXPECT_EQ(loadError(bad + end + "]}"), "j.json:1:64: /objects/0/radius: expected a number > 0, got -0.5");
+    }
+    // Its numbers are the ones RapidJSON's literals convert to (json_number.h), over literals of
+    // 1 to 25 digits, with leading zeros in either part, signs and negative zero.
+    std::mt19937_64 random(7);
+    std::string plain, viaRapidJson;
+    for (int i = 0; i < 3000; ++i) {
+        std::string center;
+        for (int k = 0; k < 3; ++k) {
+            std::string digits = std::to_string(random() % 1000000007) + std::to_string(random()) + std::to_string(random());
+            const size_t whole = random() % 4, fraction = 1 + random() % 21;
+            std::string literal = (random() % 3 == 0 ? "-" : "") + (whole == 0 ? "0" : digits.substr(0, whole)) + "." +
+                                  std::string(random() % 3 == 0 ? random() % 8 : 0, '0') + digits.substr(whole, fraction);
+            if (i == 0 && k == 0) literal = "-0.0";
+            center += (k ? ", " : "") + literal;
+        }
+        const std::string element = R"({"type": "sphere", "center": [)" + center + R"(], "radius": 1)";
+        plain += (i ? ", " : "") + element + "}";
+        viaRapidJson += (i ? ", " : "") + element + "/**/}";
+    }
+    const std::vector<Sphere> scanned = spheres(loadSceneFromText("{\"objects\": [" + plain + "]}", "s.json", "."));
+    const std::vector<Sphere> parsed = spheres(loadSceneFromText("{\"objects\": [" + viaRapidJson + "]}", "s.json", "."));
+    ASSERT_EQ(scanned.size(), 3000u);
+    ASSERT_EQ(parsed.size(), 3000u);
+    for (size_t i = 0; i < 3000; ++i)
+        for (size_t k = 0; k < 3; ++k) {
+            const double a = scanned[i].local.centre[k], b = parsed[i].local.centre[k];
+            ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "sphere " << i << " coordinate " << k;
+        }
+    EXPECT_TRUE(std::signbit(scanned[0].local.centre.x));
+    // What the scan leaves to RapidJSON: an escape, an exponent, a long literal; and every error.
+    const std::string head = R"({"objects": [{"type": "sphere", "center": [0, 0, 0], )";
+    for (const char* radius : {R"("r\u0061dius": 2)", R"("radius": 2e0)", R"("radius": 2.0000000000000000000000000000000000000000000000)"}) {
+        const LoadedScene s = loadSceneFromText(head + radius + "}]}", "s.json", ".");
+        ASSERT_EQ(spheres(s).size(), 1u) << radius;
+        EXPECT_EQ(spheres(s)[0].radius, 2.0f) << radius;
+    }
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "sphere",}]})"), "j.json:1:32: syntax error: Missing a name for object member");
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "sphere", "radius": 01}]})"),
+              "j.json:1:44: syntax error: Missing a comma or '}' after an object member");
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "sphere", "radius": 1.}]})"), "j.json:1:45: syntax error: Miss fraction part in number");
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "sphere", "radius": tru}]})"), "j.json:1:46: syntax error: Invalid value");
+    EXPECT_EQ(loadError(R"({"objects": [{"type": "sphere", "radius": [1,]}]})"), "j.json:1:46: syntax error: Invalid value");
+    EXPECT_EQ(loadError("{\"objects\": [{\"type\": \"sph\tere\"}]}"), "j.json:1:27: syntax error: Invalid escape character in string");
+    EXPECT_EQ(loadError(head + R"("radius": 1e400}]})"), "j.json:1:64: number out of range (not a finite double)");
+    EXPECT_EQ(loadError(head + R"("radius": 1})"), "j.json:1:66: syntax error: Missing a comma or ']' after an array element");
 }
 
 // --set paths: every segment between dots must be a key; a value that is not UTF-8 names the key.
