@@ -107,10 +107,12 @@ void parallelForWorkers(size_t count, const std::function<void(size_t, int)>& bo
     tbb::task_arena arena(workers);
     std::optional<CpuPinning> pinning;
     if (options.pinThreads) pinning.emplace();
-    const auto run = [&](size_t i, int worker) {
-        if (pinning) pinning->pinThisThread(worker);
+    // Unpinned loops call the body directly, without a second call per index.
+    const std::function<void(size_t, int)> pinned = [&](size_t i, int worker) {
+        pinning->pinThisThread(worker);
         body(i, worker);
     };
+    const std::function<void(size_t, int)>& run = pinning ? pinned : body;
     arena.execute([&] {
         switch (options.partitioner) {
             case Partitioner::Simple: tbbFor(count, run, tbb::simple_partitioner()); break;

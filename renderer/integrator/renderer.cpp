@@ -188,8 +188,8 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
 class CameraPattern {
   public:
     CameraPattern(const TileContext& c, uint64_t key)
-        : grid_(c.grid), sobol_(c.settings.cameraSampling == CameraSampling::Sobol), points_(key),
-          shuffleSeed_(uint32_t(hashWords(key, 0x43414d4552ull))) {}
+        : grid_(c.grid), sobol_(c.settings.cameraSampling == CameraSampling::Sobol), points_(sobol_ ? key : 0),
+          shuffleSeed_(sobol_ ? uint32_t(hashWords(key, 0x43414d4552ull)) : 0) {}
 
     // Offset of sample s inside the pixel; the stream's next two numbers are the grid's jitter
     // (drawn either way, so that the stream's later numbers do not depend on the pattern).
@@ -234,7 +234,9 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
     // the pixel's key), so that the halves' numbers are independent and every prefix of a half
     // is stratified as a render of that many samples is.
     const uint64_t halfKeys[2] = {pixelKey, c.halves ? hashWords(pixelKey, 0x48414c46ull) : 0};
-    const CameraPattern cameraPatterns[2] = {{c, halfKeys[0]}, {c, halfKeys[1]}};
+    const CameraPattern firstPattern(c, halfKeys[0]);
+    const std::optional<CameraPattern> secondPattern =
+        c.halves ? std::optional<CameraPattern>(std::in_place, c, halfKeys[1]) : std::nullopt;
     FilmPixel px;
     px.depth = std::numeric_limits<float>::infinity();
     int hits = 0, s = begin;
@@ -255,7 +257,7 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
             SampleStream stream(hashWords(key, uint64_t(index)));
             state.sampleIndex = uint32_t(index);
             float ox, oy;
-            cameraPatterns[half].offset(index, stream, ox, oy);
+            (half ? *secondPattern : firstPattern).offset(index, stream, ox, oy);
             const Ray ray = c.camera.generateRay(float(x) + ox, float(y) + oy);
             ++rays.camera;
             FirstHit first;
