@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -49,8 +50,15 @@ std::unique_ptr<char[]> checkedInsituCopy(std::string_view text, const std::stri
     auto checkRun = [&](size_t w) {
         for (size_t c = w * chunks / workers; c < (w + 1) * chunks / workers; ++c) check(c);
     };
+    // A thread that cannot be started (a process limit) leaves its run to this one: unwinding
+    // past the threads already started would end the process.
     std::vector<std::thread> threads;
-    for (size_t w = 1; w < workers; ++w) threads.emplace_back(checkRun, w);
+    size_t started = 1;
+    try {
+        for (; started < workers; ++started) threads.emplace_back(checkRun, started);
+    } catch (const std::system_error&) {
+    }
+    for (size_t w = started; w < workers; ++w) checkRun(w);
     if (workers > 0) checkRun(0);
     for (std::thread& t : threads) t.join();
     auto first = [](const std::vector<size_t>& found) {
@@ -62,6 +70,5 @@ std::unique_ptr<char[]> checkedInsituCopy(std::string_view text, const std::stri
         throw SceneError(filePosition(file, text, at), "not UTF-8 text (an invalid byte sequence here)");
     return insitu;
 }
-
 
 }  // namespace penumbra
