@@ -210,6 +210,13 @@ add_test(NAME Scaling.Model COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE
 add_test(NAME Outputs.FullDisk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_full_disk.sh --penumbra $<TARGET_FILE:penumbra>)
 set_tests_properties(Outputs.FullDisk PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 
+# The speed-against-error harness's own maths (metrics, time-to-error interpolation, config and
+# override parsing, the pbrt exporter's PFM reader) on synthetic images: tools/test_convergence.py
+# through tools/convergence.sh, which installs numpy, OpenEXR and pytest into .venv-tools/ and
+# exits 77 (skipped) where it cannot.
+add_test(NAME Tools.ConvergenceHarness COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/convergence.sh --test)
+set_tests_properties(Tools.ConvergenceHarness PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 # Agreement with an independent renderer (Mitsuba 3's direct integrator) on diffuse scenes;
 # the script installs Mitsuba from PyPI into .venv-tools/ and exits 77 (skipped) where it cannot.
 add_test(NAME MitsubaAgreement

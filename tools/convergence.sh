@@ -11,23 +11,15 @@
 # `tools/convergence.sh --test` runs the metric tests (tools/test_convergence.py) instead.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
-VENV="$ROOT/.venv-tools"
+source "$ROOT/tools/venv.sh"  # tools_venv: the shared .venv-tools/, installs under its lock
 PY="$VENV/bin/python"
-
-if [ ! -x "$PY" ]; then
-  echo "convergence: creating $VENV" >&2
-  python3 -m venv "$VENV"
-  # Keep the venv out of git whatever .gitignore says (as Python 3.13's venv does itself).
-  echo '*' > "$VENV/.gitignore"
+if ! tools_venv "numpy, matplotlib, OpenEXR, pytest" numpy matplotlib 'OpenEXR>=3.3' pytest; then
+  # ctest's Tools.ConvergenceHarness: a machine without PyPI skips (77) rather than fails.
+  [ "${1:-}" = "--test" ] && { echo "convergence: cannot install the test's packages; skipped" >&2; exit 77; }
+  exit 1
 fi
-if ! "$PY" -c 'import numpy, matplotlib, OpenEXR, pytest' 2>/dev/null; then
-  echo "convergence: installing numpy, matplotlib, OpenEXR, pytest into $VENV" >&2
-  "$PY" -m pip install --quiet numpy matplotlib 'OpenEXR>=3.3' pytest >&2
-fi
-if ! "$PY" -c 'import flip_evaluator' 2>/dev/null; then
-  "$PY" -m pip install --quiet flip-evaluator==1.7 >&2 \
-    || echo "convergence: flip-evaluator not installed; the flip column will say n/a" >&2
-fi
+tools_venv flip_evaluator flip-evaluator==1.7 \
+  || echo "convergence: flip-evaluator not installed; the flip column will say n/a" >&2
 if "$PY" -c 'import mitsuba' 2>/dev/null; then
   source "$ROOT/tools/mitsuba_llvm.sh"
   setup_llvm

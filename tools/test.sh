@@ -2,7 +2,8 @@
 # Quick start, part two: installs what is missing, builds, and runs every test with ctest — in
 # the Release build (build/), then again in a Debug build with AddressSanitizer,
 # UndefinedBehaviorSanitizer and the hot paths' DCHECKs (build-sanitize/; every test but the
-# Mitsuba agreement, which tests numbers, not memory, and the farm's Dask and Slurm runs, which
+# Mitsuba agreement, which tests numbers, not memory, the speed-against-error harness's Python
+# tests (no C++ of ours), and the farm's Dask and Slurm runs, which
 # test the engines around penumbra, not its memory); then threaded tests under ThreadSanitizer
 # (build-tsan/, RelWithDebInfo; TSAN_TESTS below says which); then each libFuzzer target for
 # PENUMBRA_FUZZ_SECONDS (default 20; 0 skips) from its corpus (tools/fuzz.sh, build-fuzz/; skipped with a message where
@@ -21,7 +22,7 @@ PENUMBRA_BUILD_DIR="$ROOT/build-sanitize" PENUMBRA_BUILD_TYPE=Debug PENUMBRA_SAN
   "$ROOT/tools/setup.sh"
 cd "$ROOT/build-sanitize"
 ASAN_OPTIONS="abort_on_error=1:detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-  ctest --output-on-failure -j"$(nproc)" -E 'MitsubaAgreement|Farm\.(dask|slurm)' "$@"
+  ctest --output-on-failure -j"$(nproc)" -E 'MitsubaAgreement|Farm\.(dask|slurm)|Tools\.ConvergenceHarness' "$@"
 
 # ThreadSanitizer: by default the JSON loader's second thread (JsonReader.*, std::thread, all of
 # it our instrumented code; only scene_tests is built). PENUMBRA_TSAN_TESTS=REGEX runs other
