@@ -37,8 +37,21 @@ class Transform {
     const Mat4& matrix() const { return m_; }
     const Mat4& inverseMatrix() const { return mInv_; }
 
-    Vec3 point(const Vec3& p) const;   // homogeneous divide applied when w != 1
-    Vec3 vector(const Vec3& v) const;
+    // point and vector are inline: a camera ray and a hit's depth (and a mesh hit's object-space
+    // point) take one each, where a call cost half as much again as the arithmetic.
+    Vec3 point(const Vec3& p) const {  // homogeneous divide applied when w != 1
+        const auto& a = m_.m;
+        const float x = a[0][0] * p.x + a[0][1] * p.y + a[0][2] * p.z + a[0][3];
+        const float y = a[1][0] * p.x + a[1][1] * p.y + a[1][2] * p.z + a[1][3];
+        const float z = a[2][0] * p.x + a[2][1] * p.y + a[2][2] * p.z + a[2][3];
+        const float w = a[3][0] * p.x + a[3][1] * p.y + a[3][2] * p.z + a[3][3];
+        return w == 1.0f ? Vec3(x, y, z) : Vec3(x, y, z) / w;
+    }
+    Vec3 vector(const Vec3& v) const {
+        const auto& a = m_.m;
+        return {a[0][0] * v.x + a[0][1] * v.y + a[0][2] * v.z, a[1][0] * v.x + a[1][1] * v.y + a[1][2] * v.z,
+                a[2][0] * v.x + a[2][1] * v.y + a[2][2] * v.z};
+    }
     Vec3 normal(const Vec3& n) const;  // by the inverse transpose; not normalised
     // By the transpose of the linear part: a gradient of f in the destination space becomes the
     // gradient of f∘(this map) in the source space (the chain rule).
