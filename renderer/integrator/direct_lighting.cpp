@@ -349,10 +349,7 @@ Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit
 template <bool kSplit>
 Color estimateDeltaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Bsdf& bsdf,
                          int& shadowRays, LightSplit* split) {
-    LightSamples samples;
-    const float none = 0;
-    light.sample(hit.p, 1, &none, &none, samples);
-    const LightSample ls = samples[0];
+    const LightSample ls = light.sampleDelta(hit.p);
     const Color contribution = bsdf.f(hit.wo, ls.wi) * ls.weight * std::abs(dot(hit.ns, ls.wi));
     if constexpr (kSplit) *split = LightSplit();
     if (contribution.isBlack()) return {};

@@ -5,7 +5,7 @@
 // direct-light estimate of a sample is f(wo, wi) · |cos θi| · weight · visibility. Samples
 // come in batches, one array per component (LightSamples), so that per-point set-up (a
 // spherical rectangle) is done once per batch and the per-sample arithmetic runs lanes at once.
-// Delta lights (points) ignore (u, v) and need exactly one sample.
+// Delta lights (points) ignore (u, v) and need exactly one sample (sampleDelta).
 // emittingPolygon() gives, for a light that is a polygon of constant radiance, that polygon
 // as seen from p (no vertices when p is behind its emitting side) and its radiance: what a
 // lobe's closed form (materials/lobe.h) integrates for the ratio estimator.
@@ -54,6 +54,14 @@ class Light {
     virtual bool isDelta() const = 0;
     // count ≤ LightSamples::kMax.
     virtual void sample(const Vec3& pRef, int count, const float* u, const float* v, LightSamples& out) const = 0;
+    // A delta light's one sample, as sample() gives it for any (u, v): the point light's shadow
+    // ray is one scalar sample per shading point, which the batch of kMax lanes only slowed.
+    virtual LightSample sampleDelta(const Vec3& pRef) const {
+        LightSamples samples;
+        const float none = 0;
+        sample(pRef, 1, &none, &none, samples);
+        return samples[0];
+    }
     // False when the light is not a constant-radiance polygon.
     virtual bool emittingPolygon(const Vec3& p, EmitterPolygon& out) const { return false; }
     // Radiance leaving the light's surface toward a viewer in direction wo (unit, pointing

@@ -12,10 +12,14 @@ class PointLight final : public Light {
 
     bool isDelta() const override { return true; }
     void sample(const Vec3& pRef, int count, const float*, const float*, LightSamples& out) const override {
+        const LightSample s = sampleDelta(pRef);
+        for (int i = 0; i < count; ++i) out.set(i, s);
+    }
+    LightSample sampleDelta(const Vec3& pRef) const override {
         const Vec3 d = position_ - pRef;
         const float r2 = lengthSquared(d);
         const Color Li = intensity_ / r2;
-        for (int i = 0; i < count; ++i) out.set(i, {position_, d / std::sqrt(r2), Li, Li});
+        return {position_, d / std::sqrt(r2), Li, Li};
     }
     Color emitted(const Vec3&) const override { return {}; }
 
