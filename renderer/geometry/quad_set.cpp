@@ -6,6 +6,7 @@ namespace penumbra {
 
 void QuadSet::add(const Parallelogram& shape, uint32_t id, uint32_t object) {
     shapes_.push_back(shape);
+    normals_.push_back(shape.normal());
     ids_.push_back(id);
     if (!emitters_) objects_.push(object);
     for (int k = 0; k < 4; ++k) {
@@ -19,7 +20,7 @@ void QuadSet::surfaceHit(const Ray&, const HitRecord& rec, SurfaceHit& hit) cons
     const Parallelogram& quad = shapes_[rec.primID];
     hit.p = quad.point(rec.u, rec.v);
     hit.pError = quad.pointError(rec.u, rec.v);
-    hit.ng = quad.normal();
+    hit.ng = normals_[rec.primID];
     hit.ns = hit.ng;
     hit.dpdu = quad.edgeU;
     hit.dpdv = quad.edgeV;

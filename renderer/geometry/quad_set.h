@@ -27,7 +27,7 @@ class QuadSet final : public NativeGeometry {
     Representation representation() const override { return Representation::Quads; }
     size_t recordBytes() const override {
         return shapes_.size() * (sizeof(Parallelogram) + sizeof(uint32_t)) + vertices_.size() * sizeof(Vec3) +
-               indices_.size() * sizeof(uint32_t) + objects_.bytes();
+               normals_.size() * sizeof(Vec3) + indices_.size() * sizeof(uint32_t) + objects_.bytes();
     }
     bool isEmitter() const override { return emitters_; }
     void prepare(ShapeStorage) override { vertices_.reserve(vertices_.size() + 1); }  // IndexedBuffers' padding
@@ -40,6 +40,7 @@ class QuadSet final : public NativeGeometry {
   private:
     bool emitters_;
     std::vector<Parallelogram> shapes_;
+    std::vector<Vec3> normals_;  // shapes_[i].normal(), kept: a cross product, a root and a division per hit otherwise
     std::vector<uint32_t> ids_;
     ObjectRuns objects_;  // surfaces only
     std::vector<Vec3> vertices_;     // four per quad, in Embree's order
