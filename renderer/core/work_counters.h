@@ -27,10 +27,12 @@ struct WorkCounters {
     uint64_t hits[kKinds] = {};            // closest hits turned into shading records
     uint64_t shadowRaysPerPoint[kShadowBins] = {};
 
+    // The count's bit width, capped at the last bin: one instruction (bsr) where a loop over the
+    // bits took ~18 per shading point.
     static int shadowBin(int rays) {
-        int bin = 0;
-        for (unsigned n = unsigned(rays > 0 ? rays : 0); n != 0 && bin < kShadowBins - 1; n >>= 1) ++bin;
-        return bin;
+        if (rays <= 0) return 0;
+        const int width = 32 - __builtin_clz(unsigned(rays));
+        return width < kShadowBins - 1 ? width : kShadowBins - 1;
     }
     WorkCounters& operator+=(const WorkCounters& o) { return combine(o, 1); }
     WorkCounters& operator-=(const WorkCounters& o) { return combine(o, ~uint64_t(0)); }  // wraps: differences of counts that only grow

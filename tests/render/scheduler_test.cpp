@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "accel/accel.h"
@@ -131,6 +132,20 @@ TEST(Scheduler, WorkCountersAgreeWithTheImage) {
     // surface: every point in the bins of 0 … 15 rays, most in that of 8 … 15.
     for (int b = WorkCounters::shadowBin(16); b < WorkCounters::kShadowBins; ++b) EXPECT_EQ(work.shadowRaysPerPoint[b], 0u);
     EXPECT_GT(work.shadowRaysPerPoint[WorkCounters::shadowBin(9)], points / 2);
+}
+
+// The bins as documented (work_counters.h): 0 rays alone, then 2^(b-1) … 2^b − 1, the last bin
+// everything above — checked at every bin's edges.
+TEST(Scheduler, ShadowBinsArePowersOfTwo) {
+    EXPECT_EQ(WorkCounters::shadowBin(-3), 0);
+    EXPECT_EQ(WorkCounters::shadowBin(0), 0);
+    for (int b = 1; b < WorkCounters::kShadowBins - 1; ++b) {
+        EXPECT_EQ(WorkCounters::shadowBin(1 << (b - 1)), b);
+        EXPECT_EQ(WorkCounters::shadowBin((1 << b) - 1), b);
+    }
+    const int last = WorkCounters::kShadowBins - 1;
+    EXPECT_EQ(WorkCounters::shadowBin(1 << (last - 1)), last);
+    EXPECT_EQ(WorkCounters::shadowBin(std::numeric_limits<int>::max()), last);
 }
 
 TEST(Scheduler, AnalyticPrimitiveTestsAreCounted) {
