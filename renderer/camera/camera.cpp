@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/check.h"
+
 namespace penumbra {
 
 PerspectiveCamera::PerspectiveCamera(const CameraDesc& desc, int width, int height)
@@ -11,7 +13,10 @@ PerspectiveCamera::PerspectiveCamera(const CameraDesc& desc, int width, int heig
       width_(float(width)),
       height_(float(height)),
       tanHalfFov_(float(std::tan(double(desc.vfovDegrees) * M_PI / 360.0))),
-      aspect_(float(width) / float(height)) {}
+      aspect_(float(width) / float(height)) {
+    const auto& lastRow = cameraFromWorld_.matrix().m[3];
+    CHECK(lastRow[0] == 0 && lastRow[1] == 0 && lastRow[2] == 0 && lastRow[3] == 1);  // depth() relies on it
+}
 
 Ray PerspectiveCamera::generateRay(float px, float py) const {
     const float xc = (2.0f * px / width_ - 1.0f) * tanHalfFov_ * aspect_;

@@ -22,8 +22,13 @@ class PerspectiveCamera {
     PerspectiveCamera(const CameraDesc& desc, int width, int height);
 
     Ray generateRay(float px, float py) const;
-    // Distance along the viewing axis (the EXR `Z` channel) of a world point.
-    float depth(const Vec3& pWorld) const { return -cameraFromWorld_.point(pWorld).z; }
+    // Distance along the viewing axis (the EXR `Z` channel) of a world point: −z in camera space.
+    // The map is affine (last row 0, 0, 0, 1; checked at construction), so Transform::point's w is
+    // 1 for every finite point and its z row alone gives the same bits.
+    float depth(const Vec3& pWorld) const {
+        const auto& a = cameraFromWorld_.matrix().m;
+        return -(a[2][0] * pWorld.x + a[2][1] * pWorld.y + a[2][2] * pWorld.z + a[2][3]);
+    }
 
     const Transform& cameraFromWorld() const { return cameraFromWorld_; }
     // Projective map to NDC: x, y in [0,1] across the full image, (0,0) top-left, z = 1/depth.
