@@ -16,7 +16,7 @@
 #include "integrator/sample_halves.h"
 #include "integrator/tile_order.h"
 #include "math/hash.h"
-#include "math/sobol2d.h"
+#include "math/shuffled_sobol.h"
 
 namespace penumbra {
 
@@ -184,19 +184,19 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
 // stratification) use related indices, and unshuffled the camera point's stratum would follow
 // the light points' — from 16 spp on that correlation left 2–3× the jittered grid's relMSE.
 // Both are pure functions of (key, s, seed); the Sobol' scramble and shuffle seeds are mixed once
-// per pixel here rather than once per sample.
+// per pixel here rather than once per sample (ShuffledSobol2D: the shuffled point in scalar code).
 class CameraPattern {
   public:
     CameraPattern(const TileContext& c, uint64_t key)
-        : grid_(c.grid), sobol_(c.settings.cameraSampling == CameraSampling::Sobol), points_(sobol_ ? key : 0),
-          shuffleSeed_(sobol_ ? uint32_t(hashWords(key, 0x43414d4552ull)) : 0) {}
+        : grid_(c.grid), sobol_(c.settings.cameraSampling == CameraSampling::Sobol),
+          points_(sobol_ ? key : 0, sobol_ ? uint32_t(hashWords(key, 0x43414d4552ull)) : 0) {}
 
     // Offset of sample s inside the pixel; the stream's next two numbers are the grid's jitter
     // (drawn either way, so that the stream's later numbers do not depend on the pattern).
     void offset(int s, SampleStream& stream, float& ox, float& oy) const {
         const float jx = stream.next(), jy = stream.next();
         if (sobol_)
-            points_.point(owenShuffledIndex(uint32_t(s), shuffleSeed_), ox, oy);
+            points_.point(uint32_t(s), ox, oy);
         else
             grid_.position(s % grid_.count(), jx, jy, ox, oy);
     }
@@ -204,8 +204,7 @@ class CameraPattern {
   private:
     const StratumGrid& grid_;
     bool sobol_;
-    ScrambledSobol2D points_;
-    uint32_t shuffleSeed_;
+    ShuffledSobol2D points_;
 };
 
 // Adds a camera sample's radiance to the pixel's sum, unless the sample, its luminance or the
