@@ -154,7 +154,7 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
         L += direct.radiance;
         state.shadowRays += direct.shadowRays;
     }
-    if (depth < c.settings.maxDepth) {
+    if (depth < c.settings.maxDepth && bsdf.deltaCount() > 0) {  // most hits have none: no choice to make
         const DeltaChoice follow =
             chooseDeltaLobes(bsdf, throughput, c.settings.throughputCutoff, splitsLeft, keys.sample);
         const int childSplits = follow.count > 1 ? splitsLeft - 1 : splitsLeft;
