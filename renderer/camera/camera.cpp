@@ -18,15 +18,6 @@ PerspectiveCamera::PerspectiveCamera(const CameraDesc& desc, int width, int heig
     CHECK(lastRow[0] == 0 && lastRow[1] == 0 && lastRow[2] == 0 && lastRow[3] == 1);  // depth() relies on it
 }
 
-Ray PerspectiveCamera::generateRay(float px, float py) const {
-    const float xc = (2.0f * px / width_ - 1.0f) * tanHalfFov_ * aspect_;
-    const float yc = (1.0f - 2.0f * py / height_) * tanHalfFov_;
-    Ray ray;
-    ray.o = position_;
-    ray.d = normalize(worldFromCamera_.vector(Vec3(xc, yc, -1.0f)));
-    return ray;
-}
-
 Mat4 PerspectiveCamera::ndcFromWorld() const {
     // With w = -z_c: x_ndc = (x_c / w / (tan·aspect) + 1) / 2, y_ndc = (1 - y_c / w / tan) / 2.
     Mat4 ndcFromCamera;

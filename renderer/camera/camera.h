@@ -21,7 +21,15 @@ class PerspectiveCamera {
   public:
     PerspectiveCamera(const CameraDesc& desc, int width, int height);
 
-    Ray generateRay(float px, float py) const;
+    // Inline: one per camera sample, where the call and the returned Ray's copy cost a sixth of it.
+    Ray generateRay(float px, float py) const {
+        const float xc = (2.0f * px / width_ - 1.0f) * tanHalfFov_ * aspect_;
+        const float yc = (1.0f - 2.0f * py / height_) * tanHalfFov_;
+        Ray ray;
+        ray.o = position_;
+        ray.d = normalize(worldFromCamera_.vector(Vec3(xc, yc, -1.0f)));
+        return ray;
+    }
     // Distance along the viewing axis (the EXR `Z` channel) of a world point: −z in camera space.
     // The map is affine (last row 0, 0, 0, 1; checked at construction), so Transform::point's w is
     // 1 for every finite point and its z row alone gives the same bits.
