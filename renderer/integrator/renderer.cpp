@@ -41,14 +41,47 @@ ShadowSampling shadowAfterBounce(const ShadowSampling& shadow) {
     return s;
 }
 
-// The keys of a path: `sample` for the numbers of this camera sample alone, `pixel` for those its
+// The stream of camera sample `index` of the pixel (or half) keyed `key`: its first two numbers
+// are the grid's jitter (CameraPattern), the third the sample's own key (PathKeys) — whichever
+// pattern the render uses, so that the key does not depend on it.
+SampleStream cameraStream(uint64_t key, int index) { return SampleStream(hashWords(key, uint64_t(index))); }
+
+// The keys of a path: sample() for the numbers of this camera sample alone, `pixel` for those its
 // pixel's samples share (their light samples, when stratified per pixel). A child path extends
-// both by the lobe it follows.
-struct PathKeys {
-    uint64_t sample, pixel;
-    PathKeys child(int lobe) const {
-        return {hashWords(sample, uint64_t(lobe) + 1), hashWords(pixel, uint64_t(lobe) + 1)};
+// both by the lobe it follows. A camera sample's own key is drawn from its stream on first use
+// (and kept): a camera hit without delta lobes under the shared light stratification never asks,
+// and the draw (three mix64) was a tenth of renderPixel's own work.
+class PathKeys {
+  public:
+    PathKeys(uint64_t sample, uint64_t pixel) : pixel(pixel), sample_(sample), drawn_(true) {}
+    static PathKeys camera(uint64_t key, int index, uint64_t pixel) {
+        PathKeys keys(0, pixel);
+        keys.cameraKey_ = key;
+        keys.cameraIndex_ = index;
+        keys.drawn_ = false;
+        return keys;
     }
+
+    uint64_t sample() const {
+        if (!drawn_) {
+            SampleStream stream = cameraStream(cameraKey_, cameraIndex_);
+            stream.skip(2);  // the jitter's
+            sample_ = stream.nextBits();
+            drawn_ = true;
+        }
+        return sample_;
+    }
+    PathKeys child(int lobe) const {
+        return {hashWords(sample(), uint64_t(lobe) + 1), hashWords(pixel, uint64_t(lobe) + 1)};
+    }
+
+    uint64_t pixel;
+
+  private:
+    mutable uint64_t sample_;
+    mutable bool drawn_;
+    uint64_t cameraKey_ = 0;
+    int cameraIndex_ = 0;
 };
 
 // Per camera sample: what the AOVs record about the first hit.
@@ -146,7 +179,7 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
         const ShadowSampling& shadow = depth > 0 ? c.afterBounce : c.settings.shadow;
         const uint32_t perStream = uint32_t(shadow.maxSamples / 2);
         const LightSampleKeys lightKeys = shadow.sharesPixelStratification() ? LightSampleKeys{keys.pixel, state.sampleIndex * perStream}
-                                                                 : LightSampleKeys{keys.sample, 0};
+                                                                 : LightSampleKeys{keys.sample(), 0};
         const DirectLightingResult direct = estimateDirectLighting<kLayers>(
             c.scene, c.accel, hit, bsdf, shadow, lightKeys, state.scratch, kLayers ? &split : nullptr,
             depth == 0 ? state.history : nullptr);
@@ -156,7 +189,7 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
     }
     if (depth < c.settings.maxDepth && bsdf.deltaCount() > 0) {  // most hits have none: no choice to make
         const DeltaChoice follow =
-            chooseDeltaLobes(bsdf, throughput, c.settings.throughputCutoff, splitsLeft, keys.sample);
+            chooseDeltaLobes(bsdf, throughput, c.settings.throughputCutoff, splitsLeft, keys.sample());
         const int childSplits = follow.count > 1 ? splitsLeft - 1 : splitsLeft;
         for (int k = 0; k < follow.count; ++k) {
             const int i = follow.lobe[k];
@@ -191,14 +224,16 @@ class CameraPattern {
         : grid_(c.grid), sobol_(c.settings.cameraSampling == CameraSampling::Sobol),
           points_(sobol_ ? key : 0, sobol_ ? uint32_t(hashWords(key, 0x43414d4552ull)) : 0) {}
 
-    // Offset of sample s inside the pixel; the stream's next two numbers are the grid's jitter
-    // (drawn either way, so that the stream's later numbers do not depend on the pattern).
-    void offset(int s, SampleStream& stream, float& ox, float& oy) const {
-        const float jx = stream.next(), jy = stream.next();
-        if (sobol_)
+    // Offset of sample s inside the pixel keyed `key`; the grid's jitter is the first two numbers
+    // of the sample's stream (cameraStream).
+    void offset(uint64_t key, int s, float& ox, float& oy) const {
+        if (sobol_) {
             points_.point(uint32_t(s), ox, oy);
-        else
-            grid_.position(s % grid_.count(), jx, jy, ox, oy);
+            return;
+        }
+        SampleStream stream = cameraStream(key, s);
+        const float jx = stream.next(), jy = stream.next();
+        grid_.position(s % grid_.count(), jx, jy, ox, oy);
     }
 
   private:
@@ -253,15 +288,14 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
         for (; s < target; ++s) {
             const int half = c.halves ? s & 1 : 0, index = c.halves ? s >> 1 : s;
             const uint64_t key = halfKeys[half];
-            SampleStream stream(hashWords(key, uint64_t(index)));
             state.sampleIndex = uint32_t(index);
             float ox, oy;
-            (half ? *secondPattern : firstPattern).offset(index, stream, ox, oy);
+            (half ? *secondPattern : firstPattern).offset(key, index, ox, oy);
             const Ray ray = c.camera.generateRay(float(x) + ox, float(y) + oy);
             ++rays.camera;
             FirstHit first;
             const LayerPath camera;
-            Color L = radiance<kLayers>(c, ray, 0, 1.0f, c.settings.specularSplits, {stream.nextBits(), pixelLightKeys[half]},
+            Color L = radiance<kLayers>(c, ray, 0, 1.0f, c.settings.specularSplits, PathKeys::camera(key, index, pixelLightKeys[half]),
                                         state, &first, kLayers ? &camera : nullptr);
             const bool finite = accumulate(px.rgb, L);
             if constexpr (kLayers) layers->endSample(finite);  // a dropped sample is dropped from the layers too

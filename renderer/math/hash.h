@@ -63,6 +63,8 @@ class SampleStream {
     constexpr SampleStream(uint64_t key) : key_(key) {}
     constexpr float next() { return toUnitFloat(mix64(key_ + 0x9e3779b97f4a7c15ull * ++dimension_)); }
     constexpr uint64_t nextBits() { return mix64(key_ ^ mix64(++dimension_ * 0xd1b54a32d192ed03ull)); }
+    // Passes over the next n numbers (as n calls of next() or nextBits() would) without drawing them.
+    constexpr void skip(uint64_t n) { dimension_ += n; }
     constexpr uint64_t key() const { return key_; }
 
   private:
