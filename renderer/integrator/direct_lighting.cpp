@@ -77,8 +77,8 @@ void aimShadowRays(int count, const Vec3Batch& __restrict wi, const Vec3Batch& _
     }
 }
 
-// Adds the samples of every range: light points for a whole batch at once, then their shadow
-// rays together, so one Embree packet call serves both streams of a light. The contrast is kept
+// Adds the samples of every range: light points for a whole batch at once (both streams' Sobol'
+// points in one call, then the light's samples), then their shadow rays together, so one Embree packet call serves both streams of a light. The contrast is kept
 // only for the adaptive rule and the lobe weights only for the ratio estimator: per shadow ray,
 // a setting that is off costs nothing; so do the unoccluded sums, kept only by a stream that has
 // them (a split's unshadowed light, visibility reuse). Without `trace` no ray is traced and every
@@ -101,6 +101,7 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
     // (math/batch.h), so they run as vector instructions and give the same bits.
     auto flush = [&] {
         const int n = pending;  // a copy: stores to int arrays could otherwise change it, to the compiler
+        scratch.lanes.points(n, scratch.u, scratch.v);
         light.sample(hit.p, n, scratch.u, scratch.v, ls);
         for (int i = 0; i < n; ++i) {
             const float cosine = std::abs(ns.x * ls.wi.x[i] + ns.y * ls.wi.y[i] + ns.z * ls.wi.z[i]);
@@ -180,7 +181,7 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
         LightStream& stream = *range.stream;
         for (int index = stream.count; index < range.end;) {
             const int n = std::min(range.end - index, ShadowScratch::kBatch - pending);
-            stream.points.points(stream.firstIndex + uint32_t(index), n, scratch.u + pending, scratch.v + pending);
+            stream.points.queue(stream.firstIndex + uint32_t(index), n, scratch.lanes, pending);
             scratch.runStream[scratch.runs] = &stream;
             scratch.runLength[scratch.runs++] = n;
             pending += n;

@@ -14,6 +14,7 @@
 #include "geometry/shadow_rays.h"
 #include "materials/bsdf.h"
 #include "math/color.h"
+#include "math/sobol2d.h"
 #include "scene/render_scene.h"
 
 namespace penumbra {
@@ -38,6 +39,7 @@ struct LightHistory {
 // runs over all its lanes at once.
 struct ShadowScratch {
     static constexpr int kBatch = kSampleBatch;  // enough for two full 16-wide Embree packets
+    SobolLanes lanes;  // the batch's Sobol' points by stream and number, made in one call
     float u[kBatch], v[kBatch];
     // The batch's samples by stream: runLength[k] consecutive samples of runStream[k], k < runs.
     LightStream* runStream[kBatch];

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "math/batch.h"
 #include "math/hash.h"
 
 namespace penumbra {
@@ -48,6 +49,18 @@ inline uint32_t sobolSecondReversed(uint32_t index) {
     return index;
 }
 
+// Lanes of several scrambled sequences at once: lane i is point index[i] of the sequence whose
+// scramble is (seedX[i], seedY[i]) (ScrambledSobol2D::queue fills them). One call then serves
+// every stream of a batch, so the loop runs as wide as the batch, not as one stream's few points.
+struct SobolLanes {
+    alignas(32) uint32_t index[kSampleBatch], seedX[kSampleBatch], seedY[kSampleBatch];
+
+    // u[i], v[i] for lanes [0, count), count ≤ kSampleBatch. Each lane is independent 32-bit
+    // integer arithmetic (shifts, masks, multiplies; no byte swap, which SSE2 lacks), so the loop
+    // runs as vector instructions (sobol2d.cpp: AVX2's or SSE4.1's where the CPU has them).
+    void points(int count, float* __restrict u, float* __restrict v) const;
+};
+
 // The scrambled sequence identified by `seed`; its points lie in [0,1)².
 // The index is not shuffled (Burley's extra step): each stream uses a single 2D pair with a
 // scramble of its own, so there are no other dimensions to decorrelate from.
@@ -59,21 +72,27 @@ class ScrambledSobol2D {
     // The seed is mixed once here, not once per point.
     explicit constexpr ScrambledSobol2D(uint64_t seed) : scramble_(mix64(seed)) {}
 
-    // Points first, first + 1, …, first + count − 1 into u[i], v[i]. Each lane is independent
-    // 32-bit integer arithmetic (shifts, masks, multiplies; no byte swap, which SSE2 lacks), so
-    // the loop runs as vector instructions (sobol2d.cpp: SSE4.1's where the CPU has it).
-    void points(uint32_t first, int count, float* u, float* v) const;
+    // Points first, first + 1, …, first + count − 1 as lanes [at, at + count) of `lanes`.
+    void queue(uint32_t first, int count, SobolLanes& lanes, int at) const {
+        for (int i = 0; i < count; ++i) {
+            lanes.index[at + i] = first + uint32_t(i);
+            lanes.seedX[at + i] = seedX();
+            lanes.seedY[at + i] = seedY();
+        }
+    }
     // One point, inline (a camera sample's): scalar code either way.
-    void point(uint32_t index, float& u, float& v) const { pointOf(scramble_, index, u, v); }
+    void point(uint32_t index, float& u, float& v) const { pointOf(index, seedX(), seedY(), u, v); }
 
-  private:
-    // The arithmetic of one lane, for both of the above.
-    static void pointOf(uint64_t scramble, uint32_t index, float& u, float& v) {
-        const uint32_t seedX = uint32_t(scramble), seedY = uint32_t(scramble >> 32);
+    // The arithmetic of one lane: point()'s and SobolLanes::points's.
+    static void pointOf(uint32_t index, uint32_t seedX, uint32_t seedY, float& u, float& v) {
         // Below 2²⁴, so the signed conversion (which SSE2 has) is exact.
         u = float(int32_t(reverseBits32(laineKarras(index, seedX)) >> 8)) * 0x1p-24f;
         v = float(int32_t(reverseBits32(laineKarras(sobolSecondReversed(index), seedY)) >> 8)) * 0x1p-24f;
     }
+
+  private:
+    uint32_t seedX() const { return uint32_t(scramble_); }
+    uint32_t seedY() const { return uint32_t(scramble_ >> 32); }
 
     uint64_t scramble_;
 };
