@@ -49,6 +49,21 @@ inline void store(int i, const Vec3& pRef, const Vec3& pLight, const Emitter& e,
     out.weight.b[i] = front ? weight.b : 0.0f;
 }
 
+// Area sampling's batch: the lanes of one loop, which runs as vector instructions — only with
+// the (u, v) arrays __restrict (else the compiler would need a run-time overlap check of each
+// of the 12 output arrays against both, more than it makes, and keeps the loop scalar), and as
+// AVX2's 8 lanes where the CPU has them (the default batch of 8 samples in one step; no "fma"
+// among the targets: each lane's bits are the scalar code's).
+[[gnu::target_clones("avx2", "default")]] void sampleByArea(const Parallelogram& shapeIn, const Vec3& pRefIn,
+                                                            const Emitter& emitterIn, int count,
+                                                            const float* __restrict u, const float* __restrict v,
+                                                            LightSamples& out) {
+    const Parallelogram shape = shapeIn;  // copies, so the stores to the samples need no reloads
+    const Vec3 pRef = pRefIn;
+    const Emitter emitter = emitterIn;
+    for (int i = 0; i < count; ++i) store(i, pRef, shape.point(u[i], v[i]), emitter, 0, out);
+}
+
 }  // namespace
 
 void QuadLight::sample(const Vec3& pRefIn, int count, const float* u, const float* v, LightSamples& out) const {
@@ -60,8 +75,7 @@ void QuadLight::sample(const Vec3& pRefIn, int count, const float* u, const floa
         for (int i = 0; i < count; ++i) store(i, pRef, Vec3(rectangle.sample(u[i], v[i])), emitter, omega, out);
         return;
     }
-    const Parallelogram shape = shape_;
-    for (int i = 0; i < count; ++i) store(i, pRef, shape.point(u[i], v[i]), emitter, 0, out);
+    sampleByArea(shape_, pRef, emitter, count, u, v, out);
 }
 
 bool QuadLight::emittingPolygon(const Vec3& p, EmitterPolygon& out) const {
