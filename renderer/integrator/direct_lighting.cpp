@@ -103,16 +103,10 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
         const int n = pending;  // a copy: stores to int arrays could otherwise change it, to the compiler
         scratch.lanes.points(n, scratch.u, scratch.v);
         light.sample(hit.p, n, scratch.u, scratch.v, ls);
-        for (int i = 0; i < n; ++i) {
-            const float cosine = std::abs(ns.x * ls.wi.x[i] + ns.y * ls.wi.y[i] + ns.z * ls.wi.z[i]);
-            scratch.weight.r[i] = ls.weight.r[i] * cosine;
-            scratch.weight.g[i] = ls.weight.g[i] * cosine;
-            scratch.weight.b[i] = ls.weight.b[i] * cosine;
-        }
         std::fill_n(scratch.contributes, n, 0);
         for (int l = 0; l < lobes; ++l) {
             ColorBatch& c = scratch.contribution[l];
-            bsdf.lobe(l).weightedF(hit.wo, n, ls.wi, scratch.weight, c);
+            bsdf.lobe(l).weightedF(hit.wo, ns, n, ls.wi, ls.weight, c);
             // | rather than ||: no branch per lane, so the loop vectorises.
             for (int i = 0; i < n; ++i)
                 scratch.contributes[i] |= int32_t((c.r[i] != 0) | (c.g[i] != 0) | (c.b[i] != 0));

@@ -46,7 +46,6 @@ struct ShadowScratch {
     int runLength[kBatch];
     int runs = 0;
     LightSamples samples;
-    ColorBatch weight;                 // |cos θi|·Le/pdf of a sample
     ColorBatch contribution[Bsdf::kMaxLobes];  // f·|cos|·Le/pdf per lobe, if the ray is not blocked
     int32_t contributes[kBatch];  // 1 when any lobe's contribution is not black (then the sample has a ray), else 0
     ShadowRays rays;

@@ -1,11 +1,13 @@
 // Lobe: one non-delta part of a BSDF at one hit — textures evaluated, frame fixed — that direct
 // lighting evaluates against light samples. Directions are unit and point away from the surface
 // (wo toward the viewer, wi toward the light); the shading normal ns faces wo.
-//  - f(wo, wi): the BSDF value, sr⁻¹, without the cosine; weightedF(wo, count, wi, weight, values)
-//    the same for a batch of directions, each value times its weight (values[i] =
-//    f(wo, wi[i])·weight[i]), in arrays per component (math/batch.h): one virtual call per lobe
-//    and batch of light samples, not one per shadow sample, and a loop that vectorises where
-//    the value does. A concrete lobe derives from LobeOf<itself> and writes its value once, inline.
+//  - f(wo, wi): the BSDF value, sr⁻¹, without the cosine; weightedF(wo, n, count, wi, weight,
+//    values) the same for a batch of directions as direct lighting's integrand, each value times
+//    its weight and cosine to the normal n (values[i] = f(wo, wi[i])·(weight[i]·|n·wi[i]|)), in
+//    arrays per component (math/batch.h): one virtual call per lobe and batch of light samples,
+//    not one per shadow sample, and one loop (no pass of its own for the cosine) that vectorises
+//    where the value does. A concrete lobe derives from LobeOf<itself> and writes its value once,
+//    inline.
 //  - sample(wo, u1, u2, wi) draws wi from (u1, u2) ∈ [0,1)² with density pdf(wo, wi) per unit
 //    solid angle (for tests and for transport that bounces off lobes; Whitted transport
 //    itself samples only lights).
@@ -18,6 +20,7 @@
 // Bsdf::kLobeBytes, never deleted through this class.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "math/batch.h"
@@ -34,7 +37,7 @@ class Lobe {
 
     virtual Color f(const Vec3& wo, const Vec3& wi) const = 0;
     // count ≤ kSampleBatch.
-    virtual void weightedF(const Vec3& wo, int count, const Vec3Batch& wi, const ColorBatch& weight,
+    virtual void weightedF(const Vec3& wo, const Vec3& n, int count, const Vec3Batch& wi, const ColorBatch& weight,
                            ColorBatch& values) const = 0;
     virtual float pdf(const Vec3& wo, const Vec3& wi) const = 0;
     // False when (u1, u2) maps to no direction above the surface.
@@ -54,23 +57,35 @@ class Lobe {
     LobeType type_;
 };
 
+// The batch loop of lobe L's weightedF, compiled for AVX2 too (the default batch of 8 light
+// samples in one step) and picked for the CPU when the program is loaded; no "fma" among the
+// targets, so every lane has the scalar code's bits. The batches are distinct (__restrict) and
+// the lobe and directions copies, so the lobe's constants stay in registers.
+template <typename L>
+[[gnu::target_clones("avx2", "default")]] void weightedValues(const L& lobeIn, const Vec3& woIn, const Vec3& nIn,
+                                                              int count, const Vec3Batch& __restrict wi,
+                                                              const ColorBatch& __restrict weight,
+                                                              ColorBatch& __restrict values) {
+    const L lobe = lobeIn;
+    const Vec3 wo = woIn, n = nIn;
+    for (int i = 0; i < count; ++i) {
+        const Color f = lobe.value(wo, wi[i]);
+        const float cosine = std::abs(n.x * wi.x[i] + n.y * wi.y[i] + n.z * wi.z[i]);
+        values.r[i] = f.r * (weight.r[i] * cosine);
+        values.g[i] = f.g * (weight.g[i] * cosine);
+        values.b[i] = f.b * (weight.b[i] * cosine);
+    }
+}
+
 // The per-direction and batched f of lobe L from L's inline `Color value(wo, wi) const`, so the
 // batch loop calls it directly (inlined) and both forms give the same bits.
 template <typename L>
 class LobeOf : public Lobe {
   public:
     Color f(const Vec3& wo, const Vec3& wi) const final { return self().value(wo, wi); }
-    void weightedF(const Vec3& wo, int count, const Vec3Batch& wi, const ColorBatch& weight,
+    void weightedF(const Vec3& wo, const Vec3& n, int count, const Vec3Batch& wi, const ColorBatch& weight,
                    ColorBatch& values) const final {
-        // Copies the stores to values cannot alias, so the lobe's constants stay in registers.
-        const L lobe = self();
-        const Vec3 out = wo;
-        for (int i = 0; i < count; ++i) {
-            const Color f = lobe.value(out, wi[i]);
-            values.r[i] = f.r * weight.r[i];
-            values.g[i] = f.g * weight.g[i];
-            values.b[i] = f.b * weight.b[i];
-        }
+        weightedValues(self(), wo, n, count, wi, weight, values);
     }
 
   protected:

@@ -86,12 +86,14 @@ TEST(Batches, QuadLightLanesEqualScalarSamples) {
     EXPECT_GT(backSamples, 1000);       // and both sides of the lights
 }
 
-// Each lobe's batched weightedF against f(wo, wi)·weight one direction at a time, with
-// directions on both sides of the surface.
+// Each lobe's batched weightedF against f(wo, wi)·(weight·|n·wi|) one direction at a time, with
+// directions on both sides of the surface and a normal n of its own (direct lighting passes the
+// shading normal).
 TEST(Batches, LobeLanesEqualScalarValues) {
     SampleStream rng(hashWords(13, 2));
     for (int trial = 0; trial < 2000; ++trial) {
         const Vec3 ns = randomDirection(rng), wo = faceForward(randomDirection(rng), ns);
+        const Vec3 n = trial % 2 == 0 ? ns : randomDirection(rng);
         const Color albedo(rng.next(), rng.next(), rng.next());
         const LambertLobe lambert(albedo, ns);
         const PhongLobe phong(albedo, trial % 3 == 0 ? 1 + rng.next() * 50 : float(1 + trial % 64), ns, wo);
@@ -103,9 +105,9 @@ TEST(Batches, LobeLanesEqualScalarValues) {
             weight.set(i, Color(rng.next() * 10, rng.next(), rng.next() * 100));
         }
         for (const Lobe* lobe : {static_cast<const Lobe*>(&lambert), static_cast<const Lobe*>(&phong)}) {
-            lobe->weightedF(wo, count, wi, weight, values);
+            lobe->weightedF(wo, n, count, wi, weight, values);
             for (int i = 0; i < count; ++i)
-                ASSERT_TRUE(sameBits(values[i], lobe->f(wo, wi[i]) * weight[i]))
+                ASSERT_TRUE(sameBits(values[i], lobe->f(wo, wi[i]) * (weight[i] * std::abs(dot(n, wi[i])))))
                     << "trial " << trial << " lane " << i << " of " << count;
         }
     }
