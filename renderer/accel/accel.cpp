@@ -388,9 +388,13 @@ namespace {
 // Traces rays [base, base + count) of the batch, count ≤ N, as one Embree packet of width N (4,
 // 8 or 16): straight copies of the batch's arrays; lanes past `count` repeat the last ray and
 // are masked off by `valid`.
+// Compiled for AVX2 too, picked for the CPU when the program is loaded: the packet's fixed-count
+// copies and fills take one instruction per array of 8 lanes (the default 8 shadow rays' packet).
+// Copies and compares only, so both versions fill the same packets.
 template <int N, typename Packet, typename Trace>
-void occludedPacket(RTCScene scene, SpawnContext& context, const ShadowRays& rays, int base, int count,
-                    uint8_t* blocked, Trace trace) {
+[[gnu::target_clones("avx2", "default")]] void occludedPacket(RTCScene scene, SpawnContext& context,
+                                                              const ShadowRays& rays, int base, int count,
+                                                              uint8_t* blocked, Trace trace) {
     alignas(64) int valid[N];
     alignas(64) Packet packet;
     const float tnear = embreeTnear(0);
@@ -424,8 +428,13 @@ void occludedPacket(RTCScene scene, SpawnContext& context, const ShadowRays& ray
         packet.flags[i] = 0;
     }
     trace(valid, scene, &context.embree, &packet);
-    for (int i = 0; i < count; ++i)
-        blocked[base + i] = packet.tfar[i] == -std::numeric_limits<float>::infinity() ? 1 : 0;
+    // All N lanes, a fixed count (vector instructions); those past `count` are the next packet's
+    // or past rays.count, which no caller reads. Through a pointer to the packet's first byte (an
+    // int index base + i would be sign-extended per lane, and the lanes' addresses not seen as
+    // consecutive), and as a loop (unrolled early, its byte stores were left scalar).
+    uint8_t* const out = blocked + base;
+#pragma GCC unroll 1
+    for (int i = 0; i < N; ++i) out[i] = packet.tfar[i] == -std::numeric_limits<float>::infinity() ? 1 : 0;
 }
 
 }  // namespace

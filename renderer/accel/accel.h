@@ -66,7 +66,8 @@ class Accel {
     // Whether a non-emitting surface blocks (ray.tMin, ray.tMax); for shadow rays.
     bool occluded(const Ray& ray) const;
     // A batch of shadow rays (all samples of one light at a shading point): blocked[i] is set
-    // to 1 when ray i is occluded, else 0, for i < rays.count. Traced as Embree packets.
+    // to 1 when ray i is occluded, else 0, for i < rays.count. Traced as Embree packets; blocked
+    // holds ShadowRays::kMax entries, of which those past rays.count may be written too.
     void occluded(const ShadowRays& rays, uint8_t* blocked) const;
 
     // The full shading record of a hit intersect() returned, built by its geometry's kind.
