@@ -83,7 +83,10 @@ void aimShadowRays(int count, const Vec3Batch& __restrict wi, const Vec3Batch& _
 // a setting that is off costs nothing; so do the unoccluded sums, kept only by a stream that has
 // them (a split's unshadowed light, visibility reuse). Without `trace` no ray is traced and every
 // sample counts as blocked: only the unoccluded sums are kept (reuse's unshadowed estimate).
-void extend(std::initializer_list<SampleRange> ranges, const Light& light, const Accel& accel, const SurfaceHit& hit,
+// Compiled for AVX2 too (the flush inlined into it, so its loops over the batch's lanes are part of
+// each version), picked for the CPU when the program is loaded: the default batch of 8 samples is
+// one vector step per loop. No "fma" among the targets, so both versions give the same bits.
+[[gnu::target_clones("avx2", "default")]] void extend(std::initializer_list<SampleRange> ranges, const Light& light, const Accel& accel, const SurfaceHit& hit,
             const Bsdf& bsdf, const ShadowSampling& sampling, ShadowScratch& scratch, int& shadowRays,
             bool trace = true) {
     const bool keepContrast = sampling.minSamples < sampling.maxSamples;
@@ -99,7 +102,7 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
     rays.leaving = hit.primitive;
     // The loops over a batch's lanes keep each lane's arithmetic as the scalar code had it
     // (math/batch.h), so they run as vector instructions and give the same bits.
-    auto flush = [&] {
+    auto flush = [&]() __attribute__((always_inline)) {
         const int n = pending;  // a copy: stores to int arrays could otherwise change it, to the compiler
         scratch.lanes.points(n, scratch.u, scratch.v);
         light.sample(hit.p, n, scratch.u, scratch.v, ls);
