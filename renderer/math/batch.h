@@ -1,8 +1,9 @@
 // Vec3Batch and ColorBatch: kSampleBatch vectors or colours stored one array per component
 // (structure of arrays), the layout of Embree's ray packets. A loop over a batch's lanes that
-// does one lane's scalar arithmetic compiles to vector instructions (SSE2: 4 lanes at once),
-// each lane's result bit for bit the scalar one: the same operations in the same order, and the
-// build enables neither FMA contraction nor reassociation.
+// does one lane's scalar arithmetic compiles to vector instructions (SSE2: 4 lanes at once; the
+// hot loops also as AVX2 clones, 8 lanes, picked for the CPU at load time by target_clones),
+// each lane's result bit for bit the scalar one: the same operations in the same order, and
+// neither the build nor any clone's target enables FMA contraction or reassociation.
 #pragma once
 
 #include "math/color.h"
