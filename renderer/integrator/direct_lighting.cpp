@@ -78,17 +78,19 @@ void aimShadowRays(int count, const Vec3Batch& __restrict wi, const Vec3Batch& _
 }
 
 // Adds the samples of every range: light points for a whole batch at once (both streams' Sobol'
-// points in one call, then the light's samples), then their shadow rays together, so one Embree packet call serves both streams of a light. The contrast is kept
-// only for the adaptive rule and the lobe weights only for the ratio estimator: per shadow ray,
-// a setting that is off costs nothing; so do the unoccluded sums, kept only by a stream that has
-// them (a split's unshadowed light, visibility reuse). Without `trace` no ray is traced and every
-// sample counts as blocked: only the unoccluded sums are kept (reuse's unshadowed estimate).
-// Compiled for AVX2 too (the flush inlined into it, so its loops over the batch's lanes are part of
-// each version), picked for the CPU when the program is loaded: the default batch of 8 samples is
-// one vector step per loop. No "fma" among the targets, so both versions give the same bits.
-[[gnu::target_clones("avx2", "default")]] void extend(std::initializer_list<SampleRange> ranges, const Light& light, const Accel& accel, const SurfaceHit& hit,
-            const Bsdf& bsdf, const ShadowSampling& sampling, ShadowScratch& scratch, int& shadowRays,
-            bool trace = true) {
+// points in one call, then the light's samples), then their shadow rays together, so one Embree
+// packet call serves both streams of a light. The contrast is kept only for the adaptive rule and
+// the lobe weights only for the ratio estimator: per shadow ray, a setting that is off costs
+// nothing; so do the unoccluded sums, kept only by a stream that has them (a split's unshadowed
+// light, visibility reuse). Without `trace` no ray is traced and every sample counts as blocked:
+// only the unoccluded sums are kept (reuse's unshadowed estimate).
+// Compiled for AVX2 too (the flush inlined into it, so its loops over the batch's lanes are part
+// of each version), picked for the CPU when the program is loaded: the default batch of 8 samples
+// is one vector step per loop. No "fma" among the targets, so both versions give the same bits.
+[[gnu::target_clones("avx2", "default")]] void extend(std::initializer_list<SampleRange> ranges, const Light& light,
+                                                      const Accel& accel, const SurfaceHit& hit, const Bsdf& bsdf,
+                                                      const ShadowSampling& sampling, ShadowScratch& scratch,
+                                                      int& shadowRays, bool trace = true) {
     const bool keepContrast = sampling.minSamples < sampling.maxSamples;
     const bool keepWeights = sampling.ratioEstimator;
     const int lobes = bsdf.lobeCount();
