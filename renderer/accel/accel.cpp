@@ -22,6 +22,7 @@
 #include "core/fpu.h"
 #include "core/work_counters.h"
 #include "geometry/plane_crossing.h"
+#include "math/batch.h"
 
 namespace penumbra {
 
@@ -392,7 +393,7 @@ namespace {
 // copies and fills take one instruction per array of 8 lanes (the default 8 shadow rays' packet).
 // Copies and compares only, so both versions fill the same packets.
 template <int N, typename Packet, typename Trace>
-[[gnu::target_clones("avx2", "default")]] void occludedPacket(RTCScene scene, SpawnContext& context,
+PENUMBRA_TARGET_CLONES("avx2", "default") void occludedPacket(RTCScene scene, SpawnContext& context,
                                                               const ShadowRays& rays, int base, int count,
                                                               uint8_t* blocked, Trace trace) {
     alignas(64) int valid[N];

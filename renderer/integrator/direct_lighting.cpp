@@ -87,7 +87,7 @@ void aimShadowRays(int count, const Vec3Batch& __restrict wi, const Vec3Batch& _
 // Compiled for AVX2 too (the flush inlined into it, so its loops over the batch's lanes are part
 // of each version), picked for the CPU when the program is loaded: the default batch of 8 samples
 // is one vector step per loop. No "fma" among the targets, so both versions give the same bits.
-[[gnu::target_clones("avx2", "default")]] void extend(std::initializer_list<SampleRange> ranges, const Light& light,
+PENUMBRA_TARGET_CLONES("avx2", "default") void extend(std::initializer_list<SampleRange> ranges, const Light& light,
                                                       const Accel& accel, const SurfaceHit& hit, const Bsdf& bsdf,
                                                       const ShadowSampling& sampling, ShadowScratch& scratch,
                                                       int& shadowRays, bool trace = true) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "lights/spherical_rectangle.h"
+#include "math/batch.h"
 
 namespace penumbra {
 
@@ -54,7 +55,7 @@ inline void store(int i, const Vec3& pRef, const Vec3& pLight, const Emitter& e,
 // of the 12 output arrays against both, more than it makes, and keeps the loop scalar), and as
 // AVX2's 8 lanes where the CPU has them (the default batch of 8 samples in one step; no "fma"
 // among the targets: each lane's bits are the scalar code's).
-[[gnu::target_clones("avx2", "default")]] void sampleByArea(const Parallelogram& shapeIn, const Vec3& pRefIn,
+PENUMBRA_TARGET_CLONES("avx2", "default") void sampleByArea(const Parallelogram& shapeIn, const Vec3& pRefIn,
                                                             const Emitter& emitterIn, int count,
                                                             const float* __restrict u, const float* __restrict v,
                                                             LightSamples& out) {

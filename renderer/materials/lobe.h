@@ -62,7 +62,7 @@ class Lobe {
 // targets, so every lane has the scalar code's bits. The batches are distinct (__restrict) and
 // the lobe and directions copies, so the lobe's constants stay in registers.
 template <typename L>
-[[gnu::target_clones("avx2", "default")]] void weightedValues(const L& lobeIn, const Vec3& woIn, const Vec3& nIn,
+PENUMBRA_TARGET_CLONES("avx2", "default") void weightedValues(const L& lobeIn, const Vec3& woIn, const Vec3& nIn,
                                                               int count, const Vec3Batch& __restrict wi,
                                                               const ColorBatch& __restrict weight,
                                                               ColorBatch& __restrict values) {

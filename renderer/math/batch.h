@@ -9,6 +9,22 @@
 #include "math/color.h"
 #include "math/vec3.h"
 
+// PENUMBRA_TARGET_CLONES("avx2", "default"): the function compiled for each target, the version
+// for the CPU picked when the program is loaded (GCC's and Clang's target_clones, an ifunc); for
+// loops over a batch's lanes. Never "fma" among the targets: contraction would change bits.
+// Empty under ThreadSanitizer, whose instrumented ifunc resolvers (GCC 12) run before its runtime
+// is set up and crash the program as it starts: those builds test threads, not speed.
+#if defined(__SANITIZE_THREAD__)
+#define PENUMBRA_TARGET_CLONES(...)
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define PENUMBRA_TARGET_CLONES(...)
+#endif
+#endif
+#ifndef PENUMBRA_TARGET_CLONES
+#define PENUMBRA_TARGET_CLONES(...) [[gnu::target_clones(__VA_ARGS__)]]
+#endif
+
 namespace penumbra {
 
 // The lanes of the renderer's batches: a shading point's light samples toward one light, up to

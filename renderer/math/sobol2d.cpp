@@ -8,7 +8,7 @@ namespace penumbra {
 // both streams' points (8 at the default 8 shadow rays: callgrind). No "fma" among the targets:
 // the arithmetic is integer, and a conversion of integers below 2²⁴ (exact), so every version
 // gives the same bits.
-[[gnu::target_clones("avx2", "sse4.1", "default")]] void SobolLanes::points(int count, float* __restrict u,
+PENUMBRA_TARGET_CLONES("avx2", "sse4.1", "default") void SobolLanes::points(int count, float* __restrict u,
                                                                      float* __restrict v) const {
     for (int i = 0; i < count; ++i) ScrambledSobol2D::pointOf(index[i], seedX[i], seedY[i], u[i], v[i]);
 }
