@@ -10,18 +10,14 @@
 #include "math/vec3.h"
 
 // PENUMBRA_TARGET_CLONES("avx2", "default"): the function compiled for each target, the version
-// for the CPU picked when the program is loaded (GCC's and Clang's target_clones, an ifunc); for
-// loops over a batch's lanes. Never "fma" among the targets: contraction would change bits.
-// Empty under ThreadSanitizer, whose instrumented ifunc resolvers (GCC 12) run before its runtime
-// is set up and crash the program as it starts: those builds test threads, not speed.
-#if defined(__SANITIZE_THREAD__)
+// for the CPU picked when the program is loaded (GCC's target_clones, an ifunc); for loops over a
+// batch's lanes. Never "fma" among the targets: contraction would change bits. Empty where the
+// clones cannot be had: under ThreadSanitizer, whose instrumented ifunc resolvers (GCC 12) run
+// before its runtime is set up and crash the program as it starts, and under Clang (14), which
+// cannot clone function templates; those builds (thread checks, fuzzing) run the default code.
+#if defined(__clang__) || defined(__SANITIZE_THREAD__)
 #define PENUMBRA_TARGET_CLONES(...)
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define PENUMBRA_TARGET_CLONES(...)
-#endif
-#endif
-#ifndef PENUMBRA_TARGET_CLONES
+#else
 #define PENUMBRA_TARGET_CLONES(...) [[gnu::target_clones(__VA_ARGS__)]]
 #endif
 
