@@ -77,15 +77,20 @@ void aimShadowRays(int count, const Vec3Batch& __restrict wi, const Vec3Batch& _
     }
 }
 
-// Adds the samples of every range: light points for a whole batch at once, then their shadow
-// rays together, so one Embree packet call serves both streams of a light. The contrast is kept
-// only for the adaptive rule and the lobe weights only for the ratio estimator: per shadow ray,
-// a setting that is off costs nothing; so do the unoccluded sums, kept only by a stream that has
-// them (a split's unshadowed light, visibility reuse). Without `trace` no ray is traced and every
-// sample counts as blocked: only the unoccluded sums are kept (reuse's unshadowed estimate).
-void extend(std::initializer_list<SampleRange> ranges, const Light& light, const Accel& accel, const SurfaceHit& hit,
-            const Bsdf& bsdf, const ShadowSampling& sampling, ShadowScratch& scratch, int& shadowRays,
-            bool trace = true) {
+// Adds the samples of every range: light points for a whole batch at once (both streams' Sobol'
+// points in one call, then the light's samples), then their shadow rays together, so one Embree
+// packet call serves both streams of a light. The contrast is kept only for the adaptive rule and
+// the lobe weights only for the ratio estimator: per shadow ray, a setting that is off costs
+// nothing; so do the unoccluded sums, kept only by a stream that has them (a split's unshadowed
+// light, visibility reuse). Without `trace` no ray is traced and every sample counts as blocked:
+// only the unoccluded sums are kept (reuse's unshadowed estimate).
+// Compiled for AVX2 too (the flush inlined into it, so its loops over the batch's lanes are part
+// of each version), picked for the CPU when the program is loaded: the default batch of 8 samples
+// is one vector step per loop. No "fma" among the targets, so both versions give the same bits.
+PENUMBRA_TARGET_CLONES("avx2", "default") void extend(std::initializer_list<SampleRange> ranges, const Light& light,
+                                                      const Accel& accel, const SurfaceHit& hit, const Bsdf& bsdf,
+                                                      const ShadowSampling& sampling, ShadowScratch& scratch,
+                                                      int& shadowRays, bool trace = true) {
     const bool keepContrast = sampling.minSamples < sampling.maxSamples;
     const bool keepWeights = sampling.ratioEstimator;
     const int lobes = bsdf.lobeCount();
@@ -99,19 +104,14 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
     rays.leaving = hit.primitive;
     // The loops over a batch's lanes keep each lane's arithmetic as the scalar code had it
     // (math/batch.h), so they run as vector instructions and give the same bits.
-    auto flush = [&] {
+    auto flush = [&]() __attribute__((always_inline)) {
         const int n = pending;  // a copy: stores to int arrays could otherwise change it, to the compiler
+        scratch.lanes.points(n, scratch.u, scratch.v);
         light.sample(hit.p, n, scratch.u, scratch.v, ls);
-        for (int i = 0; i < n; ++i) {
-            const float cosine = std::abs(ns.x * ls.wi.x[i] + ns.y * ls.wi.y[i] + ns.z * ls.wi.z[i]);
-            scratch.weight.r[i] = ls.weight.r[i] * cosine;
-            scratch.weight.g[i] = ls.weight.g[i] * cosine;
-            scratch.weight.b[i] = ls.weight.b[i] * cosine;
-        }
         std::fill_n(scratch.contributes, n, 0);
         for (int l = 0; l < lobes; ++l) {
             ColorBatch& c = scratch.contribution[l];
-            bsdf.lobe(l).weightedF(hit.wo, n, ls.wi, scratch.weight, c);
+            bsdf.lobe(l).weightedF(hit.wo, ns, n, ls.wi, ls.weight, c);
             // | rather than ||: no branch per lane, so the loop vectorises.
             for (int i = 0; i < n; ++i)
                 scratch.contributes[i] |= int32_t((c.r[i] != 0) | (c.g[i] != 0) | (c.b[i] != 0));
@@ -180,7 +180,7 @@ void extend(std::initializer_list<SampleRange> ranges, const Light& light, const
         LightStream& stream = *range.stream;
         for (int index = stream.count; index < range.end;) {
             const int n = std::min(range.end - index, ShadowScratch::kBatch - pending);
-            stream.points.points(stream.firstIndex + uint32_t(index), n, scratch.u + pending, scratch.v + pending);
+            stream.points.queue(stream.firstIndex + uint32_t(index), n, scratch.lanes, pending);
             scratch.runStream[scratch.runs] = &stream;
             scratch.runLength[scratch.runs++] = n;
             pending += n;

@@ -1,12 +1,25 @@
 // Vec3Batch and ColorBatch: kSampleBatch vectors or colours stored one array per component
 // (structure of arrays), the layout of Embree's ray packets. A loop over a batch's lanes that
-// does one lane's scalar arithmetic compiles to vector instructions (SSE2: 4 lanes at once),
-// each lane's result bit for bit the scalar one: the same operations in the same order, and the
-// build enables neither FMA contraction nor reassociation.
+// does one lane's scalar arithmetic compiles to vector instructions (SSE2: 4 lanes at once; the
+// hot loops also as AVX2 clones, 8 lanes, picked for the CPU at load time by target_clones),
+// each lane's result bit for bit the scalar one: the same operations in the same order, and
+// neither the build nor any clone's target enables FMA contraction or reassociation.
 #pragma once
 
 #include "math/color.h"
 #include "math/vec3.h"
+
+// PENUMBRA_TARGET_CLONES("avx2", "default"): the function compiled for each target, the version
+// for the CPU picked when the program is loaded (GCC's target_clones, an ifunc); for loops over a
+// batch's lanes. Never "fma" among the targets: contraction would change bits. Empty where the
+// clones cannot be had: under ThreadSanitizer, whose instrumented ifunc resolvers (GCC 12) run
+// before its runtime is set up and crash the program as it starts, and under Clang (14), which
+// cannot clone function templates; those builds (thread checks, fuzzing) run the default code.
+#if defined(__clang__) || defined(__SANITIZE_THREAD__)
+#define PENUMBRA_TARGET_CLONES(...)
+#else
+#define PENUMBRA_TARGET_CLONES(...) [[gnu::target_clones(__VA_ARGS__)]]
+#endif
 
 namespace penumbra {
 
