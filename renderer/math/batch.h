@@ -14,8 +14,9 @@
 // batch's lanes. Never "fma" among the targets: contraction would change bits. Empty where the
 // clones cannot be had: under ThreadSanitizer, whose instrumented ifunc resolvers (GCC 12) run
 // before its runtime is set up and crash the program as it starts, and under Clang (14), which
-// cannot clone function templates; those builds (thread checks, fuzzing) run the default code.
-#if defined(__clang__) || defined(__SANITIZE_THREAD__)
+// cannot clone function templates; those builds (thread checks, fuzzing) run the default code;
+// and with -DPENUMBRA_NO_TARGET_CLONES, to check that the default code gives the clones' bits.
+#if defined(__clang__) || defined(__SANITIZE_THREAD__) || defined(PENUMBRA_NO_TARGET_CLONES)
 #define PENUMBRA_TARGET_CLONES(...)
 #else
 #define PENUMBRA_TARGET_CLONES(...) [[gnu::target_clones(__VA_ARGS__)]]
