@@ -41,9 +41,8 @@ class ShuffledSobol2D {
         const uint32_t seedX = uint32_t(scramble_), seedY = uint32_t(scramble_ >> 32);
         const uint64_t both = reverseBitsScalar64(uint64_t(laineKarras(sobolSecondReversed(index), seedY)) << 32 |
                                                   laineKarras(index, seedX));
-        // Below 2²⁴, so the signed conversion is exact (as ScrambledSobol2D's).
-        u = float(int32_t(uint32_t(both >> 32) >> 8)) * 0x1p-24f;
-        v = float(int32_t(uint32_t(both) >> 8)) * 0x1p-24f;
+        u = sobolUnitFloat(uint32_t(both >> 32));
+        v = sobolUnitFloat(uint32_t(both));
     }
 
   private:

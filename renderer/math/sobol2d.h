@@ -49,6 +49,10 @@ inline uint32_t sobolSecondReversed(uint32_t index) {
     return index;
 }
 
+// A coordinate's 32 bits (already reversed back from the scramble's domain) as a float in [0,1):
+// its top 24 bits, below 2²⁴, so the signed conversion (which SSE2 has) is exact.
+inline float sobolUnitFloat(uint32_t bits) { return float(int32_t(bits >> 8)) * 0x1p-24f; }
+
 // Lanes of several scrambled sequences at once: lane i is point index[i] of the sequence whose
 // scramble is (seedX[i], seedY[i]) (ScrambledSobol2D::queue fills them). One call then serves
 // every stream of a batch, so the loop runs as wide as the batch, not as one stream's few points.
@@ -85,9 +89,8 @@ class ScrambledSobol2D {
 
     // The arithmetic of one lane: point()'s and SobolLanes::points's.
     static void pointOf(uint32_t index, uint32_t seedX, uint32_t seedY, float& u, float& v) {
-        // Below 2²⁴, so the signed conversion (which SSE2 has) is exact.
-        u = float(int32_t(reverseBits32(laineKarras(index, seedX)) >> 8)) * 0x1p-24f;
-        v = float(int32_t(reverseBits32(laineKarras(sobolSecondReversed(index), seedY)) >> 8)) * 0x1p-24f;
+        u = sobolUnitFloat(reverseBits32(laineKarras(index, seedX)));
+        v = sobolUnitFloat(reverseBits32(laineKarras(sobolSecondReversed(index), seedY)));
     }
 
   private:
