@@ -217,7 +217,8 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
 // stratification) use related indices, and unshuffled the camera point's stratum would follow
 // the light points' — from 16 spp on that correlation left 2–3× the jittered grid's relMSE.
 // Both are pure functions of (key, s, seed); the Sobol' scramble and shuffle seeds are mixed once
-// per pixel here rather than once per sample (ShuffledSobol2D: the shuffled point in scalar code).
+// per pixel here rather than once per sample, and the Sobol' points are made a chunk of samples at
+// a time (ShuffledSobol2D), kept until the pixel's samples move past it.
 class CameraPattern {
   public:
     CameraPattern(const TileContext& c, uint64_t key)
@@ -226,9 +227,15 @@ class CameraPattern {
 
     // Offset of sample s inside the pixel keyed `key`; the grid's jitter is the first two numbers
     // of the sample's stream (cameraStream).
-    void offset(uint64_t key, int s, float& ox, float& oy) const {
+    void offset(uint64_t key, int s, float& ox, float& oy) {
         if (sobol_) {
-            points_.point(uint32_t(s), ox, oy);
+            const int lane = s % ShuffledSobol2D::kChunk;
+            if (s - lane != chunk_) {
+                chunk_ = s - lane;
+                points_.points(uint32_t(chunk_), u_, v_);
+            }
+            ox = u_[lane];
+            oy = v_[lane];
             return;
         }
         SampleStream stream = cameraStream(key, s);
@@ -240,6 +247,8 @@ class CameraPattern {
     const StratumGrid& grid_;
     bool sobol_;
     ShuffledSobol2D points_;
+    int chunk_ = -1;  // the first sample of the chunk in u_, v_ (none yet)
+    float u_[ShuffledSobol2D::kChunk], v_[ShuffledSobol2D::kChunk];
 };
 
 // Adds a camera sample's radiance to the pixel's sum, unless the sample, its luminance or the
@@ -268,8 +277,8 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
     // the pixel's key), so that the halves' numbers are independent and every prefix of a half
     // is stratified as a render of that many samples is.
     const uint64_t halfKeys[2] = {pixelKey, c.halves ? hashWords(pixelKey, 0x48414c46ull) : 0};
-    const CameraPattern firstPattern(c, halfKeys[0]);
-    const std::optional<CameraPattern> secondPattern =
+    CameraPattern firstPattern(c, halfKeys[0]);
+    std::optional<CameraPattern> secondPattern =
         c.halves ? std::optional<CameraPattern>(std::in_place, c, halfKeys[1]) : std::nullopt;
     FilmPixel px;
     px.depth = std::numeric_limits<float>::infinity();
