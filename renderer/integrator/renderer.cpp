@@ -218,21 +218,29 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
 // the light points' — from 16 spp on that correlation left 2–3× the jittered grid's relMSE.
 // Both are pure functions of (key, s, seed); the Sobol' scramble and shuffle seeds are mixed once
 // per pixel here rather than once per sample, and the Sobol' points are made a chunk of samples at
-// a time (ShuffledSobol2D), kept until the pixel's samples move past it.
+// a time (ShuffledSobol2D), kept until the pixel's samples move past it; a chunk ends at the
+// pixel's last sample, and one of fewer than kMinChunk samples (a render of 1 or 2 spp) is made a
+// point at a time.
 class CameraPattern {
   public:
-    CameraPattern(const TileContext& c, uint64_t key)
+    // indexEnd: one past the last sample index the pixel (or half) may take.
+    CameraPattern(const TileContext& c, uint64_t key, int indexEnd)
         : grid_(c.grid), sobol_(c.settings.cameraSampling == CameraSampling::Sobol),
-          points_(sobol_ ? key : 0, sobol_ ? uint32_t(hashWords(key, 0x43414d4552ull)) : 0) {}
+          points_(sobol_ ? key : 0, sobol_ ? uint32_t(hashWords(key, 0x43414d4552ull)) : 0), indexEnd_(indexEnd) {}
 
     // Offset of sample s inside the pixel keyed `key`; the grid's jitter is the first two numbers
     // of the sample's stream (cameraStream).
     void offset(uint64_t key, int s, float& ox, float& oy) {
         if (sobol_) {
-            const int lane = s % ShuffledSobol2D::kChunk;
-            if (s - lane != chunk_) {
-                chunk_ = s - lane;
-                points_.points(uint32_t(chunk_), u_, v_);
+            const int lane = s % ShuffledSobol2D::kChunk, first = s - lane;
+            const int count = std::min(ShuffledSobol2D::kChunk, indexEnd_ - first);
+            if (count < ShuffledSobol2D::kMinChunk) {
+                points_.point(uint32_t(s), ox, oy);
+                return;
+            }
+            if (first != chunk_) {
+                chunk_ = first;
+                points_.points(uint32_t(first), count, u_, v_);
             }
             ox = u_[lane];
             oy = v_[lane];
@@ -247,6 +255,7 @@ class CameraPattern {
     const StratumGrid& grid_;
     bool sobol_;
     ShuffledSobol2D points_;
+    int indexEnd_;
     int chunk_ = -1;  // the first sample of the chunk in u_, v_ (none yet)
     float u_[ShuffledSobol2D::kChunk], v_[ShuffledSobol2D::kChunk];
 };
@@ -277,9 +286,10 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
     // the pixel's key), so that the halves' numbers are independent and every prefix of a half
     // is stratified as a render of that many samples is.
     const uint64_t halfKeys[2] = {pixelKey, c.halves ? hashWords(pixelKey, 0x48414c46ull) : 0};
-    CameraPattern firstPattern(c, halfKeys[0]);
+    // Half h takes the indices s / 2 of the samples s < end with s % 2 = h.
+    CameraPattern firstPattern(c, halfKeys[0], c.halves ? (end + 1) / 2 : end);
     std::optional<CameraPattern> secondPattern =
-        c.halves ? std::optional<CameraPattern>(std::in_place, c, halfKeys[1]) : std::nullopt;
+        c.halves ? std::optional<CameraPattern>(std::in_place, c, halfKeys[1], end / 2) : std::nullopt;
     FilmPixel px;
     px.depth = std::numeric_limits<float>::infinity();
     int hits = 0, s = begin;
