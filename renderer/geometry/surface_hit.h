@@ -36,6 +36,9 @@ struct SurfaceHit {
 
     // Origin for a ray leaving this hit in direction w (on the side w points to).
     Vec3 spawnOrigin(const Vec3& w) const { return offsetRayOrigin(p, pError, ng, w); }
+    // spawnOrigin's two answers, on ng's side and on the other (toward(w, ng) picks w's): for
+    // the many rays of one shading point, computed once.
+    OffsetOrigins spawnOrigins() const { return offsetRayOrigins(p, pError, ng); }
     // The ray leaving this hit in direction w, over (0, ∞).
     Ray spawnRay(const Vec3& w) const {
         Ray ray;

@@ -95,9 +95,6 @@ PENUMBRA_TARGET_CLONES("avx2", "default") void extend(std::initializer_list<Samp
     const bool keepWeights = sampling.ratioEstimator;
     const int lobes = bsdf.lobeCount();
     int pending = 0;
-    // offsetRayOrigin depends on w only through the side of ng it points to: two origins
-    // serve every shadow ray of this point.
-    const Vec3 originAbove = hit.spawnOrigin(hit.ng), originBelow = hit.spawnOrigin(-hit.ng);
     const Vec3 ns = hit.ns, ng = hit.ng;
     LightSamples& ls = scratch.samples;
     ShadowRays& rays = scratch.rays;
@@ -119,7 +116,7 @@ PENUMBRA_TARGET_CLONES("avx2", "default") void extend(std::initializer_list<Samp
         // Every lane's ray in place; a sample that does not contribute (behind the surface or
         // the light) needs none, and then the rays of those that do are moved down over it, in
         // order — rarely: most shading points see the light's front.
-        aimShadowRays(n, ls.wi, ls.pLight, ng, originAbove, originBelow, rays.o, rays.d);
+        aimShadowRays(n, ls.wi, ls.pLight, ng, scratch.origins.above, scratch.origins.below, rays.o, rays.d);
         int traced = 0;
         for (int i = 0; i < n; ++i) traced += scratch.contributes[i];
         if (traced < n)
@@ -348,14 +345,16 @@ Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit
 
 template <bool kSplit>
 Color estimateDeltaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Bsdf& bsdf,
-                         int& shadowRays, LightSplit* split) {
+                         const OffsetOrigins& origins, int& shadowRays, LightSplit* split) {
     const LightSample ls = light.sampleDelta(hit.p);
     const Color contribution = bsdf.f(hit.wo, ls.wi) * ls.weight * std::abs(dot(hit.ns, ls.wi));
     if constexpr (kSplit) *split = LightSplit();
     if (contribution.isBlack()) return {};
-    Ray ray = hit.spawnRay(ls.wi);
+    Ray ray;
+    ray.o = origins.toward(ls.wi, hit.ng);  // hit.spawnRay(ls.wi)'s
     ray.d = ls.pLight - ray.o;
     ray.tMax = 1;
+    ray.leaving = hit.primitive;
     ++shadowRays;
     const bool blocked = accel.occluded(ray);
     if constexpr (kSplit) {
@@ -376,12 +375,15 @@ DirectLightingResult estimateDirectLighting(const RenderScene& scene, const Acce
                                             const LightSampleKeys& keys, ShadowScratch& scratch,
                                             const DirectSplit* split, LightHistory* history) {
     DirectLightingResult result;
+    // offsetRayOrigin depends on w only through the side of ng it points to: two origins serve
+    // every shadow ray of this point, toward every light.
+    scratch.origins = hit.spawnOrigins();
     for (size_t l = 0; l < scene.lights.size(); ++l) {
         const Light& light = *scene.lights[l];
         LightSplit* lightSplit = kSplit ? &split->perLight[l] : nullptr;
         result.radiance +=
             light.isDelta()
-                ? estimateDeltaLight<kSplit>(light, accel, hit, bsdf, result.shadowRays, lightSplit)
+                ? estimateDeltaLight<kSplit>(light, accel, hit, bsdf, scratch.origins, result.shadowRays, lightSplit)
                 : estimateAreaLight<kSplit>(light, accel, hit, bsdf, sampling, hashWords(keys.stream, l),
                                             keys.firstIndex, scratch, result.shadowRays, lightSplit,
                                             kSplit && split->unshadowed, history ? &history[l] : nullptr);

@@ -48,6 +48,7 @@ struct ShadowScratch {
     LightSamples samples;
     ColorBatch contribution[Bsdf::kMaxLobes];  // f·|cos|·Le/pdf per lobe, if the ray is not blocked
     int32_t contributes[kBatch];  // 1 when any lobe's contribution is not black (then the sample has a ray), else 0
+    OffsetOrigins origins;  // the shading point's (SurfaceHit::spawnOrigins), set once for all its lights
     ShadowRays rays;
     uint8_t blocked[kBatch];      // by ray: 1 when blocked
     uint8_t hidden[kBatch];       // by sample, where not every sample has a ray: 1 when it has none or it is blocked

@@ -45,13 +45,9 @@ inline float nextFloatDown(float v) {
     return bitsToFloat(ui);
 }
 
-// p: the computed surface point, pError: per-axis absolute error bound of p,
-// n: geometric normal (any length), w: direction of the ray to spawn.
-inline Vec3 offsetRayOrigin(const Vec3& p, const Vec3& pError, const Vec3& n, const Vec3& w) {
-    const float d = dot(abs(n), pError);
-    Vec3 offset = n * d;
-    if (dot(w, n) < 0) offset = -offset;
-    Vec3 po = p + offset;
+// po moved one float further per axis in the direction of offset's component there (not where
+// it is 0): the rounding of p + offset toward the side the offset points to.
+inline Vec3 roundAway(Vec3 po, const Vec3& offset) {
     for (int i = 0; i < 3; ++i) {
         if (offset[i] > 0)
             po[i] = nextFloatUp(po[i]);
@@ -59,6 +55,29 @@ inline Vec3 offsetRayOrigin(const Vec3& p, const Vec3& pError, const Vec3& n, co
             po[i] = nextFloatDown(po[i]);
     }
     return po;
+}
+
+// The offset of a ray origin off the surface: n scaled by the error bound pError projected on it.
+inline Vec3 originOffset(const Vec3& pError, const Vec3& n) { return n * dot(abs(n), pError); }
+
+// p: the computed surface point, pError: per-axis absolute error bound of p,
+// n: geometric normal (any length), w: direction of the ray to spawn.
+inline Vec3 offsetRayOrigin(const Vec3& p, const Vec3& pError, const Vec3& n, const Vec3& w) {
+    Vec3 offset = originOffset(pError, n);
+    if (dot(w, n) < 0) offset = -offset;
+    return roundAway(p + offset, offset);
+}
+
+// offsetRayOrigin's two answers for one point: `above` for every w with w·n ≥ 0, `below` for
+// every w with w·n < 0 (p − offset is p + (−offset) bit for bit).
+struct OffsetOrigins {
+    Vec3 above, below;
+
+    const Vec3& toward(const Vec3& w, const Vec3& n) const { return dot(w, n) < 0 ? below : above; }
+};
+inline OffsetOrigins offsetRayOrigins(const Vec3& p, const Vec3& pError, const Vec3& n) {
+    const Vec3 offset = originOffset(pError, n);
+    return {roundAway(p + offset, offset), roundAway(p - offset, -offset)};
 }
 
 }  // namespace penumbra
