@@ -386,6 +386,17 @@ bool Accel::occluded(const Ray& ray) const {
 
 namespace {
 
+// N floats from `from` to `to`, both aligned to N floats (at most 8: a packet's component
+// array, and a batch's lanes from a packet's first), as whole vectors of up to 8: one load and one
+// store each for AVX2. A plain loop or memcpy is copied in 16-byte pieces (GCC's tuning for
+// any x86-64), twice the instructions.
+template <int N>
+inline void copyLanes(const float* from, float* to) {
+    constexpr int kChunk = N < 8 ? N : 8;
+    typedef float Lanes __attribute__((vector_size(kChunk * sizeof(float))));
+    for (int i = 0; i < N; i += kChunk) *reinterpret_cast<Lanes*>(to + i) = *reinterpret_cast<const Lanes*>(from + i);
+}
+
 // Traces rays [base, base + count) of the batch, count ≤ N, as one Embree packet of width N (4,
 // 8 or 16): straight copies of the batch's arrays; lanes past `count` repeat the last ray and
 // are masked off by `valid`.
@@ -399,17 +410,17 @@ PENUMBRA_TARGET_CLONES("avx2", "default") void occludedPacket(RTCScene scene, Sp
     alignas(64) int valid[N];
     alignas(64) Packet packet;
     const float tnear = embreeTnear(0);
-    // All N lanes as straight copies (a fixed count: vector instructions; ShadowRays keeps every
-    // lane initialised), then the lanes past `count` repeat its last ray.
+    // All N lanes as straight copies (ShadowRays keeps every lane initialised), then the lanes
+    // past `count` repeat its last ray. Every packet but the last is 16 wide, so `base` is a
+    // multiple of 16 and its lanes are as aligned as ShadowRays' arrays.
     DCHECK_LE(base + N, ShadowRays::kMax);
-    for (int i = 0; i < N; ++i) {
-        packet.org_x[i] = rays.o.x[base + i];
-        packet.org_y[i] = rays.o.y[base + i];
-        packet.org_z[i] = rays.o.z[base + i];
-        packet.dir_x[i] = rays.d.x[base + i];
-        packet.dir_y[i] = rays.d.y[base + i];
-        packet.dir_z[i] = rays.d.z[base + i];
-    }
+    DCHECK_EQ(base % 16, 0);
+    copyLanes<N>(rays.o.x + base, packet.org_x);
+    copyLanes<N>(rays.o.y + base, packet.org_y);
+    copyLanes<N>(rays.o.z + base, packet.org_z);
+    copyLanes<N>(rays.d.x + base, packet.dir_x);
+    copyLanes<N>(rays.d.y + base, packet.dir_y);
+    copyLanes<N>(rays.d.z + base, packet.dir_z);
     for (int i = count; i < N; ++i) {
         const int last = base + count - 1;
         packet.org_x[i] = rays.o.x[last];

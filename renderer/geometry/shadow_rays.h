@@ -13,8 +13,10 @@ namespace penumbra {
 struct ShadowRays {
     static constexpr int kMax = kSampleBatch;
     // Every lane holds a value, also past `count` (zero until first written): Accel copies
-    // whole packets of lanes, a fixed number of straight copies.
-    Vec3Batch o{}, d{};
+    // whole packets of lanes, a fixed number of straight copies. Aligned to 64 bytes, as every
+    // packet's first lane then is (they start at multiples of 16 lanes): whole-vector loads.
+    alignas(64) Vec3Batch o{};
+    alignas(64) Vec3Batch d{};
     int count = 0;
     PrimitiveRef leaving;
 
