@@ -375,16 +375,15 @@ bool Accel::intersect(const Ray& ray, HitRecord& hit) const {
     return true;
 }
 
-bool Accel::occluded(const Ray& ray) const {
-    SpawnContext context;
-    initContext(context, ray.leaving);
+namespace {
+
+// Whether a non-emitting surface blocks the ray, traced with the context given.
+bool occludedRay(RTCScene scene, SpawnContext& context, const Ray& ray) {
     RTCRay r;
-    fillRay(ray, kSurfaceMask, r);
-    rtcOccluded1(impl_->rtcScene, &context.embree, &r);
+    fillRay(ray, Accel::kSurfaceMask, r);
+    rtcOccluded1(scene, &context.embree, &r);
     return r.tfar == -std::numeric_limits<float>::infinity();
 }
-
-namespace {
 
 // N floats from `from` to `to`, both aligned to N floats (at most 8: a packet's component
 // array, and a batch's lanes from a packet's first), as whole vectors of up to 8: one load and one
@@ -399,14 +398,11 @@ inline void copyLanes(const float* from, float* to) {
 
 // Traces rays [base, base + count) of the batch, count ≤ N, as one Embree packet of width N (4,
 // 8 or 16): straight copies of the batch's arrays; lanes past `count` repeat the last ray and
-// are masked off by `valid`.
-// Compiled for AVX2 too, picked for the CPU when the program is loaded: the packet's fixed-count
-// copies and fills take one instruction per array of 8 lanes (the default 8 shadow rays' packet).
-// Copies and compares only, so both versions fill the same packets.
+// are masked off by `valid`. Inlined into occludedBatch, in each of its versions.
 template <int N, typename Packet, typename Trace>
-PENUMBRA_TARGET_CLONES("avx2", "default") void occludedPacket(RTCScene scene, SpawnContext& context,
-                                                              const ShadowRays& rays, int base, int count,
-                                                              uint8_t* blocked, Trace trace) {
+inline __attribute__((always_inline)) void occludedPacket(RTCScene scene, SpawnContext& context,
+                                                          const ShadowRays& rays, int base, int count,
+                                                          uint8_t* blocked, Trace trace) {
     alignas(64) int valid[N];
     alignas(64) Packet packet;
     const float tnear = embreeTnear(0);
@@ -449,20 +445,20 @@ PENUMBRA_TARGET_CLONES("avx2", "default") void occludedPacket(RTCScene scene, Sp
     for (int i = 0; i < N; ++i) out[i] = packet.tfar[i] == -std::numeric_limits<float>::infinity() ? 1 : 0;
 }
 
-}  // namespace
-
-void Accel::occluded(const ShadowRays& rays, uint8_t* blocked) const {
-    DCHECK_GE(rays.count, 0);
-    DCHECK_LE(rays.count, ShadowRays::kMax);
+// The whole batch, packets of 16 while more than 16 rays remain, then one packet whose width
+// follows the rest so few lanes idle, or one ray: shadow rays of one shading point toward one
+// light are coherent, and packets let Embree traverse them together.
+// Compiled for AVX2 too, picked for the CPU when the program is loaded: the packets' fixed-count
+// copies and fills take one instruction per array of 8 lanes (the default 8 shadow rays' packet).
+// Copies and compares only, so both versions fill the same packets. One call per batch, the
+// packets inlined: the batch's context is set up, and a version picked, once.
+PENUMBRA_TARGET_CLONES("avx2", "default") void occludedBatch(RTCScene scene, const ShadowRays& rays, uint8_t* blocked) {
     SpawnContext context;
     initContext(context, rays.leaving);
-    // Shadow rays of one shading point toward one light are coherent: packets let Embree
-    // traverse them together. The packet width follows the count so few lanes idle.
-    RTCScene scene = impl_->rtcScene;
     for (int base = 0; base < rays.count;) {
         const int n = rays.count - base;
         if (n == 1) {
-            blocked[base] = occluded(rays[base]) ? 1 : 0;
+            blocked[base] = occludedRay(scene, context, rays[base]) ? 1 : 0;
             base += 1;
         } else if (n <= 4) {
             occludedPacket<4, RTCRay4>(scene, context, rays, base, n, blocked, rtcOccluded4);
@@ -476,6 +472,20 @@ void Accel::occluded(const ShadowRays& rays, uint8_t* blocked) const {
             base += m;
         }
     }
+}
+
+}  // namespace
+
+bool Accel::occluded(const Ray& ray) const {
+    SpawnContext context;
+    initContext(context, ray.leaving);
+    return occludedRay(impl_->rtcScene, context, ray);
+}
+
+void Accel::occluded(const ShadowRays& rays, uint8_t* blocked) const {
+    DCHECK_GE(rays.count, 0);
+    DCHECK_LE(rays.count, ShadowRays::kMax);
+    occludedBatch(impl_->rtcScene, rays, blocked);
 }
 
 SurfaceHit Accel::surfaceHit(const Ray& ray, const HitRecord& rec) const {
