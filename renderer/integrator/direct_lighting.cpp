@@ -28,7 +28,7 @@ struct LobeWeight {
 // per-channel range of the light reaching the point (Le·V) that the seed's stopping criterion
 // looks at.
 struct LightStream {
-    LightStream(uint64_t seed, uint32_t firstIndex) : points(seed), firstIndex(firstIndex) {}
+    LightStream(const ScrambledSobol2D& points, uint32_t firstIndex) : points(points), firstIndex(firstIndex) {}
 
     ScrambledSobol2D points;
     uint32_t firstIndex;  // the sequence's number of this stream's sample 0 (LightSampleKeys)
@@ -292,6 +292,15 @@ void remember(const LightStream& a, const LightStream& b, int lobes, LightHistor
     ++history.agreeing;
 }
 
+// The scrambles of lightKey's streams: stream A's sequence is keyed by lightKey extended by 0xA,
+// B's by 0xB. From the scratch's memo where it holds them.
+const StreamScrambles& scramblesOf(uint64_t lightKey, ShadowScratch& scratch) {
+    StreamScrambles& s = scratch.scrambles[lightKey % ShadowScratch::kScrambleSlots];
+    if (!s.valid || s.lightKey != lightKey)
+        s = {lightKey, true, ScrambledSobol2D(hashWords(lightKey, 0xA)), ScrambledSobol2D(hashWords(lightKey, 0xB))};
+    return s;
+}
+
 // The seed's adaptive shadow sampling, made unbiased by a cross-decision:
 // the samples come in two independent streams A and B. Each first takes min/2 pilot samples.
 // Whether A is extended to max/2 samples is decided by B's pilot contrast, and vice versa.
@@ -328,7 +337,8 @@ Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit
             }
         }
     }
-    LightStream a(hashWords(lightKey, 0xA), firstIndex), b(hashWords(lightKey, 0xB), firstIndex);
+    const StreamScrambles& scrambles = scramblesOf(lightKey, scratch);
+    LightStream a(scrambles.a, firstIndex), b(scrambles.b, firstIndex);
     Color unoccludedA[Bsdf::kMaxLobes], unoccludedB[Bsdf::kMaxLobes];
     if ((kSplit && unshadowed) || history) a.unoccluded = unoccludedA, b.unoccluded = unoccludedB;
     extend({{&a, pilot}, {&b, pilot}}, light, accel, hit, bsdf, sampling, scratch, shadowRays, reuse.traced);

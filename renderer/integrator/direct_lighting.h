@@ -33,6 +33,15 @@ struct LightHistory {
     bool visible = false;
 };
 
+// The scrambles of a quad light's two sample streams for one light key (estimateAreaLight): a
+// memo, since a pixel's camera samples that share its light stratification ask for the same ones
+// at every first hit, and deriving them takes four mix64.
+struct StreamScrambles {
+    uint64_t lightKey = 0;
+    bool valid = false;
+    ScrambledSobol2D a{0}, b{0};
+};
+
 // Working memory for batched shadow rays, owned by one tile task and reused for every
 // shading point, so the hot path never allocates or clears arrays. A batch is kept one array
 // per component (math/batch.h) from the light samples to the Embree packet, so that each step
@@ -53,6 +62,9 @@ struct ShadowScratch {
     uint8_t blocked[kBatch];      // by ray: 1 when blocked
     uint8_t hidden[kBatch];       // by sample, where not every sample has a ray: 1 when it has none or it is blocked
     std::vector<LightHistory> history;  // per light, for the pixel being rendered (reuse on)
+    // Direct-mapped by the key's low bits: the last keys seen (a collision only costs a rederivation).
+    static constexpr int kScrambleSlots = 8;
+    StreamScrambles scrambles[kScrambleSlots];
 };
 
 // One light's part of the estimate, split for the compositing AOVs (integrator/layers.h).
