@@ -61,6 +61,36 @@ struct SampleRange {
 
 float channelSum(const Color& c) { return c.r + c.g + c.b; }
 
+// What the flush of a batch adds to its streams besides the visible sums (extend), where a
+// setting or a stream asks for it: the unoccluded sums of a stream that has them, the lobe
+// weights (the ratio estimator), the range of the light seen (the adaptive rule). Apart from the
+// visible sums' loop, so that the default path (none of them) carries neither their loops nor
+// their tests.
+[[gnu::noinline]] void addStatistics(ShadowScratch& scratch, int lobes, const uint8_t* hidden, bool keepWeights,
+                                     bool keepContrast) {
+    for (int k = 0, begin = 0; k < scratch.runs; begin += scratch.runLength[k++]) {
+        LightStream& stream = *scratch.runStream[k];
+        const int end = begin + scratch.runLength[k];
+        for (int l = 0; l < lobes; ++l) {
+            const ColorBatch& c = scratch.contribution[l];
+            // A sample without a ray contributes black to every lobe.
+            if (stream.unoccluded) {
+                Color all = stream.unoccluded[l];
+                for (int i = begin; i < end; ++i) all += c[i];
+                stream.unoccluded[l] = all;
+            }
+            if (keepWeights)
+                for (int i = begin; i < end; ++i) stream.weight[l].add(channelSum(c[i]), !hidden[i]);
+        }
+        if (keepContrast)
+            for (int i = begin; i < end; ++i) {
+                const Color seen = hidden[i] ? Color() : scratch.samples.Le[i];
+                stream.seenMin = min(stream.seenMin, seen);
+                stream.seenMax = max(stream.seenMax, seen);
+            }
+    }
+}
+
 // Shadow ray i from the origin on wi[i]'s side of ng to pLight[i] (t = 1 at the light; emitters
 // never block shadow rays), for lanes [0, count). The batches are distinct (__restrict), so the
 // loop runs as vector instructions.
@@ -82,7 +112,8 @@ void aimShadowRays(int count, const Vec3Batch& __restrict wi, const Vec3Batch& _
 // packet call serves both streams of a light. The contrast is kept only for the adaptive rule and
 // the lobe weights only for the ratio estimator: per shadow ray, a setting that is off costs
 // nothing; so do the unoccluded sums, kept only by a stream that has them (a split's unshadowed
-// light, visibility reuse). Without `trace` no ray is traced and every sample counts as blocked:
+// light, visibility reuse; keepUnoccluded says whether the ranges' streams have them: all or
+// none do). Without `trace` no ray is traced and every sample counts as blocked:
 // only the unoccluded sums are kept (reuse's unshadowed estimate).
 // Compiled for AVX2 too (the flush inlined into it, so its loops over the batch's lanes are part
 // of each version), picked for the CPU when the program is loaded: the default batch of 8 samples
@@ -90,9 +121,10 @@ void aimShadowRays(int count, const Vec3Batch& __restrict wi, const Vec3Batch& _
 PENUMBRA_TARGET_CLONES("avx2", "default") void extend(std::initializer_list<SampleRange> ranges, const Light& light,
                                                       const Accel& accel, const SurfaceHit& hit, const Bsdf& bsdf,
                                                       const ShadowSampling& sampling, ShadowScratch& scratch,
-                                                      int& shadowRays, bool trace = true) {
+                                                      int& shadowRays, bool keepUnoccluded, bool trace = true) {
     const bool keepContrast = sampling.minSamples < sampling.maxSamples;
     const bool keepWeights = sampling.ratioEstimator;
+    const bool keepStatistics = keepContrast || keepWeights || keepUnoccluded;
     const int lobes = bsdf.lobeCount();
     int pending = 0;
     const Vec3 ns = hit.ns, ng = hit.ng;
@@ -140,10 +172,10 @@ PENUMBRA_TARGET_CLONES("avx2", "default") void extend(std::initializer_list<Samp
                 hidden = scratch.hidden;
             }
         }
-        // Each stream's sums, lobe by lobe, in sample order (each lobe's sum takes its terms in
-        // the order it always did). A sample adds black where it does not count, which changes
-        // no bit: a sum that starts at +0 is never −0 (rounding to nearest, only −0 + −0 is), and
-        // x + 0 = x for every other x. So the loops need no branch per sample.
+        // Each stream's visible sums, lobe by lobe, in sample order (each lobe's sum takes its
+        // terms in the order it always did). A sample adds black where it does not count, which
+        // changes no bit: a sum that starts at +0 is never −0 (rounding to nearest, only −0 + −0
+        // is), and x + 0 = x for every other x. So the loop needs no branch per sample.
         for (int k = 0, begin = 0; k < scratch.runs; begin += scratch.runLength[k++]) {
             LightStream& stream = *scratch.runStream[k];
             const int end = begin + scratch.runLength[k];
@@ -153,22 +185,9 @@ PENUMBRA_TARGET_CLONES("avx2", "default") void extend(std::initializer_list<Samp
                 Color visible = stream.visible[l];
                 for (int i = begin; i < end; ++i) visible += hidden[i] ? Color() : c[i];
                 stream.visible[l] = visible;
-                // A sample without a ray contributes black to every lobe.
-                if (stream.unoccluded) {
-                    Color all = stream.unoccluded[l];
-                    for (int i = begin; i < end; ++i) all += c[i];
-                    stream.unoccluded[l] = all;
-                }
-                if (keepWeights)
-                    for (int i = begin; i < end; ++i) stream.weight[l].add(channelSum(c[i]), !hidden[i]);
             }
-            if (keepContrast)
-                for (int i = begin; i < end; ++i) {
-                    const Color seen = hidden[i] ? Color() : ls.Le[i];
-                    stream.seenMin = min(stream.seenMin, seen);
-                    stream.seenMax = max(stream.seenMax, seen);
-                }
         }
+        if (keepStatistics) addStatistics(scratch, lobes, hidden, keepWeights, keepContrast);
         pending = 0;
         scratch.runs = 0;
     };
@@ -340,13 +359,15 @@ Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit
     const StreamScrambles& scrambles = scramblesOf(lightKey, scratch);
     LightStream a(scrambles.a, firstIndex), b(scrambles.b, firstIndex);
     Color unoccludedA[Bsdf::kMaxLobes], unoccludedB[Bsdf::kMaxLobes];
-    if ((kSplit && unshadowed) || history) a.unoccluded = unoccludedA, b.unoccluded = unoccludedB;
-    extend({{&a, pilot}, {&b, pilot}}, light, accel, hit, bsdf, sampling, scratch, shadowRays, reuse.traced);
+    const bool keepUnoccluded = (kSplit && unshadowed) || history;
+    if (keepUnoccluded) a.unoccluded = unoccludedA, b.unoccluded = unoccludedB;
+    extend({{&a, pilot}, {&b, pilot}}, light, accel, hit, bsdf, sampling, scratch, shadowRays, keepUnoccluded,
+           reuse.traced);
     if (reuse.traced && full > pilot) {
         const bool extendA = b.contrast() > sampling.tolerance;
         const bool extendB = a.contrast() > sampling.tolerance;
         extend({{&a, extendA ? full : pilot}, {&b, extendB ? full : pilot}}, light, accel, hit, bsdf, sampling, scratch,
-               shadowRays);
+               shadowRays, keepUnoccluded);
     }
     if (history && reuse.traced) remember(a, b, bsdf.lobeCount(), *history);
     return combine<kSplit>(a, b, light, hit, bsdf, sampling.ratioEstimator, reused ? &reuse : nullptr,
