@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 
 #include "math/batch.h"
 #include "math/hash.h"
@@ -57,7 +58,12 @@ inline float sobolUnitFloat(uint32_t bits) { return float(int32_t(bits >> 8)) * 
 // scramble is (seedX[i], seedY[i]) (ScrambledSobol2D::queue fills them). One call then serves
 // every stream of a batch, so the loop runs as wide as the batch, not as one stream's few points.
 struct SobolLanes {
-    alignas(32) uint32_t index[kSampleBatch], seedX[kSampleBatch], seedY[kSampleBatch];
+    // ScrambledSobol2D::queue writes whole blocks of lanes (a few vector stores, where a loop over
+    // `count` lanes would take the vectoriser's checks and remainder loops for a stream's 4
+    // points); each array has room past the batch for the last block's overrun.
+    static constexpr int kQueueBlock = 4;
+    static constexpr int kLanes = kSampleBatch + kQueueBlock - 1;
+    alignas(32) uint32_t index[kLanes], seedX[kLanes], seedY[kLanes];
 
     // u[i], v[i] for lanes [0, count), count ≤ kSampleBatch. Each lane is independent 32-bit
     // integer arithmetic (shifts, masks, multiplies; no byte swap, which SSE2 lacks), so the loop
@@ -76,12 +82,22 @@ class ScrambledSobol2D {
     // The seed is mixed once here, not once per point.
     explicit constexpr ScrambledSobol2D(uint64_t seed) : scramble_(mix64(seed)) {}
 
-    // Points first, first + 1, …, first + count − 1 as lanes [at, at + count) of `lanes`.
+    // Points first, first + 1, …, first + count − 1 as lanes [at, at + count) of `lanes`, for
+    // at + count ≤ kSampleBatch, a block of four lanes at a time (one 16-byte store per array:
+    // a loop over single lanes became the vectoriser's checks and remainder loops, several times
+    // the work for a stream's four points). Lanes past at + count, up to the end of the last
+    // block, get the points that follow: the next queue overwrites them, and SobolLanes::points
+    // reads only its `count` lanes.
     void queue(uint32_t first, int count, SobolLanes& lanes, int at) const {
-        for (int i = 0; i < count; ++i) {
-            lanes.index[at + i] = first + uint32_t(i);
-            lanes.seedX[at + i] = seedX();
-            lanes.seedY[at + i] = seedY();
+        using Block = uint32_t __attribute__((vector_size(4 * SobolLanes::kQueueBlock)));
+        static_assert(SobolLanes::kQueueBlock == 4);
+        const Block step = {0, 1, 2, 3}, x = {seedX(), seedX(), seedX(), seedX()},
+                    y = {seedY(), seedY(), seedY(), seedY()};
+        for (int block = 0; block < count; block += SobolLanes::kQueueBlock) {
+            const Block index = (first + uint32_t(block)) + step;
+            std::memcpy(&lanes.index[at + block], &index, sizeof index);
+            std::memcpy(&lanes.seedX[at + block], &x, sizeof x);
+            std::memcpy(&lanes.seedY[at + block], &y, sizeof y);
         }
     }
     // One point, inline (a camera sample's): scalar code either way.
