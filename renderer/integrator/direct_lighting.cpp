@@ -312,11 +312,16 @@ void remember(const LightStream& a, const LightStream& b, int lobes, LightHistor
 }
 
 // The scrambles of lightKey's streams: stream A's sequence is keyed by lightKey extended by 0xA,
-// B's by 0xB. From the scratch's memo where it holds them.
-const StreamScrambles& scramblesOf(uint64_t lightKey, ShadowScratch& scratch) {
+// B's by 0xB.
+[[gnu::noinline]] StreamScrambles deriveScrambles(uint64_t lightKey) {
+    return {lightKey, true, ScrambledSobol2D(hashWords(lightKey, 0xA)), ScrambledSobol2D(hashWords(lightKey, 0xB))};
+}
+
+// lightKey's scrambles from the scratch's memo, derived where it does not hold them (inline: the
+// look-up is most calls' whole work).
+inline const StreamScrambles& scramblesOf(uint64_t lightKey, ShadowScratch& scratch) {
     StreamScrambles& s = scratch.scrambles[lightKey % ShadowScratch::kScrambleSlots];
-    if (!s.valid || s.lightKey != lightKey)
-        s = {lightKey, true, ScrambledSobol2D(hashWords(lightKey, 0xA)), ScrambledSobol2D(hashWords(lightKey, 0xB))};
+    if (!s.valid || s.lightKey != lightKey) s = deriveScrambles(lightKey);
     return s;
 }
 
