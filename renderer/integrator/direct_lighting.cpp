@@ -107,7 +107,8 @@ void aimShadowRays(int count, const Vec3Batch& __restrict wi, const Vec3Batch& _
     }
 }
 
-// Adds the samples of every range: light points for a whole batch at once (both streams' Sobol'
+// Adds the samples of both ranges (streams A and B of estimateAreaLight; a fixed pair, so the
+// queueing loop below is unrolled for it): light points for a whole batch at once (both streams' Sobol'
 // points in one call, then the light's samples), then their shadow rays together, so one Embree
 // packet call serves both streams of a light. The contrast is kept only for the adaptive rule and
 // the lobe weights only for the ratio estimator: per shadow ray, a setting that is off costs
@@ -118,7 +119,7 @@ void aimShadowRays(int count, const Vec3Batch& __restrict wi, const Vec3Batch& _
 // Compiled for AVX2 too (the flush inlined into it, so its loops over the batch's lanes are part
 // of each version), picked for the CPU when the program is loaded: the default batch of 8 samples
 // is one vector step per loop. No "fma" among the targets, so both versions give the same bits.
-PENUMBRA_TARGET_CLONES("avx2", "default") void extend(std::initializer_list<SampleRange> ranges, const Light& light,
+PENUMBRA_TARGET_CLONES("avx2", "default") void extend(const SampleRange (&ranges)[2], const Light& light,
                                                       const Accel& accel, const SurfaceHit& hit, const Bsdf& bsdf,
                                                       const ShadowSampling& sampling, ShadowScratch& scratch,
                                                       int& shadowRays, bool keepUnoccluded, bool trace = true) {
