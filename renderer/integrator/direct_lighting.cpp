@@ -364,9 +364,14 @@ Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit
     }
     const StreamScrambles& scrambles = scramblesOf(lightKey, scratch);
     LightStream a(scrambles.a, firstIndex), b(scrambles.b, firstIndex);
-    Color unoccludedA[Bsdf::kMaxLobes], unoccludedB[Bsdf::kMaxLobes];
+    // The unoccluded sums in the scratch, cleared only where kept (not per shading point).
     const bool keepUnoccluded = (kSplit && unshadowed) || history;
-    if (keepUnoccluded) a.unoccluded = unoccludedA, b.unoccluded = unoccludedB;
+    if (keepUnoccluded) {
+        a.unoccluded = scratch.unoccluded[0];
+        b.unoccluded = scratch.unoccluded[1];
+        std::fill_n(a.unoccluded, bsdf.lobeCount(), Color());
+        std::fill_n(b.unoccluded, bsdf.lobeCount(), Color());
+    }
     extend({{&a, pilot}, {&b, pilot}}, light, accel, hit, bsdf, sampling, scratch, shadowRays, keepUnoccluded,
            reuse.traced);
     if (reuse.traced && full > pilot) {

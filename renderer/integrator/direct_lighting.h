@@ -62,6 +62,7 @@ struct ShadowScratch {
     uint8_t blocked[kBatch];      // by ray: 1 when blocked
     uint8_t hidden[kBatch];       // by sample, where not every sample has a ray: 1 when it has none or it is blocked
     std::vector<LightHistory> history;  // per light, for the pixel being rendered (reuse on)
+    Color unoccluded[2][Bsdf::kMaxLobes];  // streams A's and B's unoccluded sums, where kept (estimateAreaLight)
     // Direct-mapped by the key's low bits: the last keys seen (a collision only costs a rederivation).
     static constexpr int kScrambleSlots = 8;
     StreamScrambles scrambles[kScrambleSlots];
