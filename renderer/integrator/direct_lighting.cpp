@@ -312,17 +312,19 @@ void remember(const LightStream& a, const LightStream& b, int lobes, LightHistor
     ++history.agreeing;
 }
 
-// The scrambles of lightKey's streams: stream A's sequence is keyed by lightKey extended by 0xA,
-// B's by 0xB.
-[[gnu::noinline]] StreamScrambles deriveScrambles(uint64_t lightKey) {
-    return {lightKey, true, ScrambledSobol2D(hashWords(lightKey, 0xA)), ScrambledSobol2D(hashWords(lightKey, 0xB))};
+// Light `light`'s key under streamKey, and its streams' scrambles: stream A's sequence is keyed by
+// the light key extended by 0xA, B's by 0xB.
+[[gnu::noinline]] StreamScrambles deriveScrambles(uint64_t streamKey, size_t light) {
+    const uint64_t lightKey = hashWords(streamKey, light);
+    return {streamKey, light, true, lightKey, ScrambledSobol2D(hashWords(lightKey, 0xA)),
+            ScrambledSobol2D(hashWords(lightKey, 0xB))};
 }
 
-// lightKey's scrambles from the scratch's memo, derived where it does not hold them (inline: the
-// look-up is most calls' whole work).
-inline const StreamScrambles& scramblesOf(uint64_t lightKey, ShadowScratch& scratch) {
-    StreamScrambles& s = scratch.scrambles[lightKey % ShadowScratch::kScrambleSlots];
-    if (!s.valid || s.lightKey != lightKey) s = deriveScrambles(lightKey);
+// The light's key and scrambles from the scratch's memo, derived where it does not hold them
+// (inline: the look-up is most calls' whole work).
+inline const StreamScrambles& scramblesOf(uint64_t streamKey, size_t light, ShadowScratch& scratch) {
+    StreamScrambles& s = scratch.scrambles[(streamKey + light) % ShadowScratch::kScrambleSlots];
+    if (!s.valid || s.streamKey != streamKey || s.light != light) s = deriveScrambles(streamKey, light);
     return s;
 }
 
@@ -340,8 +342,9 @@ inline const StreamScrambles& scramblesOf(uint64_t lightKey, ShadowScratch& scra
 // nothing at all against a hidden baseline (unless a split wants the unshadowed light).
 template <bool kSplit>
 Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Bsdf& bsdf,
-                        const ShadowSampling& sampling, uint64_t lightKey, uint32_t firstIndex, ShadowScratch& scratch,
-                        int& shadowRays, LightSplit* split, bool unshadowed, LightHistory* history) {
+                        const ShadowSampling& sampling, const StreamScrambles& scrambles, uint32_t firstIndex,
+                        ShadowScratch& scratch, int& shadowRays, LightSplit* split, bool unshadowed,
+                        LightHistory* history) {
     DCHECK(sampling.minSamples >= 2 && sampling.minSamples % 2 == 0 && sampling.maxSamples >= sampling.minSamples);
     const int pilot = sampling.minSamples / 2;
     const int full = sampling.maxSamples / 2;
@@ -353,8 +356,8 @@ Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit
             *history = {hit.primitive, 0, false};
         reused = history->agreeing >= sampling.reuseAfter;
         if (reused) {
-            // A number of its own: the streams are scrambled by lightKey extended by 0xA and 0xB.
-            reuse = {toUnitFloat(hashWords(lightKey, 0xC014, firstIndex)) < sampling.reuseProbability,
+            // A number of its own: the streams are scrambled by the light key extended by 0xA and 0xB.
+            reuse = {toUnitFloat(hashWords(scrambles.lightKey, 0xC014, firstIndex)) < sampling.reuseProbability,
                      history->visible, 1.0f / sampling.reuseProbability};
             if (!reuse.traced && !reuse.visibleBaseline && !unshadowed) {
                 if constexpr (kSplit) *split = LightSplit();
@@ -362,7 +365,6 @@ Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit
             }
         }
     }
-    const StreamScrambles& scrambles = scramblesOf(lightKey, scratch);
     LightStream a(scrambles.a, firstIndex), b(scrambles.b, firstIndex);
     // The unoccluded sums in the scratch, cleared only where kept (not per shading point).
     const bool keepUnoccluded = (kSplit && unshadowed) || history;
@@ -426,7 +428,7 @@ DirectLightingResult estimateDirectLighting(const RenderScene& scene, const Acce
         result.radiance +=
             light.isDelta()
                 ? estimateDeltaLight<kSplit>(light, accel, hit, bsdf, scratch.origins, result.shadowRays, lightSplit)
-                : estimateAreaLight<kSplit>(light, accel, hit, bsdf, sampling, hashWords(keys.stream, l),
+                : estimateAreaLight<kSplit>(light, accel, hit, bsdf, sampling, scramblesOf(keys.stream, l, scratch),
                                             keys.firstIndex, scratch, result.shadowRays, lightSplit,
                                             kSplit && split->unshadowed, history ? &history[l] : nullptr);
     }

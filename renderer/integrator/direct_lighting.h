@@ -33,12 +33,14 @@ struct LightHistory {
     bool visible = false;
 };
 
-// The scrambles of a quad light's two sample streams for one light key (estimateAreaLight): a
-// memo, since a pixel's camera samples that share its light stratification ask for the same ones
-// at every first hit, and deriving them takes four mix64.
+// A quad light's key and the scrambles of its two sample streams for one stream key
+// (estimateAreaLight): a memo, since a pixel's camera samples that share its light stratification
+// ask for the same ones at every first hit, and deriving them takes six mix64.
 struct StreamScrambles {
-    uint64_t lightKey = 0;
+    uint64_t streamKey = 0;  // LightSampleKeys::stream
+    size_t light = 0;        // the light's index in the scene
     bool valid = false;
+    uint64_t lightKey = 0;   // the light's own key, from both
     ScrambledSobol2D a{0}, b{0};
 };
 
