@@ -35,7 +35,8 @@ struct LightHistory {
 
 // A quad light's key and the scrambles of its two sample streams for one stream key
 // (estimateAreaLight): a memo, since a pixel's camera samples that share its light stratification
-// ask for the same ones at every first hit, and deriving them takes six mix64.
+// ask for the same ones at every first hit, and deriving them takes eight mix64 (six where the
+// streams' constants fold).
 struct StreamScrambles {
     uint64_t streamKey = 0;  // LightSampleKeys::stream
     size_t light = 0;        // the light's index in the scene
@@ -65,7 +66,8 @@ struct ShadowScratch {
     uint8_t hidden[kBatch];       // by sample, where not every sample has a ray: 1 when it has none or it is blocked
     std::vector<LightHistory> history;  // per light, for the pixel being rendered (reuse on)
     Color unoccluded[2][Bsdf::kMaxLobes];  // streams A's and B's unoccluded sums, where kept (estimateAreaLight)
-    // Direct-mapped by the key's low bits: the last keys seen (a collision only costs a rederivation).
+    // Direct-mapped by (stream key + light index) mod kScrambleSlots: the last keys seen (a
+    // collision only costs a rederivation).
     static constexpr int kScrambleSlots = 8;
     StreamScrambles scrambles[kScrambleSlots];
 };
