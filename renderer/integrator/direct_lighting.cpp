@@ -28,10 +28,13 @@ struct LobeWeight {
 // per-channel range of the light reaching the point (Le·V) that the seed's stopping criterion
 // looks at.
 struct LightStream {
-    LightStream(const ScrambledSobol2D& points, uint32_t firstIndex) : points(points), firstIndex(firstIndex) {}
+    LightStream(LightPoints& points, int id, const LightSampleKeys& keys)
+        : points(points), id(id), firstIndex(keys.firstIndex), indexEnd(keys.indexEnd) {}
 
-    ScrambledSobol2D points;
+    LightPoints& points;  // this stream's and its twin's
+    int id;               // 0 for stream A, 1 for B (LightPoints::copy)
     uint32_t firstIndex;  // the sequence's number of this stream's sample 0 (LightSampleKeys)
+    uint32_t indexEnd;
     int count = 0;
     Color visible[Bsdf::kMaxLobes];
     Color* unoccluded = nullptr;  // per lobe, every sample's contribution, blocked or not: for a split or reuse
@@ -50,6 +53,27 @@ struct LightStream {
     }
     float inverseCount() const { return count > 0 ? 1.0f / float(count) : 0.0f; }
 };
+
+// Stream A's sequence is keyed by the light key extended by 0xA, B's by 0xB.
+void LightPoints::rekey(uint64_t key, size_t lightIndex) {
+    streamKey = key;
+    light = lightIndex;
+    valid = true;
+    lightKey = hashWords(key, lightIndex);
+    a = ScrambledSobol2D(hashWords(lightKey, 0xA));
+    b = ScrambledSobol2D(hashWords(lightKey, 0xB));
+    count = 0;
+}
+
+void LightPoints::make(uint32_t number, int n, uint32_t indexEnd) {
+    DCHECK(n > 0 && n <= kChunk);
+    static_assert(kChunk % ScrambledSobol2D::kBlock == 0);
+    const int wanted = count == 0 ? n : std::max(n, int(std::min(uint32_t(kChunk), indexEnd - number)));
+    const int blocks = (wanted + ScrambledSobol2D::kBlock - 1) / ScrambledSobol2D::kBlock;
+    count = blocks * ScrambledSobol2D::kBlock;
+    first = number;
+    ScrambledSobol2D::points(a, b, first, blocks, u, v);
+}
 
 namespace {
 
@@ -108,8 +132,8 @@ void aimShadowRays(int count, const Vec3Batch& __restrict wi, const Vec3Batch& _
 }
 
 // Adds the samples of both ranges (streams A and B of estimateAreaLight; a fixed pair, so the
-// queueing loop below is unrolled for it): light points for a whole batch at once (both streams' Sobol'
-// points in one call, then the light's samples), then their shadow rays together, so one Embree
+// queueing loop below is unrolled for it): light samples for a whole batch at once (both streams'
+// Sobol' points from their LightPoints, then the light's samples), then their shadow rays together, so one Embree
 // packet call serves both streams of a light. The contrast is kept only for the adaptive rule and
 // the lobe weights only for the ratio estimator: per shadow ray, a setting that is off costs
 // nothing; so do the unoccluded sums, kept only by a stream that has them (a split's unshadowed
@@ -136,7 +160,6 @@ PENUMBRA_TARGET_CLONES("avx2", "default") void extend(const SampleRange (&ranges
     // (math/batch.h), so they run as vector instructions and give the same bits.
     auto flush = [&]() __attribute__((always_inline)) {
         const int n = pending;  // a copy: stores to int arrays could otherwise change it, to the compiler
-        scratch.lanes.points(n, scratch.u, scratch.v);
         light.sample(hit.p, n, scratch.u, scratch.v, ls);
         std::fill_n(scratch.contributes, n, 0);
         for (int l = 0; l < lobes; ++l) {
@@ -197,7 +220,8 @@ PENUMBRA_TARGET_CLONES("avx2", "default") void extend(const SampleRange (&ranges
         LightStream& stream = *range.stream;
         for (int index = stream.count; index < range.end;) {
             const int n = std::min(range.end - index, ShadowScratch::kBatch - pending);
-            stream.points.queue(stream.firstIndex + uint32_t(index), n, scratch.lanes, pending);
+            stream.points.copy(stream.id, stream.firstIndex + uint32_t(index), n, stream.indexEnd, scratch.u + pending,
+                               scratch.v + pending);
             scratch.runStream[scratch.runs] = &stream;
             scratch.runLength[scratch.runs++] = n;
             pending += n;
@@ -312,20 +336,13 @@ void remember(const LightStream& a, const LightStream& b, int lobes, LightHistor
     ++history.agreeing;
 }
 
-// Light `light`'s key under streamKey, and its streams' scrambles: stream A's sequence is keyed by
-// the light key extended by 0xA, B's by 0xB.
-[[gnu::noinline]] StreamScrambles deriveScrambles(uint64_t streamKey, size_t light) {
-    const uint64_t lightKey = hashWords(streamKey, light);
-    return {streamKey, light, true, lightKey, ScrambledSobol2D(hashWords(lightKey, 0xA)),
-            ScrambledSobol2D(hashWords(lightKey, 0xB))};
-}
-
-// The light's key and scrambles from the scratch's memo, derived where it does not hold them
+// The light's key and points from the scratch's memo, rekeyed where it does not hold them
 // (inline: the look-up is most calls' whole work).
-inline const StreamScrambles& scramblesOf(uint64_t streamKey, size_t light, ShadowScratch& scratch) {
-    StreamScrambles& s = scratch.scrambles[(streamKey + light) % ShadowScratch::kScrambleSlots];
-    if (!s.valid || s.streamKey != streamKey || s.light != light) s = deriveScrambles(streamKey, light);
-    return s;
+inline LightPoints& pointsOf(uint64_t streamKey, size_t light, ShadowScratch& scratch) {
+    LightPoints& p = scratch.points[(streamKey + light) % ShadowScratch::kPointSlots];
+    if (!p.valid || p.streamKey != streamKey || p.light != light) [[unlikely]]
+        p.rekey(streamKey, light);
+    return p;
 }
 
 // The seed's adaptive shadow sampling, made unbiased by a cross-decision:
@@ -342,7 +359,7 @@ inline const StreamScrambles& scramblesOf(uint64_t streamKey, size_t light, Shad
 // nothing at all against a hidden baseline (unless a split wants the unshadowed light).
 template <bool kSplit>
 Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit& hit, const Bsdf& bsdf,
-                        const ShadowSampling& sampling, const StreamScrambles& scrambles, uint32_t firstIndex,
+                        const ShadowSampling& sampling, LightPoints& points, const LightSampleKeys& keys,
                         ShadowScratch& scratch, int& shadowRays, LightSplit* split, bool unshadowed,
                         LightHistory* history) {
     DCHECK(sampling.minSamples >= 2 && sampling.minSamples % 2 == 0 && sampling.maxSamples >= sampling.minSamples);
@@ -357,7 +374,7 @@ Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit
         reused = history->agreeing >= sampling.reuseAfter;
         if (reused) {
             // A number of its own: the streams are scrambled by the light key extended by 0xA and 0xB.
-            reuse = {toUnitFloat(hashWords(scrambles.lightKey, 0xC014, firstIndex)) < sampling.reuseProbability,
+            reuse = {toUnitFloat(hashWords(points.lightKey, 0xC014, keys.firstIndex)) < sampling.reuseProbability,
                      history->visible, 1.0f / sampling.reuseProbability};
             if (!reuse.traced && !reuse.visibleBaseline && !unshadowed) {
                 if constexpr (kSplit) *split = LightSplit();
@@ -365,7 +382,7 @@ Color estimateAreaLight(const Light& light, const Accel& accel, const SurfaceHit
             }
         }
     }
-    LightStream a(scrambles.a, firstIndex), b(scrambles.b, firstIndex);
+    LightStream a(points, 0, keys), b(points, 1, keys);
     // The unoccluded sums in the scratch, cleared only where kept (not per shading point).
     const bool keepUnoccluded = (kSplit && unshadowed) || history;
     if (keepUnoccluded) {
@@ -428,8 +445,8 @@ DirectLightingResult estimateDirectLighting(const RenderScene& scene, const Acce
         result.radiance +=
             light.isDelta()
                 ? estimateDeltaLight<kSplit>(light, accel, hit, bsdf, scratch.origins, result.shadowRays, lightSplit)
-                : estimateAreaLight<kSplit>(light, accel, hit, bsdf, sampling, scramblesOf(keys.stream, l, scratch),
-                                            keys.firstIndex, scratch, result.shadowRays, lightSplit,
+                : estimateAreaLight<kSplit>(light, accel, hit, bsdf, sampling, pointsOf(keys.stream, l, scratch), keys,
+                                            scratch, result.shadowRays, lightSplit,
                                             kSplit && split->unshadowed, history ? &history[l] : nullptr);
     }
     countShadingPoint(result.shadowRays);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "accel/accel.h"
@@ -33,16 +34,61 @@ struct LightHistory {
     bool visible = false;
 };
 
-// A quad light's key and the scrambles of its two sample streams for one stream key
-// (estimateAreaLight): a memo, since a pixel's camera samples that share its light stratification
-// ask for the same ones at every first hit, and deriving them takes eight mix64 (six where the
-// streams' constants fold).
-struct StreamScrambles {
+// A quad light's key and its two sample streams' points for one stream key (estimateAreaLight):
+// a memo, since a pixel's camera samples that share its light stratification ask for the same
+// streams at every first hit (deriving their scrambles takes eight mix64, six where the streams'
+// constants fold) and for consecutive blocks of their numbers. Those are then made a chunk of
+// samples at a time: one vector call runs many lanes' chains of dependent multiplies (the
+// scramble's) side by side, where a shading point's own eight points waited on them (perf: that
+// call had ~7 % of the integrator's time for ~2 % of its instructions). A slot's first request
+// under a key gets just its points, so that keys that do not come back (a sample's own
+// stratification, a slot that two keys share in turn) cost no more than before; a chunk stops at
+// the pixel's last number.
+struct LightPoints {
+    static constexpr int kChunk = 32;  // points per stream held at most, a multiple of ScrambledSobol2D::kBlock
+    // copy() moves 8 lanes at a time: a fixed size, which compiles to a vector load and store
+    // (a loop over blocks became a call of memcpy: callgrind), and a stream's 4 points at the
+    // default 8 shadow rays take one.
+    static constexpr int kCopyBlock = 8;
     uint64_t streamKey = 0;  // LightSampleKeys::stream
     size_t light = 0;        // the light's index in the scene
     bool valid = false;
     uint64_t lightKey = 0;   // the light's own key, from both
     ScrambledSobol2D a{0}, b{0};
+    uint32_t first = 0;  // the numbers held: [first, first + count) of both streams
+    int count = 0;
+    // Stream A's points in lanes [0, count), B's in [count, 2·count), and room for copy()'s last
+    // block (a whole block: both arrays stay 32-byte aligned, as AVX2's loads like them).
+    alignas(32) float u[2 * kChunk + kCopyBlock] = {}, v[2 * kChunk + kCopyBlock] = {};
+
+    // Points number, …, number + n − 1 of stream A (stream 0) or B (1) as lanes [0, n) of u and v,
+    // for 0 < n ≤ kChunk; lanes up to the end of the last block of kCopyBlock get whatever follows
+    // (the caller's arrays have room for it, and the next copy overwrites it). indexEnd: one past
+    // the last number the pixel's samples take (LightSampleKeys). Inline: holding the points is
+    // most calls' case.
+    void copy(int stream, uint32_t number, int n, uint32_t indexEnd, float* __restrict u, float* __restrict v) {
+        // An unsigned difference, so that numbers wrapping past 2³² are held like any others.
+        if (uint64_t(number - first) + uint64_t(n) > uint64_t(count)) [[unlikely]]
+            make(number, n, indexEnd);
+        const int at = stream * count + int(number - first);
+        for (int block = 0;;) {
+            std::memcpy(u + block, this->u + at + block, sizeof(float) * kCopyBlock);
+            std::memcpy(v + block, this->v + at + block, sizeof(float) * kCopyBlock);
+            block += kCopyBlock;
+            if (block >= n) [[likely]]
+                break;
+        }
+    }
+
+    // The light `lightIndex` under stream key `key`: its key and scrambles, and no points yet.
+    [[gnu::noinline]] void rekey(uint64_t key, size_t lightIndex);
+
+  private:
+    // Both streams' points from `number`: n of them where the slot's key is new, else a chunk
+    // up to indexEnd (never fewer than n: a pixel whose numbers wrap past 2³² could have
+    // indexEnd − number small); either rounded up to whole blocks of ScrambledSobol2D::points
+    // (the next sample's first points, at 4 per stream).
+    void make(uint32_t number, int n, uint32_t indexEnd);
 };
 
 // Working memory for batched shadow rays, owned by one tile task and reused for every
@@ -51,8 +97,9 @@ struct StreamScrambles {
 // runs over all its lanes at once.
 struct ShadowScratch {
     static constexpr int kBatch = kSampleBatch;  // enough for two full 16-wide Embree packets
-    SobolLanes lanes;  // the batch's Sobol' points by stream and number, made in one call
-    float u[kBatch], v[kBatch];
+    // The batch's light points, with room past it for LightPoints::copy's last block (a whole
+    // block: both arrays 32-byte aligned).
+    alignas(32) float u[kBatch + LightPoints::kCopyBlock], v[kBatch + LightPoints::kCopyBlock];
     // The batch's samples by stream: runLength[k] consecutive samples of runStream[k], k < runs.
     LightStream* runStream[kBatch];
     int runLength[kBatch];
@@ -66,10 +113,10 @@ struct ShadowScratch {
     uint8_t hidden[kBatch];       // by sample, where not every sample has a ray: 1 when it has none or it is blocked
     std::vector<LightHistory> history;  // per light, for the pixel being rendered (reuse on)
     Color unoccluded[2][Bsdf::kMaxLobes];  // streams A's and B's unoccluded sums, where kept (estimateAreaLight)
-    // Direct-mapped by (stream key + light index) mod kScrambleSlots: the last keys seen (a
+    // Direct-mapped by (stream key + light index) mod kPointSlots: the last keys seen (a
     // collision only costs a rederivation).
-    static constexpr int kScrambleSlots = 8;
-    StreamScrambles scrambles[kScrambleSlots];
+    static constexpr int kPointSlots = 8;
+    LightPoints points[kPointSlots];
 };
 
 // One light's part of the estimate, split for the compositing AOVs (integrator/layers.h).
@@ -96,9 +143,12 @@ struct DirectLightingResult {
 // the pixel's key, and sample s from s·(rays per stream), so that consecutive samples take
 // consecutive blocks of one (0, 2)-sequence. Every point is uniform on the light either way (the
 // numbers wrap past 2³² points of one pixel's stream, 2²⁸ samples of 32 rays).
+// indexEnd: one past the last number a sample under this key takes (the pixel's last sample's
+// end, or the sample's own): how far ahead LightPoints may make points.
 struct LightSampleKeys {
     uint64_t stream = 0;
     uint32_t firstIndex = 0;
+    uint32_t indexEnd = 0;
 };
 
 // `history`: one LightHistory per light of the scene for per-pixel reuse (sampling.reuseProbability < 1),

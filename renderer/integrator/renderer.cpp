@@ -95,7 +95,8 @@ struct FirstHit {
 struct SampleState {
     ShadowScratch& scratch;
     RayCounts& rays;
-    uint32_t sampleIndex = 0;  // the camera sample's index in its pixel
+    uint32_t sampleIndex = 0;  // the camera sample's index in its pixel (or half)
+    uint32_t sampleEnd = 0;    // one past the last index the pixel (or half) may take
     int shadowRays = 0;
     LayerTally* layers = nullptr;  // the compositing layers, when the film has any
     LightHistory* history = nullptr;  // per light, what the pixel's first hits found (visibility reuse), or null
@@ -178,8 +179,10 @@ Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput
         if constexpr (kLayers) split = state.layers->split(here);
         const ShadowSampling& shadow = depth > 0 ? c.afterBounce : c.settings.shadow;
         const uint32_t perStream = uint32_t(shadow.maxSamples / 2);
-        const LightSampleKeys lightKeys = shadow.sharesPixelStratification() ? LightSampleKeys{keys.pixel, state.sampleIndex * perStream}
-                                                                 : LightSampleKeys{keys.sample(), 0};
+        const LightSampleKeys lightKeys =
+            shadow.sharesPixelStratification()
+                ? LightSampleKeys{keys.pixel, state.sampleIndex * perStream, state.sampleEnd * perStream}
+                : LightSampleKeys{keys.sample(), 0, perStream};
         const DirectLightingResult direct = estimateDirectLighting<kLayers>(
             c.scene, c.accel, hit, bsdf, shadow, lightKeys, state.scratch, kLayers ? &split : nullptr,
             depth == 0 ? state.history : nullptr);
@@ -287,14 +290,15 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
     // is stratified as a render of that many samples is.
     const uint64_t halfKeys[2] = {pixelKey, c.halves ? hashWords(pixelKey, 0x48414c46ull) : 0};
     // Half h takes the indices s / 2 of the samples s < end with s % 2 = h.
-    CameraPattern firstPattern(c, halfKeys[0], c.halves ? (end + 1) / 2 : end);
+    const int indexEnd[2] = {c.halves ? (end + 1) / 2 : end, end / 2};
+    CameraPattern firstPattern(c, halfKeys[0], indexEnd[0]);
     std::optional<CameraPattern> secondPattern =
-        c.halves ? std::optional<CameraPattern>(std::in_place, c, halfKeys[1], end / 2) : std::nullopt;
+        c.halves ? std::optional<CameraPattern>(std::in_place, c, halfKeys[1], indexEnd[1]) : std::nullopt;
     FilmPixel px;
     px.depth = std::numeric_limits<float>::infinity();
     int hits = 0, s = begin;
     double sumY = 0, sumY2 = 0;  // luminance moments, for the error estimate and adaptivity
-    SampleState state{scratch, rays, 0, 0, layers};
+    SampleState state{scratch, rays, 0, 0, 0, layers};
     if (c.settings.shadow.reuseProbability < 1) {
         scratch.history.assign(c.scene.lights.size(), LightHistory());
         state.history = scratch.history.data();
@@ -308,6 +312,7 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
             const int half = c.halves ? s & 1 : 0, index = c.halves ? s >> 1 : s;
             const uint64_t key = halfKeys[half];
             state.sampleIndex = uint32_t(index);
+            state.sampleEnd = uint32_t(indexEnd[half]);
             float ox, oy;
             (half ? *secondPattern : firstPattern).offset(key, index, ox, oy);
             const Ray ray = c.camera.generateRay(float(x) + ox, float(y) + oy);

@@ -1,16 +1,28 @@
 #include "math/sobol2d.h"
 
+#include <initializer_list>
+
+#include "math/batch.h"
+
 namespace penumbra {
 
 // One body compiled three times, the version for the CPU picked when the program is loaded
 // (GCC's target_clones, math/batch.h): each of the scramble's 32-bit multiplies is one instruction
-// under SSE4.1 (pmulld), five under SSE2; AVX2 takes 8 lanes at once, which pays for a batch of
-// both streams' points (8 at the default 8 shadow rays: callgrind). No "fma" among the targets:
-// the arithmetic is integer, and a conversion of integers below 2²⁴ (exact), so every version
-// gives the same bits.
-PENUMBRA_TARGET_CLONES("avx2", "sse4.1", "default") void SobolLanes::points(int count, float* __restrict u,
-                                                                     float* __restrict v) const {
-    for (int i = 0; i < count; ++i) ScrambledSobol2D::pointOf(index[i], seedX[i], seedY[i], u[i], v[i]);
+// under SSE4.1 (pmulld), five under SSE2; AVX2 takes a block of 8 lanes at once. No "fma" among
+// the targets: the arithmetic is integer, and a conversion of integers below 2²⁴ (exact), so
+// every version gives the same bits.
+PENUMBRA_TARGET_CLONES("avx2", "sse4.1", "default")
+void ScrambledSobol2D::points(const ScrambledSobol2D& a, const ScrambledSobol2D& b, uint32_t first, int blocks,
+                              float* __restrict u, float* __restrict v) {
+    // A loop per sequence, each with its seeds as constants, and whole blocks of lanes, so that
+    // no lane runs in a loop's scalar remainder (a per-lane pick of the sequence and counts of
+    // 4 or 12 lanes cost it half its speed: callgrind).
+    for (const ScrambledSobol2D* s : {&a, &b}) {
+        const uint32_t seedX = s->seedX(), seedY = s->seedY();
+        for (int block = 0; block < blocks; ++block, first += kBlock, u += kBlock, v += kBlock)
+            for (int i = 0; i < kBlock; ++i) pointOf(first + uint32_t(i), seedX, seedY, u[i], v[i]);
+        first -= uint32_t(blocks * kBlock);
+    }
 }
 
 }  // namespace penumbra

@@ -6,9 +6,7 @@
 #pragma once
 
 #include <cstdint>
-#include <cstring>
 
-#include "math/batch.h"
 #include "math/hash.h"
 
 namespace penumbra {
@@ -54,23 +52,6 @@ inline uint32_t sobolSecondReversed(uint32_t index) {
 // its top 24 bits, below 2²⁴, so the signed conversion (which SSE2 has) is exact.
 inline float sobolUnitFloat(uint32_t bits) { return float(int32_t(bits >> 8)) * 0x1p-24f; }
 
-// Lanes of several scrambled sequences at once: lane i is point index[i] of the sequence whose
-// scramble is (seedX[i], seedY[i]) (ScrambledSobol2D::queue fills them). One call then serves
-// every stream of a batch, so the loop runs as wide as the batch, not as one stream's few points.
-struct SobolLanes {
-    // ScrambledSobol2D::queue writes whole blocks of lanes (a few vector stores, where a loop over
-    // `count` lanes would take the vectoriser's checks and remainder loops for a stream's 4
-    // points); each array has room past the batch for the last block's overrun.
-    static constexpr int kQueueBlock = 4;
-    static constexpr int kLanes = kSampleBatch + kQueueBlock - 1;
-    alignas(32) uint32_t index[kLanes], seedX[kLanes], seedY[kLanes];
-
-    // u[i], v[i] for lanes [0, count), count ≤ kSampleBatch. Each lane is independent 32-bit
-    // integer arithmetic (shifts, masks, multiplies; no byte swap, which SSE2 lacks), so the loop
-    // runs as vector instructions (sobol2d.cpp: AVX2's or SSE4.1's where the CPU has them).
-    void points(int count, float* __restrict u, float* __restrict v) const;
-};
-
 // The scrambled sequence identified by `seed`; its points lie in [0,1)².
 // The index is not shuffled (Burley's extra step): each stream uses a single 2D pair with a
 // scramble of its own, so there are no other dimensions to decorrelate from.
@@ -82,28 +63,19 @@ class ScrambledSobol2D {
     // The seed is mixed once here, not once per point.
     explicit constexpr ScrambledSobol2D(uint64_t seed) : scramble_(mix64(seed)) {}
 
-    // Points first, first + 1, …, first + count − 1 as lanes [at, at + count) of `lanes`, for
-    // at + count ≤ kSampleBatch, a block of four lanes at a time (one 16-byte store per array:
-    // a loop over single lanes became the vectoriser's checks and remainder loops, several times
-    // the work for a stream's four points). Lanes past at + count, up to the end of the last
-    // block, get the points that follow: the next queue overwrites them, and SobolLanes::points
-    // reads only its `count` lanes.
-    void queue(uint32_t first, int count, SobolLanes& lanes, int at) const {
-        using Block = uint32_t __attribute__((vector_size(4 * SobolLanes::kQueueBlock)));
-        static_assert(SobolLanes::kQueueBlock == 4);
-        const Block step = {0, 1, 2, 3}, x = {seedX(), seedX(), seedX(), seedX()},
-                    y = {seedY(), seedY(), seedY(), seedY()};
-        for (int block = 0; block < count; block += SobolLanes::kQueueBlock) {
-            const Block index = (first + uint32_t(block)) + step;
-            std::memcpy(&lanes.index[at + block], &index, sizeof index);
-            std::memcpy(&lanes.seedX[at + block], &x, sizeof x);
-            std::memcpy(&lanes.seedY[at + block], &y, sizeof y);
-        }
-    }
+    // Points first, first + 1, …, first + n − 1 (wrapping past 2³²) of sequences a and b in one
+    // call, for n = blocks·kBlock: a's as lanes [0, n) of u and v, b's as lanes [n, 2n) (a quad
+    // light's two streams). Each lane is independent 32-bit integer arithmetic (shifts, masks,
+    // multiplies; no byte swap, which SSE2 lacks), so the loops run as vector instructions
+    // (sobol2d.cpp: AVX2's or SSE4.1's where the CPU has them), a block as one AVX2 vector, and a
+    // call of many lanes runs their chains of dependent multiplies side by side.
+    static constexpr int kBlock = 8;
+    static void points(const ScrambledSobol2D& a, const ScrambledSobol2D& b, uint32_t first, int blocks,
+                       float* __restrict u, float* __restrict v);
     // One point, inline (a camera sample's): scalar code either way.
     void point(uint32_t index, float& u, float& v) const { pointOf(index, seedX(), seedY(), u, v); }
 
-    // The arithmetic of one lane: point()'s and SobolLanes::points's.
+    // The arithmetic of one lane: point()'s and points()'s.
     static void pointOf(uint32_t index, uint32_t seedX, uint32_t seedY, float& u, float& v) {
         u = sobolUnitFloat(reverseBits32(laineKarras(index, seedX)));
         v = sobolUnitFloat(reverseBits32(laineKarras(sobolSecondReversed(index), seedY)));

@@ -62,26 +62,18 @@ TEST(Sobol2D, ReverseBits32MatchesItsDefinition) {
     }
 }
 
-// The batch runs as vector instructions (a main loop of whole vectors and a tail); each of its
-// lanes must be the lone point's bits, wherever each stream starts and however many it takes,
-// with the lanes of two sequences side by side (as a shading point's two streams are).
-TEST(Sobol2D, BatchLanesEqualSinglePoints) {
+// The pair's points run as vector instructions, a block of lanes at a time; each lane must be the
+// lone point's bits, wherever the numbers start (some wrap past 2³²) and however many blocks.
+TEST(Sobol2D, PairPointsEqualSinglePoints) {
     for (uint64_t k = 0; k < 2000; ++k) {
-        const ScrambledSobol2D sequence(mix64(k)), other(mix64(k) + 1);
-        const uint32_t first = k % 3 == 0 ? uint32_t(k) : uint32_t(mix64(k + 7));  // some wrap past 2³²
-        const int count = 1 + int(mix64(k + 3) % 32);
-        const int split = int(mix64(k + 5) % uint64_t(count + 1));  // lanes [split, count) are other's
-        SobolLanes lanes;
-        sequence.queue(first, split, lanes, 0);
-        other.queue(first + 3, count - split, lanes, split);
-        float u[32], v[32];
-        lanes.points(count, u, v);
-        for (int i = 0; i < count; ++i) {
+        const ScrambledSobol2D a(mix64(k)), b(mix64(k) + 1);
+        const uint32_t first = k % 3 == 0 ? uint32_t(k) : uint32_t(mix64(k + 7)) | (k % 3 == 1 ? 0xffffff00u : 0u);
+        const int blocks = 1 + int(k % 5), count = blocks * ScrambledSobol2D::kBlock;
+        float u[80], v[80];
+        ScrambledSobol2D::points(a, b, first, blocks, u, v);
+        for (int i = 0; i < 2 * count; ++i) {
             float ui, vi;
-            if (i < split)
-                sequence.point(first + uint32_t(i), ui, vi);
-            else
-                other.point(first + 3 + uint32_t(i - split), ui, vi);
+            (i < count ? a : b).point(first + uint32_t(i % count), ui, vi);
             ASSERT_EQ(std::memcmp(&u[i], &ui, sizeof ui), 0) << k << " lane " << i;
             ASSERT_EQ(std::memcmp(&v[i], &vi, sizeof vi), 0) << k << " lane " << i;
         }

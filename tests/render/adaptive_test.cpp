@@ -65,7 +65,8 @@ DirectLightingResult directLight(const LoadedScene& s, const Accel& accel, const
                                  const ShadowSampling& sampling, uint64_t key, ShadowScratch& scratch) {
     Bsdf bsdf;
     s.scene.materials[hit.material]->bsdf(hit, bsdf);
-    return estimateDirectLighting(s.scene, accel, hit, bsdf, sampling, LightSampleKeys{key, 0}, scratch);
+    return estimateDirectLighting(s.scene, accel, hit, bsdf, sampling, LightSampleKeys{key, 0, uint32_t(sampling.maxSamples / 2)},
+                                  scratch);
 }
 
 // Mean and standard error of n independent estimates at floor point (x, 0, 0.05).
@@ -243,8 +244,10 @@ struct PixelProbe {
         int rays = 0;
         for (size_t s = 0; s < hits.size(); ++s) {
             const uint32_t perStream = uint32_t(sampling.maxSamples / 2);
-            const LightSampleKeys keys = sampling.sharesPixelStratification() ? LightSampleKeys{pixelKey, uint32_t(s) * perStream}
-                                                                  : LightSampleKeys{hashWords(pixelKey, s), 0};
+            const LightSampleKeys keys =
+                sampling.sharesPixelStratification()
+                    ? LightSampleKeys{pixelKey, uint32_t(s) * perStream, uint32_t(hits.size()) * perStream}
+                    : LightSampleKeys{hashWords(pixelKey, s), 0, perStream};
             Bsdf bsdf;
             scene.scene.materials[hits[s].material]->bsdf(hits[s], bsdf);
             const DirectLightingResult r =
