@@ -216,6 +216,19 @@ PENUMBRA_TARGET_CLONES("avx2", "default") void extend(const SampleRange (&ranges
         scratch.runs = 0;
     };
     scratch.runs = 0;
+    LightStream &a = *ranges[0].stream, &b = *ranges[1].stream;
+    if (const int n = ranges[0].end - a.count;
+        n > 0 && b.count == a.count && ranges[1].end == ranges[0].end && 2 * n <= ShadowScratch::kBatch) {
+        // Most calls: both streams take the same numbers, in one batch (one look-up for both).
+        a.points.copyBoth(a.firstIndex + uint32_t(a.count), n, a.indexEnd, scratch.u, scratch.v);
+        scratch.runStream[0] = &a;
+        scratch.runStream[1] = &b;
+        scratch.runLength[0] = scratch.runLength[1] = n;
+        scratch.runs = 2;
+        pending = 2 * n;
+        flush();
+        return;
+    }
     for (const SampleRange& range : ranges) {
         LightStream& stream = *range.stream;
         for (int index = stream.count; index < range.end;) {

@@ -67,23 +67,40 @@ struct LightPoints {
     // the last number the pixel's samples take (LightSampleKeys). Inline: holding the points is
     // most calls' case.
     void copy(int stream, uint32_t number, int n, uint32_t indexEnd, float* __restrict u, float* __restrict v) {
-        // An unsigned difference, so that numbers wrapping past 2³² are held like any others.
-        if (uint64_t(number - first) + uint64_t(n) > uint64_t(count)) [[unlikely]]
-            make(number, n, indexEnd);
-        const int at = stream * count + int(number - first);
-        for (int block = 0;;) {
-            std::memcpy(u + block, this->u + at + block, sizeof(float) * kCopyBlock);
-            std::memcpy(v + block, this->v + at + block, sizeof(float) * kCopyBlock);
-            block += kCopyBlock;
-            if (block >= n) [[likely]]
-                break;
-        }
+        const int at = hold(number, n, indexEnd) + stream * count;
+        copyBlocks(this->u + at, n, u);
+        copyBlocks(this->v + at, n, v);
+    }
+    // Both streams' points number, …, number + n − 1: A's as lanes [0, n), B's as [n, 2n) (the
+    // blocks as copy()'s; B's overwrite what follows A's).
+    void copyBoth(uint32_t number, int n, uint32_t indexEnd, float* __restrict u, float* __restrict v) {
+        const int at = hold(number, n, indexEnd);
+        copyBlocks(this->u + at, n, u);
+        copyBlocks(this->v + at, n, v);
+        copyBlocks(this->u + count + at, n, u + n);
+        copyBlocks(this->v + count + at, n, v + n);
     }
 
     // The light `lightIndex` under stream key `key`: its key and scrambles, and no points yet.
     [[gnu::noinline]] void rekey(uint64_t key, size_t lightIndex);
 
   private:
+    // The offset of `number` in stream A's lanes, its points and the n − 1 after it made first
+    // where they are not held. An unsigned difference, so that numbers wrapping past 2³² are
+    // held like any others.
+    int hold(uint32_t number, int n, uint32_t indexEnd) {
+        if (uint64_t(number - first) + uint64_t(n) > uint64_t(count)) [[unlikely]]
+            make(number, n, indexEnd);
+        return int(number - first);
+    }
+    static void copyBlocks(const float* __restrict from, int n, float* __restrict to) {
+        for (int block = 0;;) {
+            std::memcpy(to + block, from + block, sizeof(float) * kCopyBlock);
+            block += kCopyBlock;
+            if (block >= n) [[likely]]
+                break;
+        }
+    }
     // Both streams' points from `number`: n of them where the slot's key is new, else a chunk
     // up to indexEnd (never fewer than n: a pixel whose numbers wrap past 2³² could have
     // indexEnd − number small); either rounded up to whole blocks of ScrambledSobol2D::points

@@ -23,8 +23,9 @@ void expectPoints(const ScrambledSobol2D& sequence, uint32_t number, int n, cons
     }
 }
 
-// A pixel's samples in order, as the renderer asks: both streams' block of each sample, some
-// samples in two pieces (a batch that fills up), the pixel's numbers ending anywhere, some past 2³².
+// A pixel's samples in order, as the renderer asks: both streams' block of each sample, stream by
+// stream or both at once, some samples in two pieces (a batch that fills up), the pixel's numbers
+// ending anywhere, some past 2³².
 TEST(LightPoints, CopiesEachStreamsPointsThroughItsChunks) {
     for (uint64_t trial = 0; trial < 400; ++trial) {
         LightPoints points;
@@ -35,6 +36,13 @@ TEST(LightPoints, CopiesEachStreamsPointsThroughItsChunks) {
         const uint32_t indexEnd = base + uint32_t(samples * perStream);
         for (int s = 0; s < samples; ++s) {
             const uint32_t number = base + uint32_t(s * perStream);
+            if (trial % 4 == 1) {  // both streams in one call, as a batch of both takes them
+                float u[2 * LightPoints::kChunk + LightPoints::kCopyBlock], v[2 * LightPoints::kChunk + LightPoints::kCopyBlock];
+                points.copyBoth(number, perStream, indexEnd, u, v);
+                expectPoints(points.a, number, perStream, u, v, trial);
+                expectPoints(points.b, number, perStream, u + perStream, v + perStream, trial);
+                continue;
+            }
             const int split = trial % 3 == 0 ? perStream / 2 : 0;  // pieces [0, split), [split, perStream)
             for (int stream = 0; stream < 2; ++stream)
                 for (int piece = split > 0 ? 0 : 1; piece < 2; ++piece) {
