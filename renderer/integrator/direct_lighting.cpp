@@ -67,12 +67,13 @@ void LightPoints::rekey(uint64_t key, size_t lightIndex) {
 
 void LightPoints::make(uint32_t number, int n, uint32_t indexEnd) {
     DCHECK(n > 0 && n <= kChunk);
-    static_assert(kChunk % ScrambledSobol2D::kBlock == 0);
-    const int wanted = count == 0 ? n : std::max(n, int(std::min(uint32_t(kChunk), indexEnd - number)));
-    const int blocks = (wanted + ScrambledSobol2D::kBlock - 1) / ScrambledSobol2D::kBlock;
-    count = blocks * ScrambledSobol2D::kBlock;
+    constexpr int kBlock = ScrambledSobol2D::kBlock;
+    static_assert(kChunk % kBlock == 0);
+    const uint32_t ahead = indexEnd - number;
+    const int wanted = std::max(n, int(std::min(uint32_t(count == 0 ? kBlock : kChunk), ahead)));
+    count = wanted <= ScrambledSobol2D::kHalfBlock ? ScrambledSobol2D::kHalfBlock : (wanted + kBlock - 1) / kBlock * kBlock;
     first = number;
-    ScrambledSobol2D::points(a, b, first, blocks, u, v);
+    ScrambledSobol2D::points(a, b, first, count, u, v);
 }
 
 namespace {

@@ -101,10 +101,10 @@ struct LightPoints {
                 break;
         }
     }
-    // Both streams' points from `number`: n of them where the slot's key is new, else a chunk
-    // up to indexEnd (never fewer than n: a pixel whose numbers wrap past 2³² could have
-    // indexEnd − number small); either rounded up to whole blocks of ScrambledSobol2D::points
-    // (the next sample's first points, at 4 per stream).
+    // Both streams' points from `number` up to indexEnd: a block of them (ScrambledSobol2D::points)
+    // where the slot's key is new (the next sample's too, at 4 per stream), else a chunk. Never
+    // fewer than n (a pixel whose numbers wrap past 2³² could have indexEnd − number small), and
+    // rounded up to a half block or whole blocks.
     void make(uint32_t number, int n, uint32_t indexEnd);
 };
 

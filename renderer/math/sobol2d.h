@@ -63,14 +63,15 @@ class ScrambledSobol2D {
     // The seed is mixed once here, not once per point.
     explicit constexpr ScrambledSobol2D(uint64_t seed) : scramble_(mix64(seed)) {}
 
-    // Points first, first + 1, …, first + n − 1 (wrapping past 2³²) of sequences a and b in one
-    // call, for n = blocks·kBlock: a's as lanes [0, n) of u and v, b's as lanes [n, 2n) (a quad
-    // light's two streams). Each lane is independent 32-bit integer arithmetic (shifts, masks,
-    // multiplies; no byte swap, which SSE2 lacks), so the loops run as vector instructions
-    // (sobol2d.cpp: AVX2's or SSE4.1's where the CPU has them), a block as one AVX2 vector, and a
-    // call of many lanes runs their chains of dependent multiplies side by side.
-    static constexpr int kBlock = 8;
-    static void points(const ScrambledSobol2D& a, const ScrambledSobol2D& b, uint32_t first, int blocks,
+    // Points first, first + 1, …, first + count − 1 (wrapping past 2³²) of sequences a and b in
+    // one call: a's as lanes [0, count) of u and v, b's as lanes [count, 2·count) (a quad light's
+    // two streams), for count kHalfBlock or a multiple of kBlock. Each lane is independent 32-bit
+    // integer arithmetic (shifts, masks, multiplies; no byte swap, which SSE2 lacks), so the
+    // loops run as vector instructions (sobol2d.cpp: AVX2's or SSE4.1's where the CPU has them),
+    // a block of lanes as one AVX2 vector, and a call of many blocks runs their chains of
+    // dependent multiplies side by side.
+    static constexpr int kBlock = 8, kHalfBlock = kBlock / 2;
+    static void points(const ScrambledSobol2D& a, const ScrambledSobol2D& b, uint32_t first, int count,
                        float* __restrict u, float* __restrict v);
     // One point, inline (a camera sample's): scalar code either way.
     void point(uint32_t index, float& u, float& v) const { pointOf(index, seedX(), seedY(), u, v); }

@@ -63,14 +63,16 @@ TEST(Sobol2D, ReverseBits32MatchesItsDefinition) {
 }
 
 // The pair's points run as vector instructions, a block of lanes at a time; each lane must be the
-// lone point's bits, wherever the numbers start (some wrap past 2³²) and however many blocks.
+// lone point's bits, wherever the numbers start (some wrap past 2³²), for a half block (both
+// sequences in one vector) and for whole blocks.
 TEST(Sobol2D, PairPointsEqualSinglePoints) {
     for (uint64_t k = 0; k < 2000; ++k) {
         const ScrambledSobol2D a(mix64(k)), b(mix64(k) + 1);
         const uint32_t first = k % 3 == 0 ? uint32_t(k) : uint32_t(mix64(k + 7)) | (k % 3 == 1 ? 0xffffff00u : 0u);
-        const int blocks = 1 + int(k % 5), count = blocks * ScrambledSobol2D::kBlock;
+        const int blocks = int(k % 5);  // 0: a half block
+        const int count = blocks == 0 ? ScrambledSobol2D::kHalfBlock : blocks * ScrambledSobol2D::kBlock;
         float u[80], v[80];
-        ScrambledSobol2D::points(a, b, first, blocks, u, v);
+        ScrambledSobol2D::points(a, b, first, count, u, v);
         for (int i = 0; i < 2 * count; ++i) {
             float ui, vi;
             (i < count ? a : b).point(first + uint32_t(i % count), ui, vi);
