@@ -489,24 +489,23 @@ void Accel::occluded(const ShadowRays& rays, uint8_t* blocked) const {
 }
 
 SurfaceHit Accel::surfaceHit(const Ray& ray, const HitRecord& rec) const {
-    SurfaceHit hit;
-    hit.t = rec.t;
-    hit.u = rec.u;
-    hit.v = rec.v;
-    hit.wo = -normalize(ray.d);
-    hit.primitive = {rec.geomID, rec.primID, rec.instID};
-    if (rec.instID == RTC_INVALID_GEOMETRY_ID) {
-        DCHECK_LT(rec.geomID, impl_->geometries.size());
-        countHit(impl_->kindSlots[rec.geomID]);
-        geometry(rec.geomID).surfaceHit(ray, rec, hit);
-    } else {
+    // The kind's record, built in place: the prvalue initialises `hit`, itself the return value.
+    SurfaceHit hit = [&] {
+        if (rec.instID == RTC_INVALID_GEOMETRY_ID) {
+            DCHECK_LT(rec.geomID, impl_->geometries.size());
+            countHit(impl_->kindSlots[rec.geomID]);
+            return geometry(rec.geomID).surfaceHit(ray, rec);
+        }
         const size_t binding = impl_->bindingIndexOf(rec.instID);
         countHit(impl_->bindingKindSlots[binding]);
         const InstanceBinding& b = *impl_->bindings[binding];
         HitRecord inSet = rec;
         inSet.instID = rec.instID - b.firstNumber;
-        b.set->surfaceHit(ray, inSet, hit);
-    }
+        return b.set->surfaceHit(ray, inSet);
+    }();
+    hit.t = rec.t;
+    hit.wo = -normalize(ray.d);
+    hit.primitive = {rec.geomID, rec.primID, rec.instID};
     orientTowardViewer(hit);
     DCHECK_GE(dot(hit.ng, hit.wo), 0.0f);
     return hit;

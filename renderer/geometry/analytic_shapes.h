@@ -75,24 +75,16 @@ class AnalyticShapes final : public AnalyticGeometry {
         return with(prim, [&](const Shape& s) { return s.occluded(ray); });
     }
 
-    void surfaceHit(const Ray& ray, const HitRecord& rec, SurfaceHit& hit) const override {
+    SurfaceHit surfaceHit(const Ray& ray, const HitRecord& rec) const override {
         DCHECK_LT(rec.primID, materials_.size());
         const Shape shape = this->shape(rec.primID);
         const ShapeSurface surface = shape.surface(ray, ShapeHit{rec.t, rec.ng, rec.u, rec.v});
         const FrameT<double>& frame = shape.local.frame;
-        hit.pObject = Vec3(frame.toLocal(Vec3d(surface.p) - shape.local.centre));
-        hit.objectFromWorld.rows[0] = Vec3(frame.s);
-        hit.objectFromWorld.rows[1] = Vec3(frame.t);
-        hit.objectFromWorld.rows[2] = Vec3(frame.n);
-        hit.dpdu = surface.dpdu;
-        hit.dpdv = surface.dpdv;
-        hit.p = surface.p;
-        hit.pError = surface.pError;
-        hit.ng = surface.n;
-        hit.ns = surface.n;
-        hit.u = surface.u;
-        hit.v = surface.v;
+        SurfaceHit hit(surface.p, surface.pError, surface.n, surface.u, surface.v, surface.dpdu, surface.dpdv,
+                       Vec3(frame.toLocal(Vec3d(surface.p) - shape.local.centre)),
+                       Matrix3{{Vec3(frame.s), Vec3(frame.t), Vec3(frame.n)}});
         hit.material = materials_[rec.primID];
+        return hit;
     }
     uint32_t objectOf(uint32_t prim) const override { return objects_.at(prim); }
 

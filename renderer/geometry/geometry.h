@@ -79,11 +79,11 @@ class Geometry {
     // A box containing every primitive (empty for an empty set).
     virtual Bounds3 bounds() const = 0;
 
-    // The shading record of a hit on primitive rec.primID. `hit` arrives with t, u, v and wo
-    // set; the kind fills p, pError, ng (unit, on the side its winding calls outside), ns
-    // (unit), dpdu, dpdv, pObject, objectFromWorld and material or light, and may replace u, v.
-    // The caller then turns both normals toward the viewer (orientTowardViewer).
-    virtual void surfaceHit(const Ray& ray, const HitRecord& rec, SurfaceHit& hit) const = 0;
+    // The shading record of a hit on primitive rec.primID: the kind builds p, pError, ng (unit,
+    // on the side its winding calls outside), ns (unit), u, v, dpdu, dpdv, pObject,
+    // objectFromWorld and material or light (SurfaceHit's geometric constructor). The caller
+    // then adds t, wo and primitive and turns both normals toward the viewer (orientTowardViewer).
+    virtual SurfaceHit surfaceHit(const Ray& ray, const HitRecord& rec) const = 0;
     // The object primitive `prim` belongs to: its index in the scene's ObjectNames (a prototype's,
     // for a set inside one), or ObjectNames::kNone for emitters. Not part of the shading record:
     // only the AOVs that name objects ask, from the hit's PrimitiveRef (Accel::objectOf).

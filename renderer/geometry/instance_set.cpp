@@ -16,13 +16,13 @@ Bounds3 InstanceSet::bounds() const {
     return box;
 }
 
-void InstanceSet::surfaceHit(const Ray& ray, const HitRecord& rec, SurfaceHit& hit) const {
+SurfaceHit InstanceSet::surfaceHit(const Ray& ray, const HitRecord& rec) const {
     DCHECK_LT(rec.instID, placements_.size());
     DCHECK_LT(rec.geomID, prototype_.geometries.size());
     const Placement& placement = placements_[rec.instID];
     // The very object-space ray the tracer intersected, so the kind rebuilds the same hit.
-    prototype_.geometries[rec.geomID]->surfaceHit(placement.objectRay(ray), rec, hit);
-    if (placement.isIdentity()) return;  // exact: nothing to map, no error to add
+    SurfaceHit hit = prototype_.geometries[rec.geomID]->surfaceHit(placement.objectRay(ray), rec);
+    if (placement.isIdentity()) return hit;  // exact: nothing to map, no error to add
     placement.pointToWorld(hit.p, hit.pError, hit.p, hit.pError);
     hit.ng = placement.normalToWorld(hit.ng);
     hit.ns = placement.normalToWorld(hit.ns);
@@ -35,6 +35,7 @@ void InstanceSet::surfaceHit(const Ray& ray, const HitRecord& rec, SurfaceHit& h
             const Vec3 column(prototypeFromWorld.rows[0][c], prototypeFromWorld.rows[1][c], prototypeFromWorld.rows[2][c]);
             hit.objectFromWorld.rows[r][c] = dot(objectFromPrototype.rows[r], column);
         }
+    return hit;
 }
 
 }  // namespace penumbra

@@ -49,7 +49,7 @@ class InstanceSet final : public Geometry {
     size_t recordBytes() const override { return placements_.size() * sizeof(Placement) + objects_.bytes(); }
     Bounds3 bounds() const override;
     Bounds3 bounds(uint32_t instance) const { return placements_[instance].boundsToWorld(prototype_.bounds); }
-    void surfaceHit(const Ray& ray, const HitRecord& rec, SurfaceHit& hit) const override;
+    SurfaceHit surfaceHit(const Ray& ray, const HitRecord& rec) const override;
     // The instance's first object; objectOf(instance, geomID, prim) for one primitive inside it.
     uint32_t objectOf(uint32_t instance) const override { return objects_.at(instance); }
     uint32_t objectOf(uint32_t instance, uint32_t geomID, uint32_t prim) const {

@@ -15,20 +15,18 @@ void QuadSet::add(const Parallelogram& shape, uint32_t id, uint32_t object) {
     }
 }
 
-void QuadSet::surfaceHit(const Ray&, const HitRecord& rec, SurfaceHit& hit) const {
+SurfaceHit QuadSet::surfaceHit(const Ray&, const HitRecord& rec) const {
     DCHECK_LT(rec.primID, shapes_.size());
     const Parallelogram& quad = shapes_[rec.primID];
-    hit.p = quad.point(rec.u, rec.v);
-    hit.pError = quad.pointError(rec.u, rec.v);
-    hit.ng = normals_[rec.primID];
-    hit.ns = hit.ng;
-    hit.dpdu = quad.edgeU;
-    hit.dpdv = quad.edgeV;
-    hit.pObject = hit.p - quad.corner;
+    const Vec3 p = quad.point(rec.u, rec.v);
+    // Object space is the quad's own, an offset of world space: objectFromWorld is the identity.
+    SurfaceHit hit(p, quad.pointError(rec.u, rec.v), normals_[rec.primID], rec.u, rec.v, quad.edgeU, quad.edgeV,
+                   p - quad.corner);
     if (emitters_)
         hit.light = int32_t(ids_[rec.primID]);
     else
         hit.material = ids_[rec.primID];
+    return hit;
 }
 
 }  // namespace penumbra

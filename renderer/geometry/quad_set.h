@@ -34,7 +34,7 @@ class QuadSet final : public NativeGeometry {
     IndexedBuffers buffers() const override {
         return {vertices_.data(), vertices_.size(), vertices_.capacity(), indices_.data(), shapes_.size()};
     }
-    void surfaceHit(const Ray& ray, const HitRecord& rec, SurfaceHit& hit) const override;
+    SurfaceHit surfaceHit(const Ray& ray, const HitRecord& rec) const override;
     uint32_t objectOf(uint32_t prim) const override { return emitters_ ? ObjectNames::kNone : objects_.at(prim); }
 
   private:

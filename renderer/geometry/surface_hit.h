@@ -19,6 +19,17 @@
 namespace penumbra {
 
 struct SurfaceHit {
+    SurfaceHit() = default;
+    // What a geometry kind knows of a hit (Geometry::surfaceHit): n becomes both normals (a kind
+    // with shading normals replaces ns). Every vector is given, so none is zero-filled first: a
+    // hit record built once per ray, whose 168 bytes the default initialisation cleared (a
+    // `rep stos`, a third of Accel::surfaceHit's own instructions) only for the kind to
+    // overwrite them. The tracer adds t, wo and primitive; the kind, material or light.
+    SurfaceHit(const Vec3& p, const Vec3& pError, const Vec3& n, float u, float v, const Vec3& dpdu, const Vec3& dpdv,
+               const Vec3& pObject, const Matrix3& objectFromWorld = Matrix3())
+        : p(p), pError(pError), ng(n), ns(n), dpdu(dpdu), dpdv(dpdv), pObject(pObject), objectFromWorld(objectFromWorld),
+          u(u), v(v) {}
+
     Vec3 p;
     Vec3 pError;
     Vec3 ng;

@@ -36,7 +36,7 @@ class TriangleMesh final : public NativeGeometry {
     IndexedBuffers buffers() const override {
         return {positions.data(), positions.size(), positions.capacity(), indices.data(), triangleCount()};
     }
-    void surfaceHit(const Ray& ray, const HitRecord& rec, SurfaceHit& hit) const override;
+    SurfaceHit surfaceHit(const Ray& ray, const HitRecord& rec) const override;
     uint32_t objectOf(uint32_t) const override { return object; }
 };
 
