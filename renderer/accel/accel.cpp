@@ -1,6 +1,7 @@
 #include "accel/accel.h"
 
 #include <embree3/rtcore.h>
+#include <emmintrin.h>
 
 #include <algorithm>
 #include <atomic>
@@ -45,6 +46,43 @@ struct NativeBuffers {
     Vec3 vertex(unsigned prim, unsigned corner) const { return positions[indices[corners * size_t(prim) + corner]]; }
 };
 
+// Whether the hit in lane i is one dropFalseHits drops.
+bool isFalseHit(const RTCFilterFunctionNArguments* args, unsigned i) {
+    const auto* context = reinterpret_cast<const SpawnContext*>(args->context);
+    const auto* buffers = static_cast<const NativeBuffers*>(args->geometryUserPtr);
+    const PrimitiveRef& leaving = context->leaving;
+    const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
+    if (RTCHitN_geomID(args->hit, args->N, i) == leaving.geomID && prim == leaving.primID &&
+        RTCHitN_instID(args->hit, args->N, i, 0) == leaving.instID)
+        return true;
+    // The triangle hit; Embree splits a quad into (v0, v1, v3) where u + v <= 1 and (v2, v3, v1).
+    unsigned a = 0, b = 1, c = 2;
+    if (buffers->corners == 4) {
+        const bool second = RTCHitN_u(args->hit, args->N, i) + RTCHitN_v(args->hit, args->N, i) > 1;
+        a = second ? 2 : 0;
+        b = second ? 3 : 1;
+        c = second ? 1 : 3;
+    }
+    const Vec3 o(RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i),
+                 RTCRayN_org_z(args->ray, args->N, i));
+    const Vec3 d(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
+                 RTCRayN_dir_z(args->ray, args->N, i));
+    return !reachesPlaneAhead(o, d, buffers->vertex(prim, a), buffers->vertex(prim, b), buffers->vertex(prim, c));
+}
+
+// The lanes of a filter call that are valid (−1; the others are 0), as bits: Embree calls the
+// filter with all N lanes of a packet (4, 8 or 16), mostly one of them valid, and reading their
+// sign bits four at a time spares a test and branch per lane (a sixth of the filter's work).
+uint32_t validLanes(const int* valid, unsigned n) {
+    if (n % 4 != 0) return n == 1 && valid[0] == -1 ? 1 : 0;  // one ray (N is 1, 4, 8 or 16)
+    uint32_t lanes = 0;
+    for (unsigned j = 0; j < n; j += 4) {
+        const __m128 four = _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(valid + j)));
+        lanes |= uint32_t(_mm_movemask_ps(four)) << j;
+    }
+    return lanes;
+}
+
 // For rays spawned at a surface: drops the hits on native (flat) primitives that exact
 // arithmetic says are not there — the primitive the ray leaves, which it cannot meet again, and
 // any other whose plane lies behind the origin (reachesPlaneAhead), as a neighbour across a
@@ -54,31 +92,9 @@ struct NativeBuffers {
 // compared them. Analytic geometry never comes here (its callbacks run no filter): a refracted
 // ray meets its own solid again.
 void dropFalseHits(const RTCFilterFunctionNArguments* args) {
-    const auto* context = reinterpret_cast<const SpawnContext*>(args->context);
-    const auto* buffers = static_cast<const NativeBuffers*>(args->geometryUserPtr);
-    for (unsigned i = 0; i < args->N; ++i) {
-        if (args->valid[i] != -1) continue;
-        const PrimitiveRef& leaving = context->leaving;
-        const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
-        if (RTCHitN_geomID(args->hit, args->N, i) == leaving.geomID && prim == leaving.primID &&
-            RTCHitN_instID(args->hit, args->N, i, 0) == leaving.instID) {
-            args->valid[i] = 0;
-            continue;
-        }
-        // The triangle hit; Embree splits a quad into (v0, v1, v3) where u + v <= 1 and (v2, v3, v1).
-        unsigned a = 0, b = 1, c = 2;
-        if (buffers->corners == 4) {
-            const bool second = RTCHitN_u(args->hit, args->N, i) + RTCHitN_v(args->hit, args->N, i) > 1;
-            a = second ? 2 : 0;
-            b = second ? 3 : 1;
-            c = second ? 1 : 3;
-        }
-        const Vec3 o(RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i),
-                     RTCRayN_org_z(args->ray, args->N, i));
-        const Vec3 d(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
-                     RTCRayN_dir_z(args->ray, args->N, i));
-        if (!reachesPlaneAhead(o, d, buffers->vertex(prim, a), buffers->vertex(prim, b), buffers->vertex(prim, c)))
-            args->valid[i] = 0;
+    for (uint32_t lanes = validLanes(args->valid, args->N); lanes != 0; lanes &= lanes - 1) {
+        const unsigned i = unsigned(__builtin_ctz(lanes));
+        if (isFalseHit(args, i)) args->valid[i] = 0;
     }
 }
 
