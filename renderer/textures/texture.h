@@ -33,7 +33,10 @@ class Texture {
     Vec3 gradient(const Vec3& pObject) const {
         return textureFromObject_.vectorTransposed(pattern_->gradient(textureFromObject_.point(pObject)));
     }
-    Color color(const Vec3& pObject) const { return ramp_.at(rampGain_ * value(pObject) + rampBias_); }
+    // Out of line: TexturedColor::at inlines into every material's per-hit set-up, where this
+    // call, taken by textured parameters only, would otherwise cost the constant ones its
+    // register saves.
+    Color color(const Vec3& pObject) const;
 
   private:
     std::unique_ptr<Pattern> pattern_;
