@@ -84,12 +84,23 @@ class PathKeys {
     int cameraIndex_ = 0;
 };
 
-// Per camera sample: what the AOVs record about the first hit.
-struct FirstHit {
-    bool hit = false;
-    float depth = 0;
+// Per pixel: what the AOVs record about its camera samples' first hits — how many hit, the
+// nearest depth, the sums of their normals and albedos — each gathered only where its AOV is on,
+// at the hit itself (not through a per-sample record the pixel reads back).
+struct FirstHits {
+    int count = 0;
+    float depth = std::numeric_limits<float>::infinity();
     Vec3 normal;
     Color albedo;
+
+    // A first hit; `material` null for an emitter, whose albedo is black.
+    void add(const TileContext& c, const SurfaceHit& hit, const Material* material) {
+        const AovSet aovs = c.film.aovs();
+        ++count;
+        if (hasAov(aovs, Aov::Depth)) depth = std::min(depth, c.camera.depth(hit.p));
+        if (hasAov(aovs, Aov::Normal)) normal += hit.ns;
+        if (material && hasAov(aovs, Aov::Albedo)) albedo += material->albedo(hit);
+    }
 };
 
 struct SampleState {
@@ -144,27 +155,25 @@ DeltaChoice chooseDeltaLobes(const Bsdf& bsdf, float throughput, float cutoff, i
 // a render without compositing layers runs the instantiation without them (path null).
 template <bool kLayers>
 Color radiance(const TileContext& c, const Ray& ray, int depth, float throughput, int splitsLeft, const PathKeys& keys,
-               SampleState& state, FirstHit* first, const LayerPath* path) {
+               SampleState& state, FirstHits* first, const LayerPath* path) {
     DCHECK_LE(depth, c.settings.maxDepth);
     HitRecord record;
     if (!c.accel.intersect(ray, record)) return {};
     SurfaceHit hit = c.accel.surfaceHit(ray, record);
     if (hit.light >= 0) {
-        if (first) *first = {true, c.camera.depth(hit.p), hit.ns, Color()};
+        if (first) first->add(c, hit, nullptr);
         if constexpr (kLayers)
-            if (first) state.layers->addFirstHit(first->depth, hit.p, -1, -1);
+            if (first) state.layers->addFirstHit(c.camera.depth(hit.p), hit.p, -1, -1);
         const Color Le = c.scene.lights[size_t(hit.light)]->emitted(hit.wo);
         if constexpr (kLayers) state.layers->addEmission(*path, hit.light, Le);
         return Le;
     }
     const Material& material = *c.scene.materials[hit.material];
     material.applyBump(hit);
-    if (first)
-        *first = {true, c.camera.depth(hit.p), hit.ns,
-                  hasAov(c.film.aovs(), Aov::Albedo) ? material.albedo(hit) : Color()};
+    if (first) first->add(c, hit, &material);
     if constexpr (kLayers)
         if (first)
-            state.layers->addFirstHit(first->depth, hit.p, int(hit.material),
+            state.layers->addFirstHit(c.camera.depth(hit.p), hit.p, int(hit.material),
                                       c.layers.objects() ? int(c.accel.objectOf(hit.primitive)) : -1);
     Color L;
     Bsdf bsdf;
@@ -278,7 +287,6 @@ bool accumulate(Color& sum, const Color& L) {
 template <bool kLayers>
 FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch, RayCounts& rays, LayerTally* layers,
                       Color* halfSums = nullptr) {
-    const AovSet aovs = c.film.aovs();
     const AdaptiveSampling& adaptive = c.settings.adaptive;
     const int round = c.grid.count();
     // Sample indices [begin, end): a part of the grid's samples (without adaptivity: then
@@ -295,8 +303,8 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
     std::optional<CameraPattern> secondPattern =
         c.halves ? std::optional<CameraPattern>(std::in_place, c, halfKeys[1], indexEnd[1]) : std::nullopt;
     FilmPixel px;
-    px.depth = std::numeric_limits<float>::infinity();
-    int hits = 0, s = begin;
+    FirstHits first;
+    int s = begin;
     double sumY = 0, sumY2 = 0;  // luminance moments, for the error estimate and adaptivity
     SampleState state{scratch, rays, 0, 0, 0, layers};
     if (c.settings.shadow.reuseProbability < 1) {
@@ -317,7 +325,6 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
             (half ? *secondPattern : firstPattern).offset(key, index, ox, oy);
             const Ray ray = c.camera.generateRay(float(x) + ox, float(y) + oy);
             ++rays.camera;
-            FirstHit first;
             const LayerPath camera;
             Color L = radiance<kLayers>(c, ray, 0, 1.0f, c.settings.specularSplits, PathKeys::camera(key, index, pixelLightKeys[half]),
                                         state, &first, kLayers ? &camera : nullptr);
@@ -330,11 +337,6 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
             if (halfSums) halfSums[half] += L;
             sumY += L.luminance();
             sumY2 += double(L.luminance()) * L.luminance();
-            if (!first.hit) continue;
-            ++hits;
-            if (hasAov(aovs, Aov::Depth)) px.depth = std::min(px.depth, first.depth);
-            if (hasAov(aovs, Aov::Normal)) px.normal += first.normal;
-            if (hasAov(aovs, Aov::Albedo)) px.albedo += first.albedo;
         }
         if (s >= end) break;
         const int spp = s;    // adaptive, so begin = 0
@@ -346,8 +348,9 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
     rays.shadow += uint64_t(state.shadowRays);
     const float invSpp = 1.0f / float(spp);
     px.rgb *= invSpp;
-    px.albedo *= invSpp;
-    px.alpha = float(hits) * invSpp;
+    px.depth = first.depth;
+    px.albedo = first.albedo * invSpp;
+    px.alpha = float(first.count) * invSpp;
     px.samples = float(state.shadowRays) * invSpp;
     px.spp = float(spp);
     // The i.i.d. standard error; stratified samples have less, so it errs on the safe side.
@@ -355,9 +358,10 @@ FilmPixel renderPixel(const TileContext& c, int x, int y, ShadowScratch& scratch
     px.error = spp > 1 ? float(std::sqrt(std::max(0.0, sumY2 / spp - mean * mean) / (spp - 1))) : 0.0f;
     // A part of an spp split keeps its hits' mean normal unnormalised, so that penumbra merge can
     // weight the parts by their hits and normalise the sum, as the whole render does.
-    if (hits > 0 && c.settings.splitParts > 1)
-        px.normal *= 1.0f / float(hits);
-    else if (hits > 0 && lengthSquared(px.normal) > 0)
+    px.normal = first.normal;
+    if (first.count > 0 && c.settings.splitParts > 1)
+        px.normal *= 1.0f / float(first.count);
+    else if (first.count > 0 && lengthSquared(px.normal) > 0)
         px.normal = normalize(px.normal);
     return px;
 }
