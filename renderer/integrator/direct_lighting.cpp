@@ -71,7 +71,8 @@ void LightPoints::make(uint32_t number, int n, uint32_t indexEnd) {
     static_assert(kChunk % kBlock == 0);
     const uint32_t ahead = indexEnd - number;
     const int wanted = std::max(n, int(std::min(uint32_t(count == 0 ? kBlock : kChunk), ahead)));
-    count = wanted <= ScrambledSobol2D::kHalfBlock ? ScrambledSobol2D::kHalfBlock : (wanted + kBlock - 1) / kBlock * kBlock;
+    count = wanted <= ScrambledSobol2D::kHalfBlock ? ScrambledSobol2D::kHalfBlock
+                                                   : (wanted + kBlock - 1) / kBlock * kBlock;
     first = number;
     ScrambledSobol2D::points(a, b, first, count, u, v);
 }

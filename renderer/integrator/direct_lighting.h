@@ -41,8 +41,8 @@ struct LightHistory {
 // samples at a time: one vector call runs many lanes' chains of dependent multiplies (the
 // scramble's) side by side, where a shading point's own eight points waited on them (perf: that
 // call had ~7 % of the integrator's time for ~2 % of its instructions). A slot's first request
-// under a key gets just its points, so that keys that do not come back (a sample's own
-// stratification, a slot that two keys share in turn) cost no more than before; a chunk stops at
+// under a key makes one block (make()), so that keys that do not come back (a sample's own
+// stratification, a slot that two keys share in turn) cost about what they did; a chunk stops at
 // the pixel's last number.
 struct LightPoints {
     static constexpr int kChunk = 32;  // points per stream held at most, a multiple of ScrambledSobol2D::kBlock

@@ -13,6 +13,10 @@
 namespace penumbra {
 namespace {
 
+// Room for a copy of both streams' chunks and the last block's overrun (what the renderer's
+// ShadowScratch arrays give).
+constexpr int kRoom = 2 * LightPoints::kChunk + LightPoints::kCopyBlock;
+
 void expectPoints(const ScrambledSobol2D& sequence, uint32_t number, int n, const float* u, const float* v,
                   uint64_t trial) {
     for (int i = 0; i < n; ++i) {
@@ -37,7 +41,7 @@ TEST(LightPoints, CopiesEachStreamsPointsThroughItsChunks) {
         for (int s = 0; s < samples; ++s) {
             const uint32_t number = base + uint32_t(s * perStream);
             if (trial % 4 == 1) {  // both streams in one call, as a batch of both takes them
-                float u[2 * LightPoints::kChunk + LightPoints::kCopyBlock], v[2 * LightPoints::kChunk + LightPoints::kCopyBlock];
+                float u[kRoom], v[kRoom];
                 points.copyBoth(number, perStream, indexEnd, u, v);
                 expectPoints(points.a, number, perStream, u, v, trial);
                 expectPoints(points.b, number, perStream, u + perStream, v + perStream, trial);
@@ -47,8 +51,7 @@ TEST(LightPoints, CopiesEachStreamsPointsThroughItsChunks) {
             for (int stream = 0; stream < 2; ++stream)
                 for (int piece = split > 0 ? 0 : 1; piece < 2; ++piece) {
                     const int begin = piece == 0 ? 0 : split, n = piece == 0 ? split : perStream - split;
-                    float u[LightPoints::kChunk + LightPoints::kCopyBlock - 1],
-                        v[LightPoints::kChunk + LightPoints::kCopyBlock - 1];
+                    float u[kRoom], v[kRoom];
                     points.copy(stream, number + uint32_t(begin), n, indexEnd, u, v);
                     expectPoints(stream == 0 ? points.a : points.b, number + uint32_t(begin), n, u, v, trial);
                 }
@@ -68,7 +71,7 @@ TEST(LightPoints, CopiesTheRightPointsInAnyOrder) {
         const uint32_t indexEnd = uint32_t(mix64(trial + 2) % 300) - 100u;
         const int stream = int(trial % 2);
         if (trial % 97 == 0) points.count = 0;  // as a rederived slot
-        float u[LightPoints::kChunk + LightPoints::kCopyBlock - 1], v[LightPoints::kChunk + LightPoints::kCopyBlock - 1];
+        float u[kRoom], v[kRoom];
         points.copy(stream, number, n, indexEnd, u, v);
         expectPoints(stream == 0 ? points.a : points.b, number, n, u, v, trial);
     }
