@@ -18,7 +18,9 @@ constexpr uint64_t kPermutationStream = 0x6e6f6973652d7065ull;  // "noise-pe"
 // Cube-edge gradients, ordered so that h mod 12 (which picks indices 0..3 for 22 of the 256
 // hash values and the others for 21) still gives g and −g the same weight: 0↔3, 1↔2, 4↔7,
 // 5↔6, 8↔11, 9↔10 are opposite pairs, so no direction is favoured over its opposite.
-constexpr float kGradients[12][3] = {
+// In double, as the blend uses them (small integers: the same values the float table had, without
+// a conversion per use).
+constexpr double kGradients[12][3] = {
     {1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0},  //
     {1, 0, 1}, {-1, 0, 1}, {1, 0, -1}, {-1, 0, -1},  //
     {0, 1, 1}, {0, -1, 1}, {0, 1, -1}, {0, -1, -1},
@@ -62,6 +64,7 @@ PerlinNoise::PerlinNoise(uint64_t seed, Interpolation interpolation) : seed_(see
         std::swap(perm_[size_t(i)], perm_[size_t(j)]);
     }
     for (int i = 0; i < kPeriod; ++i) perm_[size_t(kPeriod + i)] = perm_[size_t(i)];
+    for (size_t i = 0; i < perm_.size(); ++i) gradientOf_[i] = uint8_t(perm_[i] % 12);
 }
 
 float PerlinNoise::noise(const Vec3& p) const { return evaluate(p, LatticeShift(), nullptr); }
@@ -88,10 +91,10 @@ float PerlinNoise::evaluate(const Vec3& p, const LatticeShift& k, Vec3* gradient
     const int a = perm_[size_t(cx.cell)], b = perm_[size_t(cx.cell + 1)];
     const int aa = perm_[size_t(a + cy.cell)], ab = perm_[size_t(a + cy.cell + 1)];
     const int ba = perm_[size_t(b + cy.cell)], bb = perm_[size_t(b + cy.cell + 1)];
-    // Corner c = dx + 2·dy + 4·dz.
-    const int h[8] = {perm_[size_t(aa + cz.cell)],     perm_[size_t(ba + cz.cell)],     perm_[size_t(ab + cz.cell)],
-                      perm_[size_t(bb + cz.cell)],     perm_[size_t(aa + cz.cell + 1)], perm_[size_t(ba + cz.cell + 1)],
-                      perm_[size_t(ab + cz.cell + 1)], perm_[size_t(bb + cz.cell + 1)]};
+    // Corner c = dx + 2·dy + 4·dz; for gradient noise the last lookup gives h mod 12 directly.
+    const uint8_t* last = isGradientNoise ? gradientOf_.data() : perm_.data();
+    const int h[8] = {last[aa + cz.cell],     last[ba + cz.cell],     last[ab + cz.cell],     last[bb + cz.cell],
+                      last[aa + cz.cell + 1], last[ba + cz.cell + 1], last[ab + cz.cell + 1], last[bb + cz.cell + 1]};
 
     // The blend runs in double: its terms cancel (corner values up to ±2, coefficients up to
     // ±8), and in float that rounding (~1e-6) would dominate finite differences of the noise
@@ -99,10 +102,10 @@ float PerlinNoise::evaluate(const Vec3& p, const LatticeShift& k, Vec3* gradient
     const double tx = cx.t, ty = cy.t, tz = cz.t;
     // Corner values n[c] and, for gradient noise, their gradients g[c].
     double n[8];
-    const float* g[8];
+    const double* g[8];
     for (int c = 0; c < 8; ++c) {
         if (isGradientNoise) {
-            g[c] = kGradients[h[c] % 12];
+            g[c] = kGradients[h[c]];
             n[c] = g[c][0] * (tx - (c & 1)) + g[c][1] * (ty - ((c >> 1) & 1)) + g[c][2] * (tz - (c >> 2));
         } else {
             n[c] = (2 * h[c] + 1) * (1.0 / 256.0) - 1.0;

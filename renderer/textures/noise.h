@@ -80,6 +80,9 @@ class PerlinNoise {
     Interpolation interpolation_;
     // Twice the permutation, so perm_[perm_[i] + j] needs no wrap.
     std::array<uint8_t, 2 * kPeriod> perm_;
+    // perm_[i] mod 12, the gradient the last lookup picks (gradient noise): a table, where the
+    // modulo cost a multiply and shifts per corner (callgrind: a fifth of evaluate's instructions).
+    std::array<uint8_t, 2 * kPeriod> gradientOf_;
 };
 
 }  // namespace penumbra
